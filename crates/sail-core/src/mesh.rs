@@ -1,0 +1,160 @@
+//! Triangle meshes: validation, facets, optics groups, and OBJ / STL files.
+
+use crate::error::{Result, SailError};
+use crate::geometry::FacetSet;
+use crate::tensors::SailTensors;
+use crate::Vec3;
+use std::path::Path;
+
+/// A triangle mesh of the sail surface. The facet normal is `(v1 − v0) × (v2 − v0)` normalised:
+/// counter-clockwise winding seen from the Sun gives the sun-facing normal.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TriangleMesh {
+    vertices: Vec<Vec3>,
+    triangles: Vec<[usize; 3]>,
+}
+
+impl TriangleMesh {
+    /// Builds and validates a mesh.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `vertices[i]` (not finite), `triangles[j]` (an index
+    /// out of range, or a degenerate triangle with zero area) or an empty array.
+    pub fn new(vertices: Vec<Vec3>, triangles: Vec<[usize; 3]>) -> Result<Self> {
+        if vertices.is_empty() {
+            return Err(SailError::invalid("vertices", "at least 3 vertices", 0));
+        }
+        if triangles.is_empty() {
+            return Err(SailError::invalid("triangles", "at least one triangle", 0));
+        }
+        for (i, v) in vertices.iter().enumerate() {
+            if !v.iter().all(|x| x.is_finite()) {
+                return Err(SailError::invalid(format!("vertices[{i}]"), "finite coordinates", v));
+            }
+        }
+        let nv = vertices.len();
+        for (j, t) in triangles.iter().enumerate() {
+            if let Some(bad) = t.iter().find(|&&k| k >= nv) {
+                return Err(SailError::invalid(
+                    format!("triangles[{j}]"),
+                    format!("vertex indices in [0, {nv})"),
+                    bad,
+                ));
+            }
+            let (a, b, c) = (vertices[t[0]], vertices[t[1]], vertices[t[2]]);
+            let cross = (b - a).cross(&(c - a));
+            let scale = (b - a).norm_squared().max((c - a).norm_squared()).max((c - b).norm_squared());
+            if cross.norm() <= 1e-12 * scale || scale == 0.0 || cross.norm().is_nan() {
+                return Err(SailError::invalid(
+                    format!("triangles[{j}]"),
+                    "a non-degenerate triangle (three distinct, non-collinear vertices)",
+                    t,
+                ));
+            }
+        }
+        Ok(TriangleMesh { vertices, triangles })
+    }
+
+    /// Vertices, body frame, m.
+    pub fn vertices(&self) -> &[Vec3] {
+        &self.vertices
+    }
+
+    /// Triangles as vertex indices.
+    pub fn triangles(&self) -> &[[usize; 3]] {
+        &self.triangles
+    }
+
+    /// Unit normal, area and centroid of every triangle.
+    pub fn facets(&self) -> FacetSet {
+        self.facets_where(|_| true)
+    }
+
+    fn facets_where(&self, keep: impl Fn(usize) -> bool) -> FacetSet {
+        let mut f = FacetSet { exact: true, ..FacetSet::default() };
+        for (j, t) in self.triangles.iter().enumerate().filter(|(j, _)| keep(*j)) {
+            let _ = j;
+            let (a, b, c) = (self.vertices[t[0]], self.vertices[t[1]], self.vertices[t[2]]);
+            let cross = (b - a).cross(&(c - a));
+            let norm = cross.norm();
+            f.normals.push(cross / norm);
+            f.areas.push(0.5 * norm);
+            f.centroids.push((a + b + c) / 3.0);
+        }
+        f
+    }
+
+    /// The tensors of the whole mesh about the origin.
+    ///
+    /// # Errors
+    /// Never for a validated mesh; fallible for symmetry with the other constructors.
+    pub fn tensors(&self) -> Result<SailTensors> {
+        SailTensors::from_facets(self.facets())
+    }
+
+    /// One set of tensors per optics group (eqs 9 and 14 with the optics inside the integrals):
+    /// `groups[j]` is the group of triangle `j`; the result has `max(groups) + 1` entries, each
+    /// for the triangles of that group.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `groups` if its length differs from the number of
+    /// triangles or a group index is unused (every group from 0 to the maximum needs a triangle).
+    pub fn tensors_by_group(&self, groups: &[usize]) -> Result<Vec<SailTensors>> {
+        if groups.len() != self.triangles.len() {
+            return Err(SailError::invalid(
+                "groups",
+                format!("one group index per triangle ({})", self.triangles.len()),
+                groups.len(),
+            ));
+        }
+        let count = groups.iter().max().map_or(0, |m| m + 1);
+        (0..count)
+            .map(|g| {
+                let f = self.facets_where(|j| groups[j] == g);
+                if f.is_empty() {
+                    return Err(SailError::invalid("groups", "every group from 0 to the maximum used", g));
+                }
+                SailTensors::from_facets(f)
+            })
+            .collect()
+    }
+
+    /// Reads a Wavefront OBJ file (all its models, triangulated) through the `tobj` crate.
+    ///
+    /// # Errors
+    /// [`SailError::MeshFile`] if the file cannot be read or parsed; the errors of
+    /// [`TriangleMesh::new`] for bad geometry.
+    pub fn from_obj(path: impl AsRef<Path>) -> Result<Self> {
+        let path = path.as_ref();
+        let opts = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
+        let (models, _) = tobj::load_obj(path, &opts).map_err(|e| mesh_err(path, e))?;
+        let mut vertices = Vec::new();
+        let mut triangles = Vec::new();
+        for m in models {
+            let base = vertices.len();
+            vertices.extend(m.mesh.positions.chunks_exact(3).map(|p| Vec3::new(p[0] as f64, p[1] as f64, p[2] as f64)));
+            triangles.extend(
+                m.mesh.indices.chunks_exact(3).map(|t| [base + t[0] as usize, base + t[1] as usize, base + t[2] as usize]),
+            );
+        }
+        TriangleMesh::new(vertices, triangles)
+    }
+
+    /// Reads an STL file (ASCII or binary) through the `stl_io` crate. The file's stored
+    /// normals are ignored: the winding defines the sun-facing side.
+    ///
+    /// # Errors
+    /// As [`TriangleMesh::from_obj`].
+    pub fn from_stl(path: impl AsRef<Path>) -> Result<Self> {
+        let path = path.as_ref();
+        let mut file = std::fs::File::open(path).map_err(|e| mesh_err(path, e))?;
+        let m = stl_io::read_stl(&mut file).map_err(|e| mesh_err(path, e))?;
+        let vertices = m.vertices.iter().map(|v| Vec3::new(v[0] as f64, v[1] as f64, v[2] as f64)).collect();
+        let triangles = m.faces.iter().map(|f| f.vertices).collect();
+        TriangleMesh::new(vertices, triangles)
+    }
+}
+
+fn mesh_err(path: &Path, e: impl std::fmt::Display) -> SailError {
+    SailError::MeshFile { path: path.display().to_string(), reason: e.to_string() }
+}

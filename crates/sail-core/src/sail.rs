@@ -1,0 +1,225 @@
+//! A sail: one or more parts, each a set of tensors with its optics, and a pressure model.
+//! Force (eq 10), moment (eq 17), moment about any point (eq 24), centre-of-pressure line
+//! (eq 26), the validity check and the exact facet-sum fallback.
+
+use crate::error::{Result, SailError};
+use crate::geometry::{FacetSet, LIT_TOLERANCE};
+use crate::optics::Optics;
+use crate::pressure::SolarPressure;
+use crate::tensors::SailTensors;
+use crate::Vec3;
+
+/// Tensors with the optics of the film they describe (one optics group).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SailPart {
+    /// The tensors.
+    pub tensors: SailTensors,
+    /// The optics inside the integrals of these tensors.
+    pub optics: Optics,
+}
+
+/// What to do when the tensor model is not valid for a Sun direction (a facet is back-lit).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Validity {
+    /// Return [`SailError::NotLit`] (the default).
+    #[default]
+    Error,
+    /// Sum facet by facet instead (eqs 1–2 and 13 per facet; a back-lit facet is lit on its
+    /// back side: its normal flipped and its front and back optics swapped). Exact for meshes
+    /// and flat plates; a quadrature rule for curved closed forms. Errors with
+    /// [`SailError::NoFacets`] if a part keeps no facets.
+    FacetSum,
+    /// Evaluate the tensor model without checking (the paper's formulas as they are).
+    Unchecked,
+}
+
+/// Force and moment together, N and N·m (moment about each part's reference point, which the
+/// constructors require to be shared).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForceMoment {
+    /// Force, N, body frame.
+    pub force: Vec3,
+    /// Moment about [`Sail::reference_point`], N·m, body frame.
+    pub moment: Vec3,
+}
+
+/// A sail made of parts sharing one body frame and one moment reference point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sail {
+    parts: Vec<SailPart>,
+    pressure: SolarPressure,
+}
+
+impl Sail {
+    /// A one-part sail with the point-source pressure model (4.56e-6 N/m² at 1 AU).
+    ///
+    /// # Errors
+    /// The optics' validation error.
+    pub fn new(tensors: SailTensors, optics: Optics) -> Result<Self> {
+        Sail::from_parts(vec![SailPart { tensors, optics }], SolarPressure::default())
+    }
+
+    /// A sail of several parts (optics groups). All parts are moved to the first part's
+    /// reference point.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `parts` if there are none; optics validation errors.
+    pub fn from_parts(parts: Vec<SailPart>, pressure: SolarPressure) -> Result<Self> {
+        let first = parts.first().ok_or_else(|| SailError::invalid("parts", "at least one part", 0))?;
+        let r0 = first.tensors.reference_point;
+        let parts = parts
+            .into_iter()
+            .map(|p| {
+                p.optics.validate()?;
+                Ok(SailPart { tensors: p.tensors.about(&r0)?, optics: p.optics })
+            })
+            .collect::<Result<Vec<_>>>()?;
+        Ok(Sail { parts, pressure })
+    }
+
+    /// The same sail with another pressure model.
+    pub fn with_pressure(mut self, pressure: SolarPressure) -> Self {
+        self.pressure = pressure;
+        self
+    }
+
+    /// The parts.
+    pub fn parts(&self) -> &[SailPart] {
+        &self.parts
+    }
+
+    /// The pressure model.
+    pub fn pressure(&self) -> SolarPressure {
+        self.pressure
+    }
+
+    /// The moment reference point shared by all parts, body frame, m.
+    pub fn reference_point(&self) -> Vec3 {
+        self.parts[0].tensors.reference_point
+    }
+
+    /// Force (eq 10) and moment (eq 17) for the unit Sun-to-sail direction `r_hat` (body frame;
+    /// it is normalised if not unit) at `distance_m` from the Sun, with the validity policy.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] for a zero or non-finite `r_hat` or a bad distance;
+    /// [`SailError::NotLit`] under [`Validity::Error`] when a facet is back-lit;
+    /// [`SailError::NoFacets`] under [`Validity::FacetSum`] when a part keeps no facets.
+    pub fn evaluate(&self, r_hat: &Vec3, distance_m: f64, validity: Validity) -> Result<ForceMoment> {
+        let r = crate::unit("r_hat", r_hat)?;
+        let p = self.pressure.pressure(distance_m)?;
+        let mut out = ForceMoment { force: Vec3::zeros(), moment: Vec3::zeros() };
+        for (idx, part) in self.parts.iter().enumerate() {
+            let t = &part.tensors;
+            let fm = match validity {
+                Validity::Unchecked => tensor_force_moment(t, &part.optics, &r),
+                Validity::Error => {
+                    let back = t.back_lit_count(&r)?;
+                    if back > 0 {
+                        return Err(SailError::NotLit { r_hat: [r.x, r.y, r.z], back_lit: back });
+                    }
+                    tensor_force_moment(t, &part.optics, &r)
+                }
+                Validity::FacetSum => {
+                    if t.back_lit_count(&r)? == 0 {
+                        tensor_force_moment(t, &part.optics, &r)
+                    } else {
+                        if !t.has_facets() {
+                            return Err(SailError::NoFacets { part: idx });
+                        }
+                        let mut acc = ForceMoment { force: Vec3::zeros(), moment: Vec3::zeros() };
+                        for f in t.regions().iter().filter_map(|g| g.facets.as_ref()) {
+                            let fm = facet_sum(f, &part.optics, &r, &t.reference_point);
+                            acc.force += fm.force;
+                            acc.moment += fm.moment;
+                        }
+                        acc
+                    }
+                }
+            };
+            out.force += fm.force;
+            out.moment += fm.moment;
+        }
+        out.force *= p;
+        out.moment *= p;
+        Ok(out)
+    }
+
+    /// Force, N, body frame (eq 10), checked for validity ([`Validity::Error`]).
+    ///
+    /// # Errors
+    /// As [`Sail::evaluate`].
+    pub fn force(&self, r_hat: &Vec3, distance_m: f64) -> Result<Vec3> {
+        Ok(self.evaluate(r_hat, distance_m, Validity::Error)?.force)
+    }
+
+    /// Moment about [`Sail::reference_point`], N·m (eq 17), checked for validity.
+    ///
+    /// # Errors
+    /// As [`Sail::evaluate`].
+    pub fn moment(&self, r_hat: &Vec3, distance_m: f64) -> Result<Vec3> {
+        Ok(self.evaluate(r_hat, distance_m, Validity::Error)?.moment)
+    }
+
+    /// Moment about `point` (body frame): M_R = M − (R − R₀) × F (eq 24).
+    ///
+    /// # Errors
+    /// As [`Sail::evaluate`]; [`SailError::InvalidArgument`] for a non-finite `point`.
+    pub fn moment_about(&self, r_hat: &Vec3, distance_m: f64, point: &Vec3, validity: Validity) -> Result<Vec3> {
+        if !point.iter().all(|v| v.is_finite()) {
+            return Err(SailError::invalid("point", "a finite point", point));
+        }
+        let fm = self.evaluate(r_hat, distance_m, validity)?;
+        Ok(fm.moment - (point - self.reference_point()).cross(&fm.force))
+    }
+
+    /// The centre-of-pressure line (eq 26): the point `F × M / F²` (relative to the reference
+    /// point, returned in body coordinates) and the unit direction F̂; every point on it has
+    /// zero moment.
+    ///
+    /// # Errors
+    /// As [`Sail::evaluate`]; [`SailError::InvalidArgument`] naming `r_hat` when the force is
+    /// zero (edge-on to every facet), where no centre of pressure exists.
+    pub fn centre_of_pressure_line(&self, r_hat: &Vec3, distance_m: f64, validity: Validity) -> Result<(Vec3, Vec3)> {
+        let fm = self.evaluate(r_hat, distance_m, validity)?;
+        let f2 = fm.force.norm_squared();
+        if f2.is_nan() || f2 <= 0.0 {
+            return Err(SailError::invalid("r_hat", "a direction with non-zero force", r_hat));
+        }
+        Ok((self.reference_point() + fm.force.cross(&fm.moment) / f2, fm.force / f2.sqrt()))
+    }
+}
+
+/// Eqs 10 and 17 for unit pressure: F = a2 J2·r − 2ρs J3:rr − a3 (J1·r) r,
+/// M = a2 K2·r − 2ρs K3:rr − a3 (r·L) × r.
+///
+/// Eq 8 as printed has `+ a3(r̂·n̂) n̂·n̂·r̂`; the correct per-element force is
+/// −(a1 − a3)(n̂·r̂)² n̂ + a2 (n̂·r̂) n̂ − a3 (n̂·r̂) r̂, which is what eqs 9–10 integrate.
+pub fn tensor_force_moment(t: &SailTensors, o: &Optics, r: &Vec3) -> ForceMoment {
+    let (a2, a3, c3) = (o.a2(), o.a3(), o.two_rho_s());
+    let force = a2 * (t.j2 * r) - c3 * t.j3.dot_last_two(r) - a3 * t.j1.dot(r) * r;
+    let moment = a2 * (t.k2 * r) - c3 * t.k3.dot_last_two(r) - a3 * (t.l.transpose() * r).cross(r);
+    ForceMoment { force, moment }
+}
+
+/// The facet-by-facet sum of eqs 1–2 (and 13 for the moment about `about`) for unit pressure.
+/// Each facet is lit on the side facing the Sun: a facet with n̂·r̂ > 0 uses −n̂ and the flipped
+/// optics. Independent of the tensors: it is the reference the tensor model is tested against.
+pub fn facet_sum(f: &FacetSet, o: &Optics, r: &Vec3, about: &Vec3) -> ForceMoment {
+    let flipped = o.flipped();
+    let mut force = Vec3::zeros();
+    let mut moment = Vec3::zeros();
+    for ((n0, a), c) in f.normals.iter().zip(&f.areas).zip(&f.centroids) {
+        let (n, opt) = if n0.dot(r) > LIT_TOLERANCE { (-n0, &flipped) } else { (*n0, o) };
+        let cos_a = -n.dot(r); // eq 5
+        if cos_a <= 0.0 {
+            continue;
+        }
+        // eq 7: sin α t̂ = −n̂ × (n̂ × r̂)
+        let sin_t = -n.cross(&n.cross(r));
+        let df = -(opt.a1() * cos_a * cos_a + opt.a2() * cos_a) * a * n + opt.a3() * cos_a * a * sin_t;
+        force += df;
+        moment += (c - about).cross(&df);
+    }
+    ForceMoment { force, moment }
+}

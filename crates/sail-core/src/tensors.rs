@@ -1,0 +1,251 @@
+//! The force tensors J1, J2, J3 and moment tensors K2, K3, L of a sail surface
+//! (paper 000, eqs 11–17 and Appendix A), and the operations on them: rotation, change of
+//! reference point (eqs 27–29, corrected), translation of the surface, addition of parts.
+
+use crate::error::{Result, SailError};
+use crate::geometry::{FacetSet, NormalSet, Region};
+use crate::tensor3::Tensor3;
+use crate::{skew, Mat3, Vec3};
+
+/// The surface-normal distribution integrals of a sail, with the moment tensors taken about
+/// [`SailTensors::reference_point`] (body frame). See the crate docs for index conventions.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SailTensors {
+    /// J1_i = ∫ n_i dA, m².
+    pub j1: Vec3,
+    /// J2_ij = ∫ n_i n_j dA, m² (symmetric; tr J2 = area).
+    pub j2: Mat3,
+    /// J3_ijk = ∫ n_i n_j n_k dA, m² (fully symmetric; J3_ijj = J1_i).
+    pub j3: Tensor3,
+    /// K2_ij = ∫ ((ϱ − R) × n)_i n_j dA, m³ (tr K2 = 0).
+    pub k2: Mat3,
+    /// K3_ijk = ∫ ((ϱ − R) × n)_i n_j n_k dA, m³ (symmetric in j, k; K3_ijj = −ε_ijk L_jk).
+    pub k3: Tensor3,
+    /// L_ij = ∫ n_i (ϱ − R)_j dA, m³ (normal index first).
+    pub l: Mat3,
+    /// The reference point R about which K2, K3 and L are taken, body frame, m.
+    pub reference_point: Vec3,
+    regions: Vec<Region>,
+}
+
+impl SailTensors {
+    /// Assembles tensors from precomputed values and the regions that describe the surface.
+    /// Use the constructors ([`SailTensors::from_facets`], the mesh, parametric and shape
+    /// constructors) unless you have tensors from elsewhere.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] if an entry is not finite.
+    #[allow(clippy::too_many_arguments)]
+    pub fn from_parts(
+        j1: Vec3,
+        j2: Mat3,
+        j3: Tensor3,
+        k2: Mat3,
+        k3: Tensor3,
+        l: Mat3,
+        reference_point: Vec3,
+        regions: Vec<Region>,
+    ) -> Result<Self> {
+        let t = SailTensors { j1, j2, j3, k2, k3, l, reference_point, regions };
+        t.check_finite()?;
+        Ok(t)
+    }
+
+    fn check_finite(&self) -> Result<()> {
+        let all = self
+            .j1
+            .iter()
+            .chain(self.j2.iter())
+            .chain(self.k2.iter())
+            .chain(self.l.iter())
+            .chain(self.reference_point.iter())
+            .chain(self.j3.to_flat().iter())
+            .chain(self.k3.to_flat().iter())
+            .all(|v| v.is_finite());
+        if all {
+            Ok(())
+        } else {
+            Err(SailError::invalid("tensors", "finite entries", "a NaN or infinite entry"))
+        }
+    }
+
+    /// Tensors of a set of flat facets, exact for each facet (n̂ is constant on a flat facet and
+    /// ϱ enters linearly, so the centroid carries the moment integrals), about the origin.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] if the facet arrays differ in length, are empty, or hold
+    /// a non-unit normal, a non-positive area or a non-finite value.
+    pub fn from_facets(facets: FacetSet) -> Result<Self> {
+        let n = facets.normals.len();
+        if n == 0 || facets.areas.len() != n || facets.centroids.len() != n {
+            return Err(SailError::invalid(
+                "facets",
+                "equal, non-zero numbers of normals, areas and centroids",
+                (n, facets.areas.len(), facets.centroids.len()),
+            ));
+        }
+        for (idx, ((nrm, a), c)) in facets.normals.iter().zip(&facets.areas).zip(&facets.centroids).enumerate() {
+            if !(nrm.iter().all(|v| v.is_finite()) && (nrm.norm() - 1.0).abs() < 1e-9) {
+                return Err(SailError::invalid(format!("facets.normals[{idx}]"), "a finite unit vector", nrm));
+            }
+            if !(a.is_finite() && *a > 0.0) {
+                return Err(SailError::invalid(format!("facets.areas[{idx}]"), "a finite area > 0", a));
+            }
+            if !c.iter().all(|v| v.is_finite()) {
+                return Err(SailError::invalid(format!("facets.centroids[{idx}]"), "a finite point", c));
+            }
+        }
+        let mut t = SailTensors::accumulate(facets.normals.iter().zip(&facets.areas).zip(&facets.centroids).map(
+            |((n, a), c)| (*n, *a, *c),
+        ));
+        t.regions = vec![Region::from_facets(facets)];
+        Ok(t)
+    }
+
+    /// Sums the integrands over weighted samples `(normal, weight, position)` about the origin,
+    /// with no regions attached. Shared by facets and quadrature.
+    pub(crate) fn accumulate(samples: impl Iterator<Item = (Vec3, f64, Vec3)>) -> Self {
+        let mut j1 = Vec3::zeros();
+        let mut j2 = Mat3::zeros();
+        let mut j3 = Tensor3::zeros();
+        let mut k2 = Mat3::zeros();
+        let mut k3 = Tensor3::zeros();
+        let mut l = Mat3::zeros();
+        for (n, w, p) in samples {
+            let m = p.cross(&n);
+            j1 += w * n;
+            j2 += w * n * n.transpose();
+            j3.add_outer(w, &n, &n, &n);
+            k2 += w * m * n.transpose();
+            k3.add_outer(w, &m, &n, &n);
+            l += w * n * p.transpose();
+        }
+        SailTensors { j1, j2, j3, k2, k3, l, reference_point: Vec3::zeros(), regions: Vec::new() }
+    }
+
+    /// Total surface area, m² (tr J2).
+    pub fn area_m2(&self) -> f64 {
+        self.j2.trace()
+    }
+
+    /// The regions (normal sets and facets) behind these tensors.
+    pub fn regions(&self) -> &[Region] {
+        &self.regions
+    }
+
+    /// Replaces the regions (for tensors assembled by hand or closed forms).
+    pub fn with_regions(mut self, regions: Vec<Region>) -> Self {
+        self.regions = regions;
+        self
+    }
+
+    /// `true` if every region keeps facets, so the exact facet sum is available.
+    pub fn has_facets(&self) -> bool {
+        !self.regions.is_empty() && self.regions.iter().all(|r| r.facets.is_some())
+    }
+
+    /// How many facets (or normal samples; a closed-form cone counts as one) are lit from
+    /// behind for the Sun direction `r_hat`. Zero means the tensor model is exact (up to
+    /// self-shadowing, which the model ignores).
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] if `r_hat` is zero or not finite.
+    pub fn back_lit_count(&self, r_hat: &Vec3) -> Result<usize> {
+        let r = crate::unit("r_hat", r_hat)?;
+        Ok(self.regions.iter().map(|g| g.normals.count_back_lit(&r)).sum())
+    }
+
+    /// `true` when the tensor model is valid for `r_hat` (no back-lit facet). Tensors without
+    /// any region (assembled by hand) are taken as valid.
+    ///
+    /// # Errors
+    /// As [`SailTensors::back_lit_count`].
+    pub fn is_lit(&self, r_hat: &Vec3) -> Result<bool> {
+        Ok(self.back_lit_count(r_hat)? == 0)
+    }
+
+    /// The same tensors with K2, K3 and L taken about `point` (body frame) instead:
+    /// K2' = K2 − R̃·J2, K3' = K3 − R̃·J3, L' = L − J1⊗R with R = point − reference_point
+    /// (eqs 27–29; eq 27 prints R J1, i.e. R⊗J1, which is the transpose of the right term).
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] if `point` is not finite.
+    pub fn about(&self, point: &Vec3) -> Result<Self> {
+        if !point.iter().all(|v| v.is_finite()) {
+            return Err(SailError::invalid("point", "a finite point", point));
+        }
+        let d = point - self.reference_point;
+        let sd = skew(&d);
+        Ok(SailTensors {
+            k2: self.k2 - sd * self.j2,
+            k3: self.k3 - self.j3.left_mul(&sd),
+            l: self.l - self.j1 * d.transpose(),
+            reference_point: *point,
+            ..self.clone()
+        })
+    }
+
+    /// The surface moved by `offset` (body frame), the reference point kept: K2, K3 and L
+    /// change as for a reference point moved by −offset; regions move with the surface.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] if `offset` is not finite.
+    pub fn translated(&self, offset: &Vec3) -> Result<Self> {
+        if !offset.iter().all(|v| v.is_finite()) {
+            return Err(SailError::invalid("offset", "a finite vector", offset));
+        }
+        let mut t = self.about(&(self.reference_point - offset))?;
+        t.reference_point = self.reference_point;
+        t.regions = self.regions.iter().map(|r| r.translated(offset)).collect();
+        Ok(t)
+    }
+
+    /// The tensors in a body frame rotated by the proper rotation `q` (new = q·old): J1 → qJ1,
+    /// rank-2 tensors → q T qᵀ, rank-3 tensors rotate on every index; the reference point and
+    /// regions rotate too.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] if `q` is not orthogonal with determinant +1 (to 1e-9).
+    pub fn rotated(&self, q: &Mat3) -> Result<Self> {
+        let ortho = (q * q.transpose() - Mat3::identity()).abs().max();
+        if !(q.iter().all(|v| v.is_finite()) && ortho < 1e-9 && (q.determinant() - 1.0).abs() < 1e-9) {
+            return Err(SailError::invalid("rotation", "a proper rotation matrix (qᵀq = I, det q = +1)", q));
+        }
+        Ok(SailTensors {
+            j1: q * self.j1,
+            j2: q * self.j2 * q.transpose(),
+            j3: self.j3.rotated(q),
+            k2: q * self.k2 * q.transpose(),
+            k3: self.k3.rotated(q),
+            l: q * self.l * q.transpose(),
+            reference_point: q * self.reference_point,
+            regions: self.regions.iter().map(|r| r.rotated(q)).collect(),
+        })
+    }
+
+    /// The tensors of the union of two surfaces (they must not overlap), about this one's
+    /// reference point (`other` is moved to it first).
+    ///
+    /// # Errors
+    /// Never for finite tensors; kept fallible for the reference-point move.
+    pub fn combined(&self, other: &SailTensors) -> Result<Self> {
+        let o = other.about(&self.reference_point)?;
+        let mut regions = self.regions.clone();
+        regions.extend(o.regions.iter().cloned());
+        Ok(SailTensors {
+            j1: self.j1 + o.j1,
+            j2: self.j2 + o.j2,
+            j3: self.j3 + o.j3,
+            k2: self.k2 + o.k2,
+            k3: self.k3 + o.k3,
+            l: self.l + o.l,
+            reference_point: self.reference_point,
+            regions,
+        })
+    }
+}
+
+/// The normal set of a paraboloid-like surface whose normals are exactly a cone.
+pub(crate) fn cone_region(axis: Vec3, half_angle: f64, facets: Option<FacetSet>) -> Region {
+    Region { normals: NormalSet::Cone { axis, half_angle }, facets: facets.map(std::sync::Arc::new) }
+}
