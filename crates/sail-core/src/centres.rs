@@ -51,7 +51,9 @@ pub struct CentresOfPressure {
 
 /// Minimum-norm least squares by thin SVD: returns (x, relative residual, rank).
 fn lstsq(a: &Mat<f64>, y: &[f64]) -> Result<(Vec<f64>, f64, usize)> {
-    let svd = a.thin_svd().map_err(|_| SailError::Numerical { what: "SVD of a centre-of-pressure fit".into() })?;
+    let svd = a.thin_svd().map_err(|_| SailError::Numerical {
+        what: "SVD of a centre-of-pressure fit".into(),
+    })?;
     let (u, s, v) = (svd.U(), svd.S().column_vector(), svd.V());
     let smax = (0..s.nrows()).map(|i| s[i]).fold(0.0_f64, f64::max);
     let mut x = vec![0.0; a.ncols()];
@@ -103,7 +105,11 @@ impl SailTensors {
         let (x_li, res_li, _) = lstsq(&a_li, &l_y)?;
         // K2_ij = ε_iab R_a J2_bj.
         let k2_y: Vec<f64> = (0..9).map(|m| self.k2[(m / 3, m % 3)]).collect();
-        let a_k2 = Mat::from_fn(9, 3, |m, a| (0..3).map(|b| levi(m / 3, a, b) * self.j2[(b, m % 3)]).sum());
+        let a_k2 = Mat::from_fn(9, 3, |m, a| {
+            (0..3)
+                .map(|b| levi(m / 3, a, b) * self.j2[(b, m % 3)])
+                .sum()
+        });
         let (x_k2, res_k2, rank_k2) = lstsq(&a_k2, &k2_y)?;
         // K3_ijk = ε_iab R_a J3_bjk: rows (i, j, k) = 9i + 3j + k.
         let k3_y: Vec<f64> = self.k3.to_flat().to_vec();

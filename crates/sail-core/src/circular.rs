@@ -18,27 +18,63 @@ use std::f64::consts::PI;
 /// |α| ≤ 10).
 pub fn check(radius_m: f64, alpha_max: f64) -> Result<()> {
     if !(radius_m.is_finite() && radius_m > 0.0) {
-        return Err(SailError::invalid("radius", "a finite radius > 0 m", radius_m));
+        return Err(SailError::invalid(
+            "radius",
+            "a finite radius > 0 m",
+            radius_m,
+        ));
     }
     if !(alpha_max.is_finite() && alpha_max.abs() <= 10.0) {
-        return Err(SailError::invalid("alpha_max", "a finite rim slope with |alpha_max| <= 10", alpha_max));
+        return Err(SailError::invalid(
+            "alpha_max",
+            "a finite rim slope with |alpha_max| <= 10",
+            alpha_max,
+        ));
     }
     Ok(())
 }
 
 /// Series coefficients (in x = α²) of (6 − 5x − √(1+x)(6 − 8x + x²))/(15x²).
 const SERIES_K2: [f64; 18] = [
-    0.25, -0.125, 0.057291666666666664, -0.0359375, 0.025390625, -0.019205729166666668, 0.01519775390625,
-    -0.012420654296875, 0.010400899251302083, -0.008876800537109375, 0.007692813873291016, -0.006751139958699544,
-    0.0059874653816223145, -0.005357915163040161, 0.004831625459094842, -0.004386312793940306,
-    0.004005524679087102, -0.003676875203382224,
+    0.25,
+    -0.125,
+    0.057291666666666664,
+    -0.0359375,
+    0.025390625,
+    -0.019205729166666668,
+    0.01519775390625,
+    -0.012420654296875,
+    0.010400899251302083,
+    -0.008876800537109375,
+    0.007692813873291016,
+    -0.006751139958699544,
+    0.0059874653816223145,
+    -0.005357915163040161,
+    0.004831625459094842,
+    -0.004386312793940306,
+    0.004005524679087102,
+    -0.003676875203382224,
 ];
 /// Series coefficients of (−x² + 2x + 2(x − 1) ln(1 + x))/(8x²).
 const SERIES_K3: [f64; 18] = [
-    0.25, -0.20833333333333334, 0.14583333333333334, -0.1125, 0.09166666666666666, -0.07738095238095238,
-    0.06696428571428571, -0.059027777777777776, 0.05277777777777778, -0.04772727272727273, 0.043560606060606064,
-    -0.04006410256410257, 0.03708791208791209, -0.034523809523809526, 0.03229166666666667, -0.030330882352941176,
-    0.028594771241830064, -0.027046783625730993,
+    0.25,
+    -0.20833333333333334,
+    0.14583333333333334,
+    -0.1125,
+    0.09166666666666666,
+    -0.07738095238095238,
+    0.06696428571428571,
+    -0.059027777777777776,
+    0.05277777777777778,
+    -0.04772727272727273,
+    0.043560606060606064,
+    -0.04006410256410257,
+    0.03708791208791209,
+    -0.034523809523809526,
+    0.03229166666666667,
+    -0.030330882352941176,
+    0.028594771241830064,
+    -0.027046783625730993,
 ];
 /// Below this x = α² the series are used (truncation < 1e-16 relative; the closed forms lose
 /// about ε/x² to cancellation, < 3e-14 above it).
@@ -52,7 +88,9 @@ fn horner(c: &[f64], x: f64) -> f64 {
 fn s_j3(x: f64) -> f64 {
     if x < SERIES_BELOW {
         // Σ (−1)^k x^k / (2(k + 2))
-        (0..18).rev().fold(0.0, |acc, k| acc * x + if k % 2 == 0 { 1.0 } else { -1.0 } / (2.0 * (k as f64 + 2.0)))
+        (0..18).rev().fold(0.0, |acc, k| {
+            acc * x + if k % 2 == 0 { 1.0 } else { -1.0 } / (2.0 * (k as f64 + 2.0))
+        })
     } else {
         (x - x.ln_1p()) / (2.0 * x * x)
     }
@@ -102,13 +140,24 @@ pub fn circular_billowed(radius_m: f64, alpha_max: f64) -> Result<SailTensors> {
     let j2_11 = area_p * m * (s + 2.0) / (3.0 * (s + 1.0));
     let j2_33 = 2.0 * area_p / (s + 1.0);
     let j3_113 = area_p * x * s_j3(x);
-    let j3_333 = if x == 0.0 { area_p } else { area_p * x.ln_1p() / x };
+    let j3_333 = if x == 0.0 {
+        area_p
+    } else {
+        area_p * x.ln_1p() / x
+    };
     let k2_12 = PI * r0.powi(3) * a * s_k2(x);
     let k3_123 = PI * r0.powi(3) * a * s_k3(x);
     let lam = PI * r0.powi(3) * a / 4.0;
 
     let mut j3 = Tensor3::zeros();
-    for (i, j, k) in [(0, 0, 2), (0, 2, 0), (2, 0, 0), (1, 1, 2), (1, 2, 1), (2, 1, 1)] {
+    for (i, j, k) in [
+        (0, 0, 2),
+        (0, 2, 0),
+        (2, 0, 0),
+        (1, 1, 2),
+        (1, 2, 1),
+        (2, 1, 1),
+    ] {
         j3.data[i][j][k] = j3_113;
     }
     j3.data[2][2][2] = j3_333;
@@ -119,8 +168,20 @@ pub fn circular_billowed(radius_m: f64, alpha_max: f64) -> Result<SailTensors> {
     k3.data[1][2][0] = -k3_123;
     let k2 = Mat3::new(0.0, k2_12, 0.0, -k2_12, 0.0, 0.0, 0.0, 0.0, 0.0);
 
-    let disc = circular_billowed_quadrature(r0, a, Quadrature { nodes_u: 24, nodes_v: 64, edge_samples: 2 })?;
-    let facets = disc.regions().first().and_then(|g| g.facets.as_ref()).map(|f| (**f).clone());
+    let disc = circular_billowed_quadrature(
+        r0,
+        a,
+        Quadrature {
+            nodes_u: 24,
+            nodes_v: 64,
+            edge_samples: 2,
+        },
+    )?;
+    let facets = disc
+        .regions()
+        .first()
+        .and_then(|g| g.facets.as_ref())
+        .map(|f| (**f).clone());
     let region = cone_region(Vec3::z(), a.abs().atan(), facets);
     SailTensors::from_parts(
         Vec3::new(0.0, 0.0, area_p),

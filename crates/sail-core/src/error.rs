@@ -29,7 +29,9 @@ pub enum SailError {
         back_lit: usize,
     },
     /// An exact facet-by-facet sum was requested but a part of the sail keeps no facets.
-    #[error("no facet geometry is kept for part {part} (closed-form tensors); build it from a mesh")]
+    #[error(
+        "no facet geometry is kept for part {part} (closed-form tensors); build it from a mesh"
+    )]
     NoFacets {
         /// Index of the sail part without facets.
         part: usize,
@@ -55,8 +57,16 @@ pub type Result<T> = std::result::Result<T, SailError>;
 
 impl SailError {
     /// Shorthand for [`SailError::InvalidArgument`].
-    pub fn invalid(name: impl Into<String>, expected: impl Into<String>, got: impl std::fmt::Debug) -> Self {
-        SailError::InvalidArgument { name: name.into(), expected: expected.into(), got: format!("{got:?}") }
+    pub fn invalid(
+        name: impl Into<String>,
+        expected: impl Into<String>,
+        got: impl std::fmt::Debug,
+    ) -> Self {
+        SailError::InvalidArgument {
+            name: name.into(),
+            expected: expected.into(),
+            got: format!("{got:?}"),
+        }
     }
 }
 

@@ -43,7 +43,10 @@ impl FacetSet {
     }
 
     fn translated(&self, offset: &Vec3) -> Self {
-        FacetSet { centroids: self.centroids.iter().map(|c| c + offset).collect(), ..self.clone() }
+        FacetSet {
+            centroids: self.centroids.iter().map(|c| c + offset).collect(),
+            ..self.clone()
+        }
     }
 }
 
@@ -74,9 +77,20 @@ impl NormalSet {
     /// A finite set with its bounding cone around the mean normal.
     pub fn finite(normals: Vec<Vec3>) -> Self {
         let sum: Vec3 = normals.iter().sum();
-        let axis = if sum.norm() > 0.0 { sum.normalize() } else { Vec3::z() };
-        let half = normals.iter().map(|n| axis.dot(n).clamp(-1.0, 1.0).acos()).fold(0.0_f64, f64::max);
-        NormalSet::Finite { normals: Arc::new(normals), bound_axis: axis, bound_half_angle: half }
+        let axis = if sum.norm() > 0.0 {
+            sum.normalize()
+        } else {
+            Vec3::z()
+        };
+        let half = normals
+            .iter()
+            .map(|n| axis.dot(n).clamp(-1.0, 1.0).acos())
+            .fold(0.0_f64, f64::max);
+        NormalSet::Finite {
+            normals: Arc::new(normals),
+            bound_axis: axis,
+            bound_half_angle: half,
+        }
     }
 
     /// How many normals are lit from behind for the Sun direction `r_hat` (unit). A cone that
@@ -89,11 +103,18 @@ impl NormalSet {
         };
         match self {
             NormalSet::Cone { axis, half_angle } => usize::from(!cone_ok(axis, *half_angle)),
-            NormalSet::Finite { normals, bound_axis, bound_half_angle } => {
+            NormalSet::Finite {
+                normals,
+                bound_axis,
+                bound_half_angle,
+            } => {
                 if cone_ok(bound_axis, *bound_half_angle) {
                     0
                 } else {
-                    normals.iter().filter(|n| n.dot(r_hat) > LIT_TOLERANCE).count()
+                    normals
+                        .iter()
+                        .filter(|n| n.dot(r_hat) > LIT_TOLERANCE)
+                        .count()
                 }
             }
         }
@@ -101,8 +122,15 @@ impl NormalSet {
 
     fn rotated(&self, q: &Mat3) -> Self {
         match self {
-            NormalSet::Cone { axis, half_angle } => NormalSet::Cone { axis: q * axis, half_angle: *half_angle },
-            NormalSet::Finite { normals, bound_axis, bound_half_angle } => NormalSet::Finite {
+            NormalSet::Cone { axis, half_angle } => NormalSet::Cone {
+                axis: q * axis,
+                half_angle: *half_angle,
+            },
+            NormalSet::Finite {
+                normals,
+                bound_axis,
+                bound_half_angle,
+            } => NormalSet::Finite {
                 normals: Arc::new(normals.iter().map(|n| q * n).collect()),
                 bound_axis: q * bound_axis,
                 bound_half_angle: *bound_half_angle,
@@ -123,14 +151,23 @@ pub struct Region {
 impl Region {
     /// A region whose normal set is exactly its facets' normals.
     pub fn from_facets(facets: FacetSet) -> Self {
-        Region { normals: NormalSet::finite(facets.normals.clone()), facets: Some(Arc::new(facets)) }
+        Region {
+            normals: NormalSet::finite(facets.normals.clone()),
+            facets: Some(Arc::new(facets)),
+        }
     }
 
     pub(crate) fn rotated(&self, q: &Mat3) -> Self {
-        Region { normals: self.normals.rotated(q), facets: self.facets.as_ref().map(|f| Arc::new(f.rotated(q))) }
+        Region {
+            normals: self.normals.rotated(q),
+            facets: self.facets.as_ref().map(|f| Arc::new(f.rotated(q))),
+        }
     }
 
     pub(crate) fn translated(&self, offset: &Vec3) -> Self {
-        Region { normals: self.normals.clone(), facets: self.facets.as_ref().map(|f| Arc::new(f.translated(offset))) }
+        Region {
+            normals: self.normals.clone(),
+            facets: self.facets.as_ref().map(|f| Arc::new(f.translated(offset))),
+        }
     }
 }

@@ -77,6 +77,10 @@ pub fn unit(name: &str, v: &Vec3) -> Result<Vec3> {
     if v.iter().all(|c| c.is_finite()) && n > 0.0 && n.is_finite() {
         Ok(v / n)
     } else {
-        Err(SailError::invalid(name, "a finite, non-zero 3-vector", v))
+        Err(SailError::invalid(
+            name,
+            "a finite, non-zero 3-vector",
+            [v.x, v.y, v.z],
+        ))
     }
 }

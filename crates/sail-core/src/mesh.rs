@@ -29,7 +29,11 @@ impl TriangleMesh {
         }
         for (i, v) in vertices.iter().enumerate() {
             if !v.iter().all(|x| x.is_finite()) {
-                return Err(SailError::invalid(format!("vertices[{i}]"), "finite coordinates", v));
+                return Err(SailError::invalid(
+                    format!("vertices[{i}]"),
+                    "finite coordinates",
+                    [v.x, v.y, v.z],
+                ));
             }
         }
         let nv = vertices.len();
@@ -43,7 +47,10 @@ impl TriangleMesh {
             }
             let (a, b, c) = (vertices[t[0]], vertices[t[1]], vertices[t[2]]);
             let cross = (b - a).cross(&(c - a));
-            let scale = (b - a).norm_squared().max((c - a).norm_squared()).max((c - b).norm_squared());
+            let scale = (b - a)
+                .norm_squared()
+                .max((c - a).norm_squared())
+                .max((c - b).norm_squared());
             if cross.norm() <= 1e-12 * scale || scale == 0.0 || cross.norm().is_nan() {
                 return Err(SailError::invalid(
                     format!("triangles[{j}]"),
@@ -52,7 +59,10 @@ impl TriangleMesh {
                 ));
             }
         }
-        Ok(TriangleMesh { vertices, triangles })
+        Ok(TriangleMesh {
+            vertices,
+            triangles,
+        })
     }
 
     /// Vertices, body frame, m.
@@ -71,10 +81,17 @@ impl TriangleMesh {
     }
 
     fn facets_where(&self, keep: impl Fn(usize) -> bool) -> FacetSet {
-        let mut f = FacetSet { exact: true, ..FacetSet::default() };
+        let mut f = FacetSet {
+            exact: true,
+            ..FacetSet::default()
+        };
         for (j, t) in self.triangles.iter().enumerate().filter(|(j, _)| keep(*j)) {
             let _ = j;
-            let (a, b, c) = (self.vertices[t[0]], self.vertices[t[1]], self.vertices[t[2]]);
+            let (a, b, c) = (
+                self.vertices[t[0]],
+                self.vertices[t[1]],
+                self.vertices[t[2]],
+            );
             let cross = (b - a).cross(&(c - a));
             let norm = cross.norm();
             f.normals.push(cross / norm);
@@ -112,7 +129,11 @@ impl TriangleMesh {
             .map(|g| {
                 let f = self.facets_where(|j| groups[j] == g);
                 if f.is_empty() {
-                    return Err(SailError::invalid("groups", "every group from 0 to the maximum used", g));
+                    return Err(SailError::invalid(
+                        "groups",
+                        "every group from 0 to the maximum used",
+                        g,
+                    ));
                 }
                 SailTensors::from_facets(f)
             })
@@ -126,16 +147,29 @@ impl TriangleMesh {
     /// [`TriangleMesh::new`] for bad geometry.
     pub fn from_obj(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
-        let opts = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
+        let opts = tobj::LoadOptions {
+            triangulate: true,
+            single_index: true,
+            ..Default::default()
+        };
         let (models, _) = tobj::load_obj(path, &opts).map_err(|e| mesh_err(path, e))?;
         let mut vertices = Vec::new();
         let mut triangles = Vec::new();
         for m in models {
             let base = vertices.len();
-            vertices.extend(m.mesh.positions.chunks_exact(3).map(|p| Vec3::new(p[0] as f64, p[1] as f64, p[2] as f64)));
-            triangles.extend(
-                m.mesh.indices.chunks_exact(3).map(|t| [base + t[0] as usize, base + t[1] as usize, base + t[2] as usize]),
+            vertices.extend(
+                m.mesh
+                    .positions
+                    .chunks_exact(3)
+                    .map(|p| Vec3::new(p[0] as f64, p[1] as f64, p[2] as f64)),
             );
+            triangles.extend(m.mesh.indices.chunks_exact(3).map(|t| {
+                [
+                    base + t[0] as usize,
+                    base + t[1] as usize,
+                    base + t[2] as usize,
+                ]
+            }));
         }
         TriangleMesh::new(vertices, triangles)
     }
@@ -149,12 +183,19 @@ impl TriangleMesh {
         let path = path.as_ref();
         let mut file = std::fs::File::open(path).map_err(|e| mesh_err(path, e))?;
         let m = stl_io::read_stl(&mut file).map_err(|e| mesh_err(path, e))?;
-        let vertices = m.vertices.iter().map(|v| Vec3::new(v[0] as f64, v[1] as f64, v[2] as f64)).collect();
+        let vertices = m
+            .vertices
+            .iter()
+            .map(|v| Vec3::new(v[0] as f64, v[1] as f64, v[2] as f64))
+            .collect();
         let triangles = m.faces.iter().map(|f| f.vertices).collect();
         TriangleMesh::new(vertices, triangles)
     }
 }
 
 fn mesh_err(path: &Path, e: impl std::fmt::Display) -> SailError {
-    SailError::MeshFile { path: path.display().to_string(), reason: e.to_string() }
+    SailError::MeshFile {
+        path: path.display().to_string(),
+        reason: e.to_string(),
+    }
 }

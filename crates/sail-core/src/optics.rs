@@ -29,8 +29,22 @@ impl Optics {
     /// # Errors
     /// [`SailError::InvalidArgument`] naming the field when a value is not finite, ρ or s is
     /// outside [0, 1], a B or ε is negative, or ε_f + ε_b = 0.
-    pub fn new(rho: f64, s: f64, b_front: f64, b_back: f64, eps_front: f64, eps_back: f64) -> Result<Self> {
-        let o = Optics { rho, s, b_front, b_back, eps_front, eps_back };
+    pub fn new(
+        rho: f64,
+        s: f64,
+        b_front: f64,
+        b_back: f64,
+        eps_front: f64,
+        eps_back: f64,
+    ) -> Result<Self> {
+        let o = Optics {
+            rho,
+            s,
+            b_front,
+            b_back,
+            eps_front,
+            eps_back,
+        };
         o.validate()?;
         Ok(o)
     }
@@ -38,7 +52,14 @@ impl Optics {
     /// The ideal sail: ρ = s = 1 (a1 = 2, a2 = 0, a3 = 0). B and ε are set to the values of
     /// the paper's study (0.8, 0.5, 0.05, 0.3); they do not enter the force when ρ = 1.
     pub fn ideal() -> Self {
-        Optics { rho: 1.0, s: 1.0, b_front: 0.8, b_back: 0.5, eps_front: 0.05, eps_back: 0.3 }
+        Optics {
+            rho: 1.0,
+            s: 1.0,
+            b_front: 0.8,
+            b_back: 0.5,
+            eps_front: 0.05,
+            eps_back: 0.3,
+        }
     }
 
     /// Checks every field.

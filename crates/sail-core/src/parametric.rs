@@ -34,7 +34,11 @@ pub struct Quadrature {
 
 impl Default for Quadrature {
     fn default() -> Self {
-        Quadrature { nodes_u: 48, nodes_v: 48, edge_samples: 65 }
+        Quadrature {
+            nodes_u: 48,
+            nodes_v: 48,
+            edge_samples: 65,
+        }
     }
 }
 
@@ -59,18 +63,31 @@ fn unit_normal(s: &impl ParametricSurface, u: f64, v: f64) -> Option<(Vec3, f64)
 /// or the surface is degenerate (zero or non-finite area element) at a node.
 pub fn integrate(surface: &impl ParametricSurface, q: Quadrature) -> Result<SailTensors> {
     let ((u0, u1), (v0, v1)) = surface.domain();
-    if !(u0.is_finite() && u1.is_finite() && v0.is_finite() && v1.is_finite() && u1 > u0 && v1 > v0) {
-        return Err(SailError::invalid("domain", "finite ranges with u1 > u0 and v1 > v0", ((u0, u1), (v0, v1))));
+    if !(u0.is_finite() && u1.is_finite() && v0.is_finite() && v1.is_finite() && u1 > u0 && v1 > v0)
+    {
+        return Err(SailError::invalid(
+            "domain",
+            "finite ranges with u1 > u0 and v1 > v0",
+            ((u0, u1), (v0, v1)),
+        ));
     }
     let (gu, gv) = (rule(q.nodes_u, "nodes_u")?, rule(q.nodes_v, "nodes_v")?);
     let (hu, hv) = (0.5 * (u1 - u0), 0.5 * (v1 - v0));
-    let mut facets = FacetSet { exact: false, ..FacetSet::default() };
+    let mut facets = FacetSet {
+        exact: false,
+        ..FacetSet::default()
+    };
     for &(xu, wu) in gu.as_node_weight_pairs() {
         let u = u0 + hu * (xu + 1.0);
         for &(xv, wv) in gv.as_node_weight_pairs() {
             let v = v0 + hv * (xv + 1.0);
-            let (n, jac) = unit_normal(surface, u, v)
-                .ok_or_else(|| SailError::invalid("surface", "a regular surface (non-zero area element)", (u, v)))?;
+            let (n, jac) = unit_normal(surface, u, v).ok_or_else(|| {
+                SailError::invalid(
+                    "surface",
+                    "a regular surface (non-zero area element)",
+                    (u, v),
+                )
+            })?;
             let p = surface.point(u, v);
             if !p.iter().all(|c| c.is_finite()) {
                 return Err(SailError::invalid("surface", "finite points", (u, v)));
@@ -81,7 +98,12 @@ pub fn integrate(surface: &impl ParametricSurface, q: Quadrature) -> Result<Sail
         }
     }
     let mut t = SailTensors::accumulate(
-        facets.normals.iter().zip(&facets.areas).zip(&facets.centroids).map(|((n, a), c)| (*n, *a, *c)),
+        facets
+            .normals
+            .iter()
+            .zip(&facets.areas)
+            .zip(&facets.centroids)
+            .map(|((n, a), c)| (*n, *a, *c)),
     );
     let mut normals = facets.normals.clone();
     let m = q.edge_samples.max(2);
@@ -94,7 +116,10 @@ pub fn integrate(surface: &impl ParametricSurface, q: Quadrature) -> Result<Sail
             }
         }
     }
-    let region = Region { normals: NormalSet::finite(normals), facets: Some(Arc::new(facets)) };
+    let region = Region {
+        normals: NormalSet::finite(normals),
+        facets: Some(Arc::new(facets)),
+    };
     t = t.with_regions(vec![region]);
     Ok(t)
 }

@@ -29,7 +29,9 @@ pub enum SolarPressure {
 
 impl Default for SolarPressure {
     fn default() -> Self {
-        SolarPressure::PointSource { p_1au_n_m2: P_1AU_N_M2 }
+        SolarPressure::PointSource {
+            p_1au_n_m2: P_1AU_N_M2,
+        }
     }
 }
 
@@ -61,7 +63,8 @@ impl SolarPressure {
     /// Pressure at 1 AU, N/m².
     pub fn p_1au_n_m2(&self) -> f64 {
         match *self {
-            SolarPressure::PointSource { p_1au_n_m2 } | SolarPressure::FiniteDisk { p_1au_n_m2 } => p_1au_n_m2,
+            SolarPressure::PointSource { p_1au_n_m2 }
+            | SolarPressure::FiniteDisk { p_1au_n_m2 } => p_1au_n_m2,
         }
     }
 
@@ -74,7 +77,9 @@ impl SolarPressure {
         check_r(distance_m)?;
         Ok(match *self {
             SolarPressure::PointSource { p_1au_n_m2 } => p_1au_n_m2 * (AU_M / distance_m).powi(2),
-            SolarPressure::FiniteDisk { p_1au_n_m2 } => p_1au_n_m2 * disk_shape(distance_m) / disk_shape(AU_M),
+            SolarPressure::FiniteDisk { p_1au_n_m2 } => {
+                p_1au_n_m2 * disk_shape(distance_m) / disk_shape(AU_M)
+            }
         })
     }
 
@@ -85,7 +90,9 @@ impl SolarPressure {
     pub fn derivative(&self, distance_m: f64) -> Result<f64> {
         check_r(distance_m)?;
         Ok(match *self {
-            SolarPressure::PointSource { p_1au_n_m2 } => -2.0 * p_1au_n_m2 * AU_M * AU_M / distance_m.powi(3),
+            SolarPressure::PointSource { p_1au_n_m2 } => {
+                -2.0 * p_1au_n_m2 * AU_M * AU_M / distance_m.powi(3)
+            }
             SolarPressure::FiniteDisk { p_1au_n_m2 } => {
                 let x = (R_SUN_M / distance_m).powi(2);
                 // g'(r) = -3 (R_s²/r³) √(1 − x)
@@ -100,7 +107,11 @@ fn check_p(p: f64) -> Result<()> {
     if p.is_finite() && p > 0.0 {
         Ok(())
     } else {
-        Err(SailError::invalid("p_1au_n_m2", "a finite pressure > 0 N/m²", p))
+        Err(SailError::invalid(
+            "p_1au_n_m2",
+            "a finite pressure > 0 N/m²",
+            p,
+        ))
     }
 }
 
@@ -108,6 +119,10 @@ fn check_r(r: f64) -> Result<()> {
     if r.is_finite() && r > R_SUN_M {
         Ok(())
     } else {
-        Err(SailError::invalid("distance_m", format!("a finite distance > R_sun = {R_SUN_M} m"), r))
+        Err(SailError::invalid(
+            "distance_m",
+            format!("a finite distance > R_sun = {R_SUN_M} m"),
+            r,
+        ))
     }
 }

@@ -65,13 +65,18 @@ impl Sail {
     /// # Errors
     /// [`SailError::InvalidArgument`] naming `parts` if there are none; optics validation errors.
     pub fn from_parts(parts: Vec<SailPart>, pressure: SolarPressure) -> Result<Self> {
-        let first = parts.first().ok_or_else(|| SailError::invalid("parts", "at least one part", 0))?;
+        let first = parts
+            .first()
+            .ok_or_else(|| SailError::invalid("parts", "at least one part", 0))?;
         let r0 = first.tensors.reference_point;
         let parts = parts
             .into_iter()
             .map(|p| {
                 p.optics.validate()?;
-                Ok(SailPart { tensors: p.tensors.about(&r0)?, optics: p.optics })
+                Ok(SailPart {
+                    tensors: p.tensors.about(&r0)?,
+                    optics: p.optics,
+                })
             })
             .collect::<Result<Vec<_>>>()?;
         Ok(Sail { parts, pressure })
@@ -105,10 +110,18 @@ impl Sail {
     /// [`SailError::InvalidArgument`] for a zero or non-finite `r_hat` or a bad distance;
     /// [`SailError::NotLit`] under [`Validity::Error`] when a facet is back-lit;
     /// [`SailError::NoFacets`] under [`Validity::FacetSum`] when a part keeps no facets.
-    pub fn evaluate(&self, r_hat: &Vec3, distance_m: f64, validity: Validity) -> Result<ForceMoment> {
+    pub fn evaluate(
+        &self,
+        r_hat: &Vec3,
+        distance_m: f64,
+        validity: Validity,
+    ) -> Result<ForceMoment> {
         let r = crate::unit("r_hat", r_hat)?;
         let p = self.pressure.pressure(distance_m)?;
-        let mut out = ForceMoment { force: Vec3::zeros(), moment: Vec3::zeros() };
+        let mut out = ForceMoment {
+            force: Vec3::zeros(),
+            moment: Vec3::zeros(),
+        };
         for (idx, part) in self.parts.iter().enumerate() {
             let t = &part.tensors;
             let fm = match validity {
@@ -116,7 +129,10 @@ impl Sail {
                 Validity::Error => {
                     let back = t.back_lit_count(&r)?;
                     if back > 0 {
-                        return Err(SailError::NotLit { r_hat: [r.x, r.y, r.z], back_lit: back });
+                        return Err(SailError::NotLit {
+                            r_hat: [r.x, r.y, r.z],
+                            back_lit: back,
+                        });
                     }
                     tensor_force_moment(t, &part.optics, &r)
                 }
@@ -127,7 +143,10 @@ impl Sail {
                         if !t.has_facets() {
                             return Err(SailError::NoFacets { part: idx });
                         }
-                        let mut acc = ForceMoment { force: Vec3::zeros(), moment: Vec3::zeros() };
+                        let mut acc = ForceMoment {
+                            force: Vec3::zeros(),
+                            moment: Vec3::zeros(),
+                        };
                         for f in t.regions().iter().filter_map(|g| g.facets.as_ref()) {
                             let fm = facet_sum(f, &part.optics, &r, &t.reference_point);
                             acc.force += fm.force;
@@ -165,9 +184,19 @@ impl Sail {
     ///
     /// # Errors
     /// As [`Sail::evaluate`]; [`SailError::InvalidArgument`] for a non-finite `point`.
-    pub fn moment_about(&self, r_hat: &Vec3, distance_m: f64, point: &Vec3, validity: Validity) -> Result<Vec3> {
+    pub fn moment_about(
+        &self,
+        r_hat: &Vec3,
+        distance_m: f64,
+        point: &Vec3,
+        validity: Validity,
+    ) -> Result<Vec3> {
         if !point.iter().all(|v| v.is_finite()) {
-            return Err(SailError::invalid("point", "a finite point", point));
+            return Err(SailError::invalid(
+                "point",
+                "a finite point",
+                [point.x, point.y, point.z],
+            ));
         }
         let fm = self.evaluate(r_hat, distance_m, validity)?;
         Ok(fm.moment - (point - self.reference_point()).cross(&fm.force))
@@ -180,13 +209,25 @@ impl Sail {
     /// # Errors
     /// As [`Sail::evaluate`]; [`SailError::InvalidArgument`] naming `r_hat` when the force is
     /// zero (edge-on to every facet), where no centre of pressure exists.
-    pub fn centre_of_pressure_line(&self, r_hat: &Vec3, distance_m: f64, validity: Validity) -> Result<(Vec3, Vec3)> {
+    pub fn centre_of_pressure_line(
+        &self,
+        r_hat: &Vec3,
+        distance_m: f64,
+        validity: Validity,
+    ) -> Result<(Vec3, Vec3)> {
         let fm = self.evaluate(r_hat, distance_m, validity)?;
         let f2 = fm.force.norm_squared();
         if f2.is_nan() || f2 <= 0.0 {
-            return Err(SailError::invalid("r_hat", "a direction with non-zero force", r_hat));
+            return Err(SailError::invalid(
+                "r_hat",
+                "a direction with non-zero force",
+                [r_hat.x, r_hat.y, r_hat.z],
+            ));
         }
-        Ok((self.reference_point() + fm.force.cross(&fm.moment) / f2, fm.force / f2.sqrt()))
+        Ok((
+            self.reference_point() + fm.force.cross(&fm.moment) / f2,
+            fm.force / f2.sqrt(),
+        ))
     }
 }
 
@@ -210,14 +251,19 @@ pub fn facet_sum(f: &FacetSet, o: &Optics, r: &Vec3, about: &Vec3) -> ForceMomen
     let mut force = Vec3::zeros();
     let mut moment = Vec3::zeros();
     for ((n0, a), c) in f.normals.iter().zip(&f.areas).zip(&f.centroids) {
-        let (n, opt) = if n0.dot(r) > LIT_TOLERANCE { (-n0, &flipped) } else { (*n0, o) };
+        let (n, opt) = if n0.dot(r) > LIT_TOLERANCE {
+            (-n0, &flipped)
+        } else {
+            (*n0, o)
+        };
         let cos_a = -n.dot(r); // eq 5
         if cos_a <= 0.0 {
             continue;
         }
         // eq 7: sin α t̂ = −n̂ × (n̂ × r̂)
         let sin_t = -n.cross(&n.cross(r));
-        let df = -(opt.a1() * cos_a * cos_a + opt.a2() * cos_a) * a * n + opt.a3() * cos_a * a * sin_t;
+        let df =
+            -(opt.a1() * cos_a * cos_a + opt.a2() * cos_a) * a * n + opt.a3() * cos_a * a * sin_t;
         force += df;
         moment += (c - about).cross(&df);
     }

@@ -25,9 +25,11 @@ pub fn flat_rectangle(width_m: f64, height_m: f64, centre: Vec3) -> Result<SailT
         exact: true,
     })
     .map_err(|e| match e {
-        SailError::InvalidArgument { got, .. } => {
-            SailError::InvalidArgument { name: "centre".into(), expected: "a finite point".into(), got }
-        }
+        SailError::InvalidArgument { got, .. } => SailError::InvalidArgument {
+            name: "centre".into(),
+            expected: "a finite point".into(),
+            got,
+        },
         other => other,
     })
 }
@@ -38,7 +40,11 @@ pub fn flat_rectangle(width_m: f64, height_m: f64, centre: Vec3) -> Result<SailT
 /// [`SailError::InvalidArgument`] naming `area_m2` if it is not finite and positive.
 pub fn flat_plate(area_m2: f64) -> Result<SailTensors> {
     if !(area_m2.is_finite() && area_m2 > 0.0) {
-        return Err(SailError::invalid("area_m2", "a finite area > 0 m²", area_m2));
+        return Err(SailError::invalid(
+            "area_m2",
+            "a finite area > 0 m²",
+            area_m2,
+        ));
     }
     let side = area_m2.sqrt();
     flat_rectangle(side, side, Vec3::zeros())
@@ -60,11 +66,18 @@ impl ParametricSurface for CircularBillowed {
     }
     fn point(&self, r: f64, th: f64) -> Vec3 {
         let (a, r0) = (self.alpha_max, self.radius_m);
-        Vec3::new(r * th.cos(), r * th.sin(), -a * r * r / (2.0 * r0) + a * r0 / 2.0)
+        Vec3::new(
+            r * th.cos(),
+            r * th.sin(),
+            -a * r * r / (2.0 * r0) + a * r0 / 2.0,
+        )
     }
     fn tangents(&self, r: f64, th: f64) -> (Vec3, Vec3) {
         let dz = -self.alpha_max * r / self.radius_m;
-        (Vec3::new(th.cos(), th.sin(), dz), Vec3::new(-r * th.sin(), r * th.cos(), 0.0))
+        (
+            Vec3::new(th.cos(), th.sin(), dz),
+            Vec3::new(-r * th.sin(), r * th.cos(), 0.0),
+        )
     }
 }
 
@@ -106,7 +119,10 @@ impl ParametricSurface for Quadrant {
     }
     fn tangents(&self, y: f64, t: f64) -> (Vec3, Vec3) {
         let (z, dz) = self.edge(y);
-        (t * Vec3::new(0.0, 1.0, dz), Vec3::new(-0.5 * self.side_m, y, z))
+        (
+            t * Vec3::new(0.0, 1.0, dz),
+            Vec3::new(-0.5 * self.side_m, y, z),
+        )
     }
 }
 
@@ -115,14 +131,22 @@ fn check_square(side_m: f64, billow: f64) -> Result<()> {
         return Err(SailError::invalid("side", "a finite length > 0 m", side_m));
     }
     if !(billow.is_finite() && (0.0..0.5).contains(&billow)) {
-        return Err(SailError::invalid("billow", "a fraction of the side in [0, 0.5)", billow));
+        return Err(SailError::invalid(
+            "billow",
+            "a fraction of the side in [0, 0.5)",
+            billow,
+        ));
     }
     Ok(())
 }
 
 /// Quadrature used for the quadrant: the integrands are polynomial (degree ≤ 2) along the
 /// generator, so 4 nodes there are exact; 64 along the smooth edge arc.
-const QUADRANT_QUADRATURE: Quadrature = Quadrature { nodes_u: 64, nodes_v: 4, edge_samples: 129 };
+const QUADRANT_QUADRATURE: Quadrature = Quadrature {
+    nodes_u: 64,
+    nodes_v: 4,
+    edge_samples: 129,
+};
 
 /// Tensors of the single quadrant on −x (eqs 135–144 for side 100 m, billow 0.04), about the
 /// sail centre.
@@ -159,7 +183,17 @@ pub fn four_quadrant(side_m: f64, billow: f64) -> Result<SailTensors> {
 ///
 /// # Errors
 /// [`SailError::InvalidArgument`] naming `radius` or `alpha_max` when out of range.
-pub fn circular_billowed_quadrature(radius_m: f64, alpha_max: f64, q: Quadrature) -> Result<SailTensors> {
+pub fn circular_billowed_quadrature(
+    radius_m: f64,
+    alpha_max: f64,
+    q: Quadrature,
+) -> Result<SailTensors> {
     crate::circular::check(radius_m, alpha_max)?;
-    integrate(&CircularBillowed { radius_m, alpha_max }, q)
+    integrate(
+        &CircularBillowed {
+            radius_m,
+            alpha_max,
+        },
+        q,
+    )
 }

@@ -114,12 +114,22 @@ impl Tensor3 {
 
     /// Frobenius norm.
     pub fn norm(&self) -> f64 {
-        self.data.iter().flatten().flatten().map(|v| v * v).sum::<f64>().sqrt()
+        self.data
+            .iter()
+            .flatten()
+            .flatten()
+            .map(|v| v * v)
+            .sum::<f64>()
+            .sqrt()
     }
 
     /// Largest absolute entry.
     pub fn max_abs(&self) -> f64 {
-        self.data.iter().flatten().flatten().fold(0.0_f64, |m, v| m.max(v.abs()))
+        self.data
+            .iter()
+            .flatten()
+            .flatten()
+            .fold(0.0_f64, |m, v| m.max(v.abs()))
     }
 
     /// All 27 entries in `[i][j][k]` order, flattened row-major.
@@ -171,7 +181,11 @@ impl Sub for Tensor3 {
 impl Mul<f64> for Tensor3 {
     type Output = Tensor3;
     fn mul(mut self, w: f64) -> Tensor3 {
-        self.data.iter_mut().flatten().flatten().for_each(|v| *v *= w);
+        self.data
+            .iter_mut()
+            .flatten()
+            .flatten()
+            .for_each(|v| *v *= w);
         self
     }
 }

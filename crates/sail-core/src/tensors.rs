@@ -46,7 +46,16 @@ impl SailTensors {
         reference_point: Vec3,
         regions: Vec<Region>,
     ) -> Result<Self> {
-        let t = SailTensors { j1, j2, j3, k2, k3, l, reference_point, regions };
+        let t = SailTensors {
+            j1,
+            j2,
+            j3,
+            k2,
+            k3,
+            l,
+            reference_point,
+            regions,
+        };
         t.check_finite()?;
         Ok(t)
     }
@@ -65,7 +74,11 @@ impl SailTensors {
         if all {
             Ok(())
         } else {
-            Err(SailError::invalid("tensors", "finite entries", "a NaN or infinite entry"))
+            Err(SailError::invalid(
+                "tensors",
+                "finite entries",
+                "a NaN or infinite entry",
+            ))
         }
     }
 
@@ -84,20 +97,43 @@ impl SailTensors {
                 (n, facets.areas.len(), facets.centroids.len()),
             ));
         }
-        for (idx, ((nrm, a), c)) in facets.normals.iter().zip(&facets.areas).zip(&facets.centroids).enumerate() {
+        for (idx, ((nrm, a), c)) in facets
+            .normals
+            .iter()
+            .zip(&facets.areas)
+            .zip(&facets.centroids)
+            .enumerate()
+        {
             if !(nrm.iter().all(|v| v.is_finite()) && (nrm.norm() - 1.0).abs() < 1e-9) {
-                return Err(SailError::invalid(format!("facets.normals[{idx}]"), "a finite unit vector", nrm));
+                return Err(SailError::invalid(
+                    format!("facets.normals[{idx}]"),
+                    "a finite unit vector",
+                    [nrm.x, nrm.y, nrm.z],
+                ));
             }
             if !(a.is_finite() && *a > 0.0) {
-                return Err(SailError::invalid(format!("facets.areas[{idx}]"), "a finite area > 0", a));
+                return Err(SailError::invalid(
+                    format!("facets.areas[{idx}]"),
+                    "a finite area > 0",
+                    a,
+                ));
             }
             if !c.iter().all(|v| v.is_finite()) {
-                return Err(SailError::invalid(format!("facets.centroids[{idx}]"), "a finite point", c));
+                return Err(SailError::invalid(
+                    format!("facets.centroids[{idx}]"),
+                    "a finite point",
+                    [c.x, c.y, c.z],
+                ));
             }
         }
-        let mut t = SailTensors::accumulate(facets.normals.iter().zip(&facets.areas).zip(&facets.centroids).map(
-            |((n, a), c)| (*n, *a, *c),
-        ));
+        let mut t = SailTensors::accumulate(
+            facets
+                .normals
+                .iter()
+                .zip(&facets.areas)
+                .zip(&facets.centroids)
+                .map(|((n, a), c)| (*n, *a, *c)),
+        );
         t.regions = vec![Region::from_facets(facets)];
         Ok(t)
     }
@@ -120,7 +156,16 @@ impl SailTensors {
             k3.add_outer(w, &m, &n, &n);
             l += w * n * p.transpose();
         }
-        SailTensors { j1, j2, j3, k2, k3, l, reference_point: Vec3::zeros(), regions: Vec::new() }
+        SailTensors {
+            j1,
+            j2,
+            j3,
+            k2,
+            k3,
+            l,
+            reference_point: Vec3::zeros(),
+            regions: Vec::new(),
+        }
     }
 
     /// Total surface area, m² (tr J2).
@@ -152,7 +197,11 @@ impl SailTensors {
     /// [`SailError::InvalidArgument`] if `r_hat` is zero or not finite.
     pub fn back_lit_count(&self, r_hat: &Vec3) -> Result<usize> {
         let r = crate::unit("r_hat", r_hat)?;
-        Ok(self.regions.iter().map(|g| g.normals.count_back_lit(&r)).sum())
+        Ok(self
+            .regions
+            .iter()
+            .map(|g| g.normals.count_back_lit(&r))
+            .sum())
     }
 
     /// `true` when the tensor model is valid for `r_hat` (no back-lit facet). Tensors without
@@ -172,7 +221,11 @@ impl SailTensors {
     /// [`SailError::InvalidArgument`] if `point` is not finite.
     pub fn about(&self, point: &Vec3) -> Result<Self> {
         if !point.iter().all(|v| v.is_finite()) {
-            return Err(SailError::invalid("point", "a finite point", point));
+            return Err(SailError::invalid(
+                "point",
+                "a finite point",
+                [point.x, point.y, point.z],
+            ));
         }
         let d = point - self.reference_point;
         let sd = skew(&d);
@@ -192,7 +245,11 @@ impl SailTensors {
     /// [`SailError::InvalidArgument`] if `offset` is not finite.
     pub fn translated(&self, offset: &Vec3) -> Result<Self> {
         if !offset.iter().all(|v| v.is_finite()) {
-            return Err(SailError::invalid("offset", "a finite vector", offset));
+            return Err(SailError::invalid(
+                "offset",
+                "a finite vector",
+                [offset.x, offset.y, offset.z],
+            ));
         }
         let mut t = self.about(&(self.reference_point - offset))?;
         t.reference_point = self.reference_point;
@@ -208,8 +265,15 @@ impl SailTensors {
     /// [`SailError::InvalidArgument`] if `q` is not orthogonal with determinant +1 (to 1e-9).
     pub fn rotated(&self, q: &Mat3) -> Result<Self> {
         let ortho = (q * q.transpose() - Mat3::identity()).abs().max();
-        if !(q.iter().all(|v| v.is_finite()) && ortho < 1e-9 && (q.determinant() - 1.0).abs() < 1e-9) {
-            return Err(SailError::invalid("rotation", "a proper rotation matrix (qᵀq = I, det q = +1)", q));
+        if !(q.iter().all(|v| v.is_finite())
+            && ortho < 1e-9
+            && (q.determinant() - 1.0).abs() < 1e-9)
+        {
+            return Err(SailError::invalid(
+                "rotation",
+                "a proper rotation matrix (qᵀq = I, det q = +1)",
+                q,
+            ));
         }
         Ok(SailTensors {
             j1: q * self.j1,
@@ -247,5 +311,8 @@ impl SailTensors {
 
 /// The normal set of a paraboloid-like surface whose normals are exactly a cone.
 pub(crate) fn cone_region(axis: Vec3, half_angle: f64, facets: Option<FacetSet>) -> Region {
-    Region { normals: NormalSet::Cone { axis, half_angle }, facets: facets.map(std::sync::Arc::new) }
+    Region {
+        normals: NormalSet::Cone { axis, half_angle },
+        facets: facets.map(std::sync::Arc::new),
+    }
 }

@@ -1,1 +1,35 @@
+//! `solarsail._native`: the Python binding of `sail-core`. It only converts between numpy and
+//! the core types and maps errors; all computation is in `sail-core`.
 
+mod convert;
+mod errors;
+mod optics;
+mod sail;
+mod tensors;
+
+use pyo3::prelude::*;
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add_class::<optics::Optics>()?;
+    m.add_class::<optics::SolarPressure>()?;
+    m.add_class::<tensors::SailTensors>()?;
+    m.add_class::<tensors::CentresOfPressure>()?;
+    m.add_class::<sail::Sail>()?;
+    m.add(
+        "InvalidInputError",
+        py.get_type::<errors::InvalidInputError>(),
+    )?;
+    m.add(
+        "ModelValidityError",
+        py.get_type::<errors::ModelValidityError>(),
+    )?;
+    m.add("MeshFileError", py.get_type::<errors::MeshFileError>())?;
+    m.add("NumericalError", py.get_type::<errors::NumericalError>())?;
+    m.add("AU_M", sail_core::AU_M)?;
+    m.add("R_SUN_M", sail_core::R_SUN_M)?;
+    m.add("P_1AU_N_M2", sail_core::P_1AU_N_M2)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

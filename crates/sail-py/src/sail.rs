@@ -1,0 +1,269 @@
+//! `Sail`: force, moment, moment about a point, centre-of-pressure line, batches.
+
+use crate::convert::{distances, vecs_out, vector, vectors};
+use crate::errors::{invalid, IntoPy};
+use crate::optics::{Optics, SolarPressure};
+use crate::tensors::SailTensors;
+use pyo3::prelude::*;
+use sail_core as core;
+use sail_core::{Validity, Vec3};
+
+/// Batches at least this long are evaluated with the GIL released.
+const DETACH_ABOVE: usize = 256;
+
+fn validity(v: &str) -> PyResult<Validity> {
+    match v {
+        "error" => Ok(Validity::Error),
+        "facet_sum" => Ok(Validity::FacetSum),
+        "unchecked" => Ok(Validity::Unchecked),
+        _ => Err(invalid(
+            "validity",
+            "\"error\", \"facet_sum\" or \"unchecked\"",
+            v,
+        )),
+    }
+}
+
+/// A sail: parts (tensors with their optics) and a solar pressure model.
+#[pyclass(module = "solarsail._native", name = "Sail", frozen, from_py_object)]
+#[derive(Clone)]
+pub struct Sail {
+    pub inner: core::Sail,
+}
+
+impl Sail {
+    /// Evaluates `f` for every (r_hat, distance) pair, releasing the GIL for long batches.
+    fn batch<'py, T: Send>(
+        &self,
+        py: Python<'py>,
+        r_hat: &Bound<'py, PyAny>,
+        distance_m: &Bound<'py, PyAny>,
+        f: impl Fn(&core::Sail, &Vec3, f64) -> core::Result<T> + Send + Sync,
+    ) -> PyResult<(Vec<T>, bool)> {
+        let (rs, single) = vectors(r_hat, "r_hat")?;
+        let ds = distances(distance_m, rs.len(), "distance_m")?;
+        let sail = &self.inner;
+        let run = || -> core::Result<Vec<T>> {
+            rs.iter()
+                .zip(&ds)
+                .enumerate()
+                .map(|(i, (r, d))| f(sail, r, *d).map_err(|e| row_error(e, i, single)))
+                .collect()
+        };
+        let out = if rs.len() >= DETACH_ABOVE {
+            py.detach(run)
+        } else {
+            run()
+        };
+        Ok((out.py()?, single))
+    }
+}
+
+/// Prefixes the row of a batch to argument names in errors.
+fn row_error(e: core::SailError, row: usize, single: bool) -> core::SailError {
+    match e {
+        core::SailError::InvalidArgument {
+            name,
+            expected,
+            got,
+        } if !single => core::SailError::InvalidArgument {
+            name: format!("{name}[{row}]"),
+            expected,
+            got,
+        },
+        other => other,
+    }
+}
+
+#[pymethods]
+impl Sail {
+    /// A one-part sail; pressure defaults to the point source (4.56e-6 N/m^2 at 1 AU).
+    #[new]
+    #[pyo3(signature = (tensors, optics, pressure = None))]
+    fn new(
+        tensors: &SailTensors,
+        optics: &Optics,
+        pressure: Option<&SolarPressure>,
+    ) -> PyResult<Self> {
+        let s = core::Sail::new(tensors.inner.clone(), optics.inner).py()?;
+        Ok(Sail {
+            inner: match pressure {
+                Some(p) => s.with_pressure(p.inner),
+                None => s,
+            },
+        })
+    }
+
+    /// A sail of several parts: a list of (SailTensors, Optics) pairs (optics groups).
+    #[staticmethod]
+    #[pyo3(signature = (parts, pressure = None))]
+    fn from_parts(
+        parts: Vec<(SailTensors, Optics)>,
+        pressure: Option<&SolarPressure>,
+    ) -> PyResult<Self> {
+        let parts = parts
+            .into_iter()
+            .map(|(t, o)| core::SailPart {
+                tensors: t.inner,
+                optics: o.inner,
+            })
+            .collect();
+        let p = pressure.map_or_else(core::SolarPressure::default, |p| p.inner);
+        Ok(Sail {
+            inner: core::Sail::from_parts(parts, p).py()?,
+        })
+    }
+
+    /// The same sail with another pressure model.
+    fn with_pressure(&self, pressure: &SolarPressure) -> Self {
+        Sail {
+            inner: self.inner.clone().with_pressure(pressure.inner),
+        }
+    }
+
+    #[getter]
+    fn pressure(&self) -> SolarPressure {
+        SolarPressure {
+            inner: self.inner.pressure(),
+        }
+    }
+
+    /// The moment reference point shared by all parts, shape (3,), m.
+    #[getter]
+    fn reference_point<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        crate::convert::vec_out(py, &self.inner.reference_point())
+    }
+
+    /// The parts as (SailTensors, Optics) pairs.
+    #[getter]
+    fn parts(&self) -> Vec<(SailTensors, Optics)> {
+        self.inner
+            .parts()
+            .iter()
+            .map(|p| {
+                (
+                    SailTensors {
+                        inner: p.tensors.clone(),
+                    },
+                    Optics { inner: p.optics },
+                )
+            })
+            .collect()
+    }
+
+    /// Force in N (eq 10); r_hat (3,) or (N, 3) from the Sun to the sail, body frame.
+    #[pyo3(signature = (r_hat, distance_m, validity = "error"))]
+    fn force<'py>(
+        &self,
+        py: Python<'py>,
+        r_hat: &Bound<'py, PyAny>,
+        distance_m: &Bound<'py, PyAny>,
+        validity: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let v = self::validity(validity)?;
+        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
+            Ok(s.evaluate(r, d, v)?.force)
+        })?;
+        Ok(vecs_out(py, &out, single))
+    }
+
+    /// Moment in N m about the reference point (eq 17).
+    #[pyo3(signature = (r_hat, distance_m, validity = "error"))]
+    fn moment<'py>(
+        &self,
+        py: Python<'py>,
+        r_hat: &Bound<'py, PyAny>,
+        distance_m: &Bound<'py, PyAny>,
+        validity: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let v = self::validity(validity)?;
+        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
+            Ok(s.evaluate(r, d, v)?.moment)
+        })?;
+        Ok(vecs_out(py, &out, single))
+    }
+
+    /// (force, moment) in one evaluation.
+    #[pyo3(signature = (r_hat, distance_m, validity = "error"))]
+    fn force_and_moment<'py>(
+        &self,
+        py: Python<'py>,
+        r_hat: &Bound<'py, PyAny>,
+        distance_m: &Bound<'py, PyAny>,
+        validity: &str,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let v = self::validity(validity)?;
+        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| s.evaluate(r, d, v))?;
+        let f: Vec<Vec3> = out.iter().map(|x| x.force).collect();
+        let m: Vec<Vec3> = out.iter().map(|x| x.moment).collect();
+        Ok((vecs_out(py, &f, single), vecs_out(py, &m, single)))
+    }
+
+    /// Moment about `point` (body frame): M - (point - R0) x F (eq 24).
+    #[pyo3(signature = (r_hat, distance_m, point, validity = "error"))]
+    fn moment_about<'py>(
+        &self,
+        py: Python<'py>,
+        r_hat: &Bound<'py, PyAny>,
+        distance_m: &Bound<'py, PyAny>,
+        point: &Bound<'py, PyAny>,
+        validity: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let v = self::validity(validity)?;
+        let p = vector(point, "point")?;
+        let (out, single) =
+            self.batch(py, r_hat, distance_m, |s, r, d| s.moment_about(r, d, &p, v))?;
+        Ok(vecs_out(py, &out, single))
+    }
+
+    /// The centre-of-pressure line (eq 26): (point, unit direction), each (3,) or (N, 3).
+    #[pyo3(signature = (r_hat, distance_m, validity = "error"))]
+    fn centre_of_pressure_line<'py>(
+        &self,
+        py: Python<'py>,
+        r_hat: &Bound<'py, PyAny>,
+        distance_m: &Bound<'py, PyAny>,
+        validity: &str,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let v = self::validity(validity)?;
+        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
+            s.centre_of_pressure_line(r, d, v)
+        })?;
+        let p: Vec<Vec3> = out.iter().map(|x| x.0).collect();
+        let u: Vec<Vec3> = out.iter().map(|x| x.1).collect();
+        Ok((vecs_out(py, &p, single), vecs_out(py, &u, single)))
+    }
+
+    /// The sail with every part's moment tensors replaced by the reduced model (eq 33).
+    fn reduced(&self) -> PyResult<Self> {
+        let parts = self
+            .inner
+            .parts()
+            .iter()
+            .map(|p| {
+                let c = p.tensors.centres_of_pressure()?;
+                Ok(core::SailPart {
+                    tensors: p.tensors.reduced(&c),
+                    optics: p.optics,
+                })
+            })
+            .collect::<core::Result<Vec<_>>>()
+            .py()?;
+        Ok(Sail {
+            inner: core::Sail::from_parts(parts, self.inner.pressure()).py()?,
+        })
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Sail(parts={}, area_m2={:.6}, pressure={:?})",
+            self.inner.parts().len(),
+            self.inner
+                .parts()
+                .iter()
+                .map(|p| p.tensors.area_m2())
+                .sum::<f64>(),
+            self.inner.pressure()
+        )
+    }
+}

@@ -1,0 +1,68 @@
+"""solarsail: solar-sail force and moment from the generalized tensor model.
+
+Conventions (the same as the Rust crate ``sail-core``):
+
+* SI units everywhere (m, m^2, N, N m, N/m^2); angles in radians.
+* Body frame: the nominal sail plane is x-y, the Sun is on the +z side at zero sun angle.
+* ``n`` is the unit normal of the sun-facing side; a triangle (v0, v1, v2) has normal
+  (v1 - v0) x (v2 - v0), so counter-clockwise winding seen from the Sun faces the Sun.
+* ``r_hat`` is the unit vector from the Sun to the sail in the body frame; a facet is lit iff
+  n . r_hat < 0. With the paper's angles, r_hat = (-cos d sin a, -sin d sin a, -cos a).
+* Vectors are numpy arrays of shape (3,) or (N, 3); lists and integer arrays are accepted.
+* Bad input raises :class:`InvalidInputError` (a ``ValueError``) naming the argument.
+"""
+
+from __future__ import annotations
+
+
+import numpy as np
+
+from ._native import (
+    AU_M,
+    P_1AU_N_M2,
+    R_SUN_M,
+    CentresOfPressure,
+    InvalidInputError,
+    MeshFileError,
+    ModelValidityError,
+    NumericalError,
+    Optics,
+    Sail,
+    SailTensors,
+    SolarPressure,
+    __version__,
+)
+
+__all__ = [
+    "AU_M",
+    "P_1AU_N_M2",
+    "R_SUN_M",
+    "CentresOfPressure",
+    "InvalidInputError",
+    "MeshFileError",
+    "ModelValidityError",
+    "NumericalError",
+    "Optics",
+    "Sail",
+    "SailTensors",
+    "SolarPressure",
+    "__version__",
+    "sun_direction",
+]
+
+
+def sun_direction(alpha, delta=0.0):
+    """Unit Sun-to-sail vector r_hat in the body frame from the sun-line angle ``alpha`` and
+    the cone angle ``delta`` (radians, eq 73): (-cos d sin a, -sin d sin a, -cos a).
+
+    Scalars give shape (3,); arrays broadcast and give shape (N, 3).
+    """
+    a = np.asarray(alpha, dtype=float)
+    d = np.asarray(delta, dtype=float)
+    if not (np.all(np.isfinite(a)) and np.all(np.isfinite(d))):
+        raise InvalidInputError("invalid `alpha`/`delta`: expected finite angles in radians")
+    a, d = np.broadcast_arrays(a, d)
+    out = np.stack([-np.cos(d) * np.sin(a), -np.sin(d) * np.sin(a), -np.cos(a)], axis=-1)
+    return out.reshape(3) if out.ndim == 1 else out.reshape(-1, 3)
+
+

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Every test: formatting, lints, the Rust workspace tests (unit, integration, property and
+# doc tests), then the wheel built, installed into .venv and tested with pytest.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+cargo fmt --all --check
+cargo clippy --workspace --all-targets -- -D warnings
+cargo test --workspace
+source "$ROOT/scripts/env.sh"
+cd "$ROOT"
+MPLBACKEND=Agg "$PY" -m pytest python/tests -q
