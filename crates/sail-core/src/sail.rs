@@ -203,8 +203,10 @@ impl Sail {
     }
 
     /// The centre-of-pressure line (eq 26): the point `F × M / F²` (relative to the reference
-    /// point, returned in body coordinates) and the unit direction F̂; every point on it has
-    /// zero moment.
+    /// point, returned in body coordinates) and the unit direction F̂. This is the central axis
+    /// of the force–moment wrench: about any point on it the moment is the pitch F(F·M)/F²,
+    /// which vanishes when F·M = 0 (always for a flat sail; not in general for a billowed one,
+    /// so eq 25's "R_p × F = 0" defines the line only up to that pitch).
     ///
     /// # Errors
     /// As [`Sail::evaluate`]; [`SailError::InvalidArgument`] naming `r_hat` when the force is

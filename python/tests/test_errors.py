@@ -1,0 +1,92 @@
+"""Bad input raises a ValueError subclass naming the argument; nothing panics."""
+
+import numpy as np
+import pytest
+
+import solarsail as ss
+
+
+def test_exception_hierarchy():
+    assert issubclass(ss.InvalidInputError, ValueError)
+    assert issubclass(ss.ModelValidityError, ValueError)
+    assert issubclass(ss.MeshFileError, ValueError)
+    assert issubclass(ss.NumericalError, RuntimeError)
+
+
+@pytest.mark.parametrize(
+    "field,value",
+    [("rho", 1.5), ("rho", float("nan")), ("s", -0.1), ("b_front", -1.0), ("b_back", float("inf")), ("eps_front", -0.5), ("eps_back", -1.0)],
+)
+def test_optics_out_of_range(field, value):
+    kw = dict(rho=0.9, s=1.0, b_front=0.8, b_back=0.5, eps_front=0.05, eps_back=0.3)
+    kw[field] = value
+    with pytest.raises(ss.InvalidInputError, match=field):
+        ss.Optics(**kw)
+
+
+@pytest.mark.parametrize("r_hat", [[0, 0, 0], [np.nan, 0, -1], [np.inf, 0, 0]])
+def test_bad_r_hat(r_hat):
+    sail = ss.Sail(ss.SailTensors.flat_plate(1.0), ss.Optics.ideal())
+    with pytest.raises(ss.InvalidInputError, match="r_hat"):
+        sail.force(r_hat, ss.AU_M)
+    with pytest.raises(ss.InvalidInputError, match="r_hat"):
+        sail.moment(r_hat, ss.AU_M)
+
+
+def test_bad_r_hat_row_is_named():
+    sail = ss.Sail(ss.SailTensors.flat_plate(1.0), ss.Optics.ideal())
+    with pytest.raises(ss.InvalidInputError, match=r"r_hat\[1\]"):
+        sail.force([[0, 0, -1], [0, 0, 0]], ss.AU_M)
+
+
+@pytest.mark.parametrize("bad", [[1, 2], [[1, 2, 3, 4]], "abc", [[[0, 0, 1]]]])
+def test_bad_shapes(bad):
+    sail = ss.Sail(ss.SailTensors.flat_plate(1.0), ss.Optics.ideal())
+    with pytest.raises(ss.InvalidInputError, match="r_hat"):
+        sail.force(bad, ss.AU_M)
+
+
+@pytest.mark.parametrize("d", [0.0, -1.0, float("nan"), 1e8])
+def test_bad_distance(d):
+    sail = ss.Sail(ss.SailTensors.flat_plate(1.0), ss.Optics.ideal())
+    with pytest.raises(ss.InvalidInputError, match="distance_m"):
+        sail.force([0, 0, -1], d)
+
+
+def test_bad_meshes():
+    v = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [2, 0, 0]]
+    with pytest.raises(ss.InvalidInputError, match=r"triangles\[1\]"):
+        ss.SailTensors.from_mesh(v, [[0, 1, 2], [0, 1, 7]])
+    with pytest.raises(ss.InvalidInputError, match=r"triangles\[0\]"):
+        ss.SailTensors.from_mesh(v, [[0, 1, 3]])  # collinear: degenerate
+    with pytest.raises(ss.InvalidInputError, match=r"triangles\[0\]"):
+        ss.SailTensors.from_mesh(v, [[0, 0, 1]])
+    with pytest.raises(ss.InvalidInputError, match=r"triangles\[0\]"):
+        ss.SailTensors.from_mesh(v, [[0, -1, 2]])
+    with pytest.raises(ss.InvalidInputError, match=r"triangles\[0\]"):
+        ss.SailTensors.from_mesh(v, [[0, 1.5, 2]])
+    with pytest.raises(ss.InvalidInputError, match=r"vertices\[2\]"):
+        ss.SailTensors.from_mesh([[0, 0, 0], [1, 0, 0], [np.nan, 1, 0]], [[0, 1, 2]])
+    with pytest.raises(ss.InvalidInputError, match="triangles"):
+        ss.SailTensors.from_mesh(v, [[0, 1]])
+    with pytest.raises(ss.InvalidInputError, match="groups"):
+        ss.SailTensors.from_mesh_groups(v, [[0, 1, 2]], [0, 1])
+
+
+def test_bad_shape_parameters():
+    with pytest.raises(ss.InvalidInputError, match="billow"):
+        ss.SailTensors.four_quadrant(side=100.0, billow=0.7)
+    with pytest.raises(ss.InvalidInputError, match="side"):
+        ss.SailTensors.quadrant(side=-1.0, billow=0.04)
+    with pytest.raises(ss.InvalidInputError, match="radius"):
+        ss.SailTensors.circular_billowed(radius=0.0, alpha_max=-0.1)
+    with pytest.raises(ss.InvalidInputError, match="alpha_max"):
+        ss.SailTensors.circular_billowed(radius=1.0, alpha_max=float("nan"))
+    with pytest.raises(ss.InvalidInputError, match="area_m2"):
+        ss.SailTensors.flat_plate(-2.0)
+    with pytest.raises(ss.InvalidInputError, match="rotation"):
+        ss.SailTensors.flat_plate(1.0).rotated(np.diag([1.0, 1.0, -1.0]))
+    with pytest.raises(ss.InvalidInputError, match="validity"):
+        ss.Sail(ss.SailTensors.flat_plate(1.0), ss.Optics.ideal()).force([0, 0, -1], ss.AU_M, validity="maybe")
+    with pytest.raises(ss.InvalidInputError, match="p_1au_n_m2"):
+        ss.SolarPressure.finite_disk(-1.0)

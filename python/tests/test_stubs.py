@@ -1,0 +1,65 @@
+"""The hand-written stubs describe the native module: same names, same parameters."""
+
+import ast
+import inspect
+import pathlib
+
+import solarsail
+import solarsail._native as native
+
+STUB = pathlib.Path(solarsail.__file__).with_name("_native.pyi")
+
+
+def stub_tree():
+    return ast.parse(STUB.read_text())
+
+
+def public(names):
+    return {n for n in names if not n.startswith("_") or n == "__version__"}
+
+
+def test_stub_lists_exactly_the_module_names():
+    tree = stub_tree()
+    stub_names = set()
+    for node in tree.body:
+        if isinstance(node, ast.ClassDef):
+            stub_names.add(node.name)
+        elif isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
+            stub_names.add(node.target.id)
+    stub_names -= {"_ArrayLike", "_F", "_Validity"}
+    assert stub_names == public(dir(native))
+
+
+def test_stub_methods_match_signatures():
+    tree = stub_tree()
+    for node in tree.body:
+        if not isinstance(node, ast.ClassDef) or not hasattr(getattr(native, node.name), "__mro__"):
+            continue
+        cls = getattr(native, node.name)
+        if issubclass(cls, Exception):
+            continue
+        stub_members = {f.name: f for f in node.body if isinstance(f, ast.FunctionDef)}
+        real = {n for n in dir(cls) if not n.startswith("_")}
+        assert set(k for k in stub_members if not k.startswith("_")) == real, node.name
+        for name, fn in stub_members.items():
+            if name == "__init__":
+                obj = cls
+            elif name.startswith("__"):
+                continue
+            else:
+                obj = getattr(cls, name)
+            if isinstance(obj, property) or type(obj).__name__ == "getset_descriptor":
+                continue
+            try:
+                sig = inspect.signature(obj)
+            except (ValueError, TypeError):
+                continue
+            real_params = [p for p in sig.parameters if p not in ("self", "cls", "$self", "$cls")]
+            stub_params = [a.arg for a in fn.args.args + fn.args.kwonlyargs if a.arg != "self"]
+            assert real_params == stub_params, f"{node.name}.{name}: {real_params} vs stub {stub_params}"
+
+
+def test_package_reexports_and_py_typed():
+    assert pathlib.Path(solarsail.__file__).with_name("py.typed").exists()
+    for name in solarsail.__all__:
+        assert hasattr(solarsail, name)
