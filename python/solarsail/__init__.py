@@ -32,6 +32,7 @@ from ._native import (
     SolarPressure,
     __version__,
 )
+from .parametric import parametric_tensors
 
 __all__ = [
     "AU_M",
@@ -47,6 +48,7 @@ __all__ = [
     "SailTensors",
     "SolarPressure",
     "__version__",
+    "parametric_tensors",
     "sun_direction",
 ]
 

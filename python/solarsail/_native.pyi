@@ -91,6 +91,8 @@ class SailTensors:
     @staticmethod
     def from_stl(path: Union[str, PathLike[str]]) -> SailTensors: ...
     @staticmethod
+    def from_facets(normals: _ArrayLike, areas: _ArrayLike, centroids: _ArrayLike, exact: bool = True) -> SailTensors: ...
+    @staticmethod
     def from_arrays(
         j1: _ArrayLike,
         j2: _ArrayLike,

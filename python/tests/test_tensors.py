@@ -142,3 +142,26 @@ def test_pressure_models():
     h = 1e-6 * ss.AU_M
     fd_d = (fd.pressure(r + h) - fd.pressure(r - h)) / (2 * h)
     np.testing.assert_allclose(fd.derivative(r), fd_d, rtol=1e-7)
+
+
+def test_parametric_tensors_of_the_circular_sail_match_the_closed_form():
+    r0, a = 10.0, -0.1
+
+    def point(r, th):
+        return np.stack([r * np.cos(th), r * np.sin(th), -a * r**2 / (2 * r0) + a * r0 / 2], axis=1)
+
+    def tangents(r, th):
+        z = np.zeros_like(r)
+        return (
+            np.stack([np.cos(th), np.sin(th), -a * r / r0], axis=1),
+            np.stack([-r * np.sin(th), r * np.cos(th), z], axis=1),
+        )
+
+    closed = ss.SailTensors.circular_billowed(radius=r0, alpha_max=a)
+    for tg, tol in ((tangents, 1e-12), (None, 1e-9)):
+        t = ss.parametric_tensors(point, (0.0, r0), (0.0, 2 * np.pi), nodes_u=32, nodes_v=32, tangents=tg)
+        for name in ("j1", "j2", "j3", "k2", "k3", "l"):
+            x, y = getattr(t, name), getattr(closed, name)
+            np.testing.assert_allclose(x, y, rtol=0, atol=tol * np.abs(y).max(), err_msg=name)
+    with pytest.raises(ss.InvalidInputError, match="u_range"):
+        ss.parametric_tensors(point, (1.0, 0.0), (0.0, 1.0))

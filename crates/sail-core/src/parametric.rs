@@ -123,3 +123,61 @@ pub fn integrate(surface: &impl ParametricSurface, q: Quadrature) -> Result<Sail
     t = t.with_regions(vec![region]);
     Ok(t)
 }
+
+/// A triangle mesh of `surface` on a uniform `cells_u × cells_v` grid of its domain (two
+/// triangles a cell, wound so their normals follow ∂x/∂u × ∂x/∂v). Triangles that collapse
+/// (e.g. at a cone apex) are dropped.
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] if a cell count is zero or the domain is not finite; the
+/// errors of [`crate::TriangleMesh::new`] for a surface with non-finite points.
+pub fn mesh(
+    surface: &impl ParametricSurface,
+    cells_u: usize,
+    cells_v: usize,
+) -> Result<crate::TriangleMesh> {
+    if cells_u == 0 || cells_v == 0 {
+        return Err(SailError::invalid(
+            "cells",
+            "at least one cell along u and v",
+            (cells_u, cells_v),
+        ));
+    }
+    let ((u0, u1), (v0, v1)) = surface.domain();
+    if !(u0.is_finite() && u1.is_finite() && v0.is_finite() && v1.is_finite() && u1 > u0 && v1 > v0)
+    {
+        return Err(SailError::invalid(
+            "domain",
+            "finite ranges with u1 > u0 and v1 > v0",
+            ((u0, u1), (v0, v1)),
+        ));
+    }
+    let idx = |i: usize, j: usize| i * (cells_v + 1) + j;
+    let mut vertices = Vec::with_capacity((cells_u + 1) * (cells_v + 1));
+    for i in 0..=cells_u {
+        for j in 0..=cells_v {
+            let u = u0 + (u1 - u0) * i as f64 / cells_u as f64;
+            let v = v0 + (v1 - v0) * j as f64 / cells_v as f64;
+            vertices.push(surface.point(u, v));
+        }
+    }
+    let mut triangles = Vec::with_capacity(2 * cells_u * cells_v);
+    for i in 0..cells_u {
+        for j in 0..cells_v {
+            for t in [
+                [idx(i, j), idx(i + 1, j), idx(i + 1, j + 1)],
+                [idx(i, j), idx(i + 1, j + 1), idx(i, j + 1)],
+            ] {
+                let (a, b, c) = (vertices[t[0]], vertices[t[1]], vertices[t[2]]);
+                let scale = (b - a)
+                    .norm_squared()
+                    .max((c - a).norm_squared())
+                    .max((c - b).norm_squared());
+                if (b - a).cross(&(c - a)).norm() > 1e-10 * scale {
+                    triangles.push(t);
+                }
+            }
+        }
+    }
+    crate::TriangleMesh::new(vertices, triangles)
+}

@@ -233,6 +233,31 @@ impl Sail {
     }
 }
 
+impl Sail {
+    /// The same sail with every part's moment tensors replaced by the reduced 9-constant model
+    /// of eq 33 (see [`SailTensors::reduced`]); compare its moments with this sail's to see the
+    /// reduction's error, or read the fit residuals from [`SailTensors::centres_of_pressure`].
+    ///
+    /// # Errors
+    /// [`SailError::Numerical`] if a centre-of-pressure fit fails.
+    pub fn reduced(&self) -> Result<Sail> {
+        let parts = self
+            .parts
+            .iter()
+            .map(|p| {
+                Ok(SailPart {
+                    tensors: p.tensors.reduced(&p.tensors.centres_of_pressure()?),
+                    optics: p.optics,
+                })
+            })
+            .collect::<Result<Vec<_>>>()?;
+        Ok(Sail {
+            parts,
+            pressure: self.pressure,
+        })
+    }
+}
+
 /// Eqs 10 and 17 for unit pressure: F = a2 J2·r − 2ρs J3:rr − a3 (J1·r) r,
 /// M = a2 K2·r − 2ρs K3:rr − a3 (r·L) × r.
 ///

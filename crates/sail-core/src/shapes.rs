@@ -197,3 +197,31 @@ pub fn circular_billowed_quadrature(
         q,
     )
 }
+
+/// A triangle mesh of the four-quadrant sail: each quadrant on a `cells_edge × cells_radial`
+/// grid (apex triangles dropped), rotated into place. For facet sums and mesh benchmarks.
+///
+/// # Errors
+/// As [`quadrant`]; [`SailError::InvalidArgument`] for zero cell counts.
+pub fn four_quadrant_mesh(
+    side_m: f64,
+    billow: f64,
+    cells_edge: usize,
+    cells_radial: usize,
+) -> Result<crate::TriangleMesh> {
+    check_square(side_m, billow)?;
+    let q = crate::parametric::mesh(&Quadrant { side_m, billow }, cells_edge, cells_radial)?;
+    let mut vertices = Vec::with_capacity(4 * q.vertices().len());
+    let mut triangles = Vec::with_capacity(4 * q.triangles().len());
+    for k in 0..4 {
+        let rot = rot_z(k as f64 * std::f64::consts::FRAC_PI_2);
+        let base = vertices.len();
+        vertices.extend(q.vertices().iter().map(|v| rot * v));
+        triangles.extend(
+            q.triangles()
+                .iter()
+                .map(|t| [t[0] + base, t[1] + base, t[2] + base]),
+        );
+    }
+    crate::TriangleMesh::new(vertices, triangles)
+}

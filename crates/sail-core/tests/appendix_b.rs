@@ -363,3 +363,17 @@ fn flat_four_quadrant_is_a_flat_square() {
     let flat = flat_rectangle(10.0, 10.0, Vec3::zeros()).unwrap();
     assert!(rel_diff(&t, &flat) < 1e-13);
 }
+
+#[test]
+fn meshed_four_quadrant_converges_to_the_quadrature_tensors() {
+    // Flat facets approximate the curved cone to O(h²): halving the cell size cuts the error
+    // by about four; the finest mesh is within 2e-4 of the quadrature tensors.
+    let exact = four_quadrant(100.0, 0.04).unwrap();
+    let err = |n: usize| {
+        let m = sail_core::shapes::four_quadrant_mesh(100.0, 0.04, n, 4).unwrap();
+        rel_diff(&m.tensors().unwrap(), &exact)
+    };
+    let (e1, e2) = (err(40), err(80));
+    assert!(e2 < 2e-4, "{e1:e} {e2:e}");
+    assert!(e1 / e2 > 3.0 && e1 / e2 < 5.0, "ratio {}", e1 / e2);
+}

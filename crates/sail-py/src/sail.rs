@@ -236,21 +236,8 @@ impl Sail {
 
     /// The sail with every part's moment tensors replaced by the reduced model (eq 33).
     fn reduced(&self) -> PyResult<Self> {
-        let parts = self
-            .inner
-            .parts()
-            .iter()
-            .map(|p| {
-                let c = p.tensors.centres_of_pressure()?;
-                Ok(core::SailPart {
-                    tensors: p.tensors.reduced(&c),
-                    optics: p.optics,
-                })
-            })
-            .collect::<core::Result<Vec<_>>>()
-            .py()?;
         Ok(Sail {
-            inner: core::Sail::from_parts(parts, self.inner.pressure()).py()?,
+            inner: self.inner.reduced().py()?,
         })
     }
 

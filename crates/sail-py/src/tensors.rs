@@ -67,6 +67,36 @@ impl SailTensors {
         ))
     }
 
+    /// Tensors of weighted surface samples about the origin: unit normals (N, 3), areas (N,)
+    /// and positions (N, 3). exact=True for flat facets (the facet-sum fallback is then exact),
+    /// False for quadrature nodes of a curved surface.
+    #[staticmethod]
+    #[pyo3(signature = (normals, areas, centroids, exact = true))]
+    fn from_facets(
+        normals: &Bound<'_, PyAny>,
+        areas: &Bound<'_, PyAny>,
+        centroids: &Bound<'_, PyAny>,
+        exact: bool,
+    ) -> PyResult<Self> {
+        let (n, _) = vectors(normals, "normals")?;
+        let a = crate::convert::f64_array(areas, "areas")?;
+        if a.ndim() != 1 {
+            return Err(invalid(
+                "areas",
+                "a 1-d array",
+                format!("shape {:?}", a.shape()),
+            ));
+        }
+        let (c, _) = vectors(centroids, "centroids")?;
+        let f = core::FacetSet {
+            normals: n,
+            areas: a.iter().copied().collect(),
+            centroids: c,
+            exact,
+        };
+        Ok(wrap(core::SailTensors::from_facets(f).py()?))
+    }
+
     /// Tensors assembled from arrays (no facet or normal data: the validity check passes).
     #[staticmethod]
     #[pyo3(signature = (j1, j2, j3, k2, k3, l, reference_point = None))]

@@ -1,0 +1,69 @@
+"""Tensors of any smooth parametric surface x(u, v) by Gauss-Legendre quadrature, vectorized.
+
+The sun-facing normal is dx/du x dx/dv normalised (choose the parameter order so that it faces
+the Sun); the area element is its length. The quadrature nodes become weighted samples for
+:meth:`SailTensors.from_facets` (with ``exact=False``), so the facet-sum fallback and the
+validity test work on them as on any sail.
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Optional, Tuple
+
+import numpy as np
+
+from ._native import InvalidInputError, SailTensors
+
+Surface = Callable[[np.ndarray, np.ndarray], np.ndarray]
+
+
+def _fd(point: Surface, u: np.ndarray, v: np.ndarray, hu: float, hv: float):
+    """Fourth-order central differences of x(u, v): error ~ h^4 x^(5), rounding ~ eps/h."""
+    def d(f, h):
+        return (-f(2 * h) + 8 * f(h) - 8 * f(-h) + f(-2 * h)) / (12 * h)
+
+    xu = d(lambda h: point(u + h, v), hu)
+    xv = d(lambda h: point(u, v + h), hv)
+    return xu, xv
+
+
+def parametric_tensors(
+    point: Surface,
+    u_range: Tuple[float, float],
+    v_range: Tuple[float, float],
+    nodes_u: int = 48,
+    nodes_v: int = 48,
+    tangents: Optional[Callable[[np.ndarray, np.ndarray], Tuple[np.ndarray, np.ndarray]]] = None,
+) -> SailTensors:
+    """Tensors (about the origin) of the surface ``point(u, v) -> (M, 3)`` over
+    ``u_range x v_range`` with ``nodes_u x nodes_v`` Gauss-Legendre nodes.
+
+    ``tangents(u, v) -> (dx/du, dx/dv)``, each (M, 3), is used when given; otherwise the
+    tangents come from fourth-order finite differences (relative accuracy ~1e-11).
+
+    Raises :class:`InvalidInputError` for empty ranges, too few nodes, or a surface that
+    returns the wrong shape, non-finite points or a zero area element.
+    """
+    (u0, u1), (v0, v1) = (map(float, u_range), map(float, v_range))
+    if not (np.isfinite([u0, u1, v0, v1]).all() and u1 > u0 and v1 > v0):
+        raise InvalidInputError(f"invalid `u_range`/`v_range`: expected finite ranges with hi > lo, got {u_range}, {v_range}")
+    if int(nodes_u) < 1 or int(nodes_v) < 1:
+        raise InvalidInputError(f"invalid `nodes_u`/`nodes_v`: expected >= 1, got {nodes_u}, {nodes_v}")
+    xu_, wu = np.polynomial.legendre.leggauss(int(nodes_u))
+    xv_, wv = np.polynomial.legendre.leggauss(int(nodes_v))
+    u = u0 + 0.5 * (u1 - u0) * (xu_ + 1)
+    v = v0 + 0.5 * (v1 - v0) * (xv_ + 1)
+    uu, vv = (a.ravel() for a in np.meshgrid(u, v, indexing="ij"))
+    w = np.outer(wu, wv).ravel() * 0.25 * (u1 - u0) * (v1 - v0)
+    pts = np.asarray(point(uu, vv), dtype=float)
+    if pts.shape != (uu.size, 3) or not np.isfinite(pts).all():
+        raise InvalidInputError(f"invalid `point`: expected finite (M, 3) points, got shape {pts.shape}")
+    if tangents is None:
+        xu, xv = _fd(point, uu, vv, 1e-3 * (u1 - u0), 1e-3 * (v1 - v0))
+    else:
+        xu, xv = (np.asarray(t, dtype=float) for t in tangents(uu, vv))
+    c = np.cross(xu, xv)
+    jac = np.linalg.norm(c, axis=1)
+    if not (np.isfinite(jac).all() and (jac > 0).all()):
+        raise InvalidInputError("invalid `point`: the area element is zero or not finite at a quadrature node")
+    return SailTensors.from_facets(c / jac[:, None], w * jac, pts, exact=False)
