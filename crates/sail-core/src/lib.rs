@@ -38,13 +38,17 @@
 pub mod centres;
 pub mod circular;
 pub mod error;
+pub mod evaluation;
 pub mod geometry;
+pub mod guidance;
 pub mod mesh;
 pub mod optics;
 pub mod parametric;
+pub mod partials;
 pub mod pressure;
 pub mod sail;
 pub mod shapes;
+pub mod steering;
 pub mod tensor3;
 pub mod tensors;
 

@@ -126,3 +126,17 @@ fn check_r(r: f64) -> Result<()> {
         ))
     }
 }
+
+impl SolarPressure {
+    /// P(r) in any scalar type (for dual-number derivatives); `r_m` must already be valid
+    /// (finite, above the solar radius) — use [`SolarPressure::pressure`] for checked input.
+    pub fn pressure_generic<T: crate::evaluation::Scalar>(&self, r_m: T) -> T {
+        match *self {
+            SolarPressure::PointSource { p_1au_n_m2 } => (r_m / AU_M).powi(-2) * p_1au_n_m2,
+            SolarPressure::FiniteDisk { p_1au_n_m2 } => {
+                let x = (r_m / R_SUN_M).powi(-2);
+                -((-x).ln_1p() * 1.5).exp_m1() * (p_1au_n_m2 / disk_shape(AU_M))
+            }
+        }
+    }
+}

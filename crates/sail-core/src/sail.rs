@@ -264,10 +264,11 @@ impl Sail {
 /// Eq 8 as printed has `+ a3(r̂·n̂) n̂·n̂·r̂`; the correct per-element force is
 /// −(a1 − a3)(n̂·r̂)² n̂ + a2 (n̂·r̂) n̂ − a3 (n̂·r̂) r̂, which is what eqs 9–10 integrate.
 pub fn tensor_force_moment(t: &SailTensors, o: &Optics, r: &Vec3) -> ForceMoment {
-    let (a2, a3, c3) = (o.a2(), o.a3(), o.two_rho_s());
-    let force = a2 * (t.j2 * r) - c3 * t.j3.dot_last_two(r) - a3 * t.j1.dot(r) * r;
-    let moment = a2 * (t.k2 * r) - c3 * t.k3.dot_last_two(r) - a3 * (t.l.transpose() * r).cross(r);
-    ForceMoment { force, moment }
+    let (f, m) = crate::evaluation::force_moment(t, o.a2(), o.a3(), o.two_rho_s(), [r.x, r.y, r.z]);
+    ForceMoment {
+        force: Vec3::from(f),
+        moment: Vec3::from(m),
+    }
 }
 
 /// The facet-by-facet sum of eqs 1–2 (and 13 for the moment about `about`) for unit pressure.
