@@ -26,6 +26,8 @@ def test_stub_lists_exactly_the_module_names():
             stub_names.add(node.name)
         elif isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
             stub_names.add(node.target.id)
+        elif isinstance(node, ast.FunctionDef):
+            stub_names.add(node.name)
     stub_names -= {"_ArrayLike", "_F", "_Validity"}
     assert stub_names == public(dir(native))
 
@@ -63,3 +65,12 @@ def test_package_reexports_and_py_typed():
     assert pathlib.Path(solarsail.__file__).with_name("py.typed").exists()
     for name in solarsail.__all__:
         assert hasattr(solarsail, name)
+
+
+def test_stub_functions_match_signatures():
+    for node in stub_tree().body:
+        if not isinstance(node, ast.FunctionDef):
+            continue
+        sig = inspect.signature(getattr(native, node.name))
+        stub_params = [a.arg for a in node.args.args + node.args.kwonlyargs]
+        assert list(sig.parameters) == stub_params, node.name

@@ -190,3 +190,32 @@ pub fn scalars_out<'py>(py: Python<'py>, v: Vec<f64>, single: bool) -> PyResult<
         Ok(Array1::from_vec(v).into_pyarray(py).into_any())
     }
 }
+
+/// numpy array of any shape from a flat row-major buffer.
+pub fn array_out<'py>(
+    py: Python<'py>,
+    shape: &[usize],
+    data: Vec<f64>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let a = ArrayD::from_shape_vec(IxDyn(shape), data)
+        .map_err(|e| invalid("output", "a consistent shape", e))?;
+    Ok(a.into_pyarray(py).into_any())
+}
+
+/// Stacks per-row outputs of `shape` into (shape) for single input, (N, shape) otherwise.
+pub fn stacked_out<'py>(
+    py: Python<'py>,
+    shape: &[usize],
+    rows: Vec<Vec<f64>>,
+    single: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    let n = rows.len();
+    let data: Vec<f64> = rows.into_iter().flatten().collect();
+    if single {
+        array_out(py, shape, data)
+    } else {
+        let mut s = vec![n];
+        s.extend_from_slice(shape);
+        array_out(py, &s, data)
+    }
+}

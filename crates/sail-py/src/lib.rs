@@ -3,7 +3,9 @@
 
 mod convert;
 mod errors;
+mod guidance;
 mod optics;
+mod propagation;
 mod sail;
 mod tensors;
 
@@ -17,6 +19,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<tensors::SailTensors>()?;
     m.add_class::<tensors::CentresOfPressure>()?;
     m.add_class::<sail::Sail>()?;
+    guidance::register(m)?;
+    propagation::register(m)?;
     m.add(
         "InvalidInputError",
         py.get_type::<errors::InvalidInputError>(),

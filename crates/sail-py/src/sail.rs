@@ -1,6 +1,8 @@
 //! `Sail`: force, moment, moment about a point, centre-of-pressure line, batches.
 
-use crate::convert::{distances, vecs_out, vector, vectors};
+use crate::convert::{
+    array_out, distances, mat_out, stacked_out, vec_out, vecs_out, vector, vectors,
+};
 use crate::errors::{invalid, IntoPy};
 use crate::optics::{Optics, SolarPressure};
 use crate::tensors::SailTensors;
@@ -234,6 +236,205 @@ impl Sail {
         Ok((vecs_out(py, &p, single), vecs_out(py, &u, single)))
     }
 
+    /// dF/dr_hat in N, projected by (I - r r^T) (eq 75, corrected): (3, 3) or (N, 3, 3).
+    #[pyo3(signature = (r_hat, distance_m, validity = "error"))]
+    fn force_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        r_hat: &Bound<'py, PyAny>,
+        distance_m: &Bound<'py, PyAny>,
+        validity: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let v = self::validity(validity)?;
+        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
+            Ok(mat_rows(&s.direction_jacobians(r, d, v)?.force))
+        })?;
+        stacked_out(py, &[3, 3], out, single)
+    }
+
+    /// dM/dr_hat in N m, projected (eq 77, corrected): (3, 3) or (N, 3, 3).
+    #[pyo3(signature = (r_hat, distance_m, validity = "error"))]
+    fn moment_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        r_hat: &Bound<'py, PyAny>,
+        distance_m: &Bound<'py, PyAny>,
+        validity: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let v = self::validity(validity)?;
+        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
+            Ok(mat_rows(&s.direction_jacobians(r, d, v)?.moment))
+        })?;
+        stacked_out(py, &[3, 3], out, single)
+    }
+
+    /// dF/d(rho, s, b_front, b_back, eps_front, eps_back) of part `part`: (3, 6) or (N, 3, 6).
+    #[pyo3(signature = (r_hat, distance_m, part = 0, validity = "error"))]
+    fn force_optics_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        r_hat: &Bound<'py, PyAny>,
+        distance_m: &Bound<'py, PyAny>,
+        part: usize,
+        validity: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let v = self::validity(validity)?;
+        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
+            Ok(rows36(&s.optics_jacobians(r, d, part, v)?.0))
+        })?;
+        stacked_out(py, &[3, 6], out, single)
+    }
+
+    /// dM/d(rho, s, b_front, b_back, eps_front, eps_back) of part `part`: (3, 6) or (N, 3, 6).
+    #[pyo3(signature = (r_hat, distance_m, part = 0, validity = "error"))]
+    fn moment_optics_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        r_hat: &Bound<'py, PyAny>,
+        distance_m: &Bound<'py, PyAny>,
+        part: usize,
+        validity: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let v = self::validity(validity)?;
+        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
+            Ok(rows36(&s.optics_jacobians(r, d, part, v)?.1))
+        })?;
+        stacked_out(py, &[3, 6], out, single)
+    }
+
+    /// (dF/dalpha, dF/ddelta, dM/dalpha, dM/ddelta), each (3,), at the eq 73 angles.
+    #[pyo3(signature = (alpha, delta, distance_m, validity = "error"))]
+    fn angle_partials<'py>(
+        &self,
+        py: Python<'py>,
+        alpha: f64,
+        delta: f64,
+        distance_m: f64,
+        validity: &str,
+    ) -> PyResult<(
+        Bound<'py, PyAny>,
+        Bound<'py, PyAny>,
+        Bound<'py, PyAny>,
+        Bound<'py, PyAny>,
+    )> {
+        let p = self
+            .inner
+            .angle_partials(alpha, delta, distance_m, self::validity(validity)?)
+            .py()?;
+        Ok((
+            vec_out(py, &p[0]),
+            vec_out(py, &p[1]),
+            vec_out(py, &p[2]),
+            vec_out(py, &p[3]),
+        ))
+    }
+
+    /// (dF/dr, dM/dr) with respect to the Sun distance (eq 84), each (3,) or (N, 3).
+    #[pyo3(signature = (r_hat, distance_m, validity = "error"))]
+    fn distance_partials<'py>(
+        &self,
+        py: Python<'py>,
+        r_hat: &Bound<'py, PyAny>,
+        distance_m: &Bound<'py, PyAny>,
+        validity: &str,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let v = self::validity(validity)?;
+        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
+            s.distance_partials(r, d, v)
+        })?;
+        let f: Vec<Vec3> = out.iter().map(|x| x.0).collect();
+        let m: Vec<Vec3> = out.iter().map(|x| x.1).collect();
+        Ok((vecs_out(py, &f, single), vecs_out(py, &m, single)))
+    }
+
+    /// Tensor-coefficient partials of part `part` (eqs 81-83): a dict of arrays d_j1 (3, 3),
+    /// d_j2 (3, 3, 3), d_j3 (3, 3, 3, 3), d_j2_unique (3, 6), d_j3_unique (3, 10), d_k2,
+    /// d_k3, d_k3_unique (3, 18), d_l; first axis the force/moment component.
+    #[pyo3(signature = (r_hat, distance_m, part = 0, validity = "error"))]
+    fn tensor_partials<'py>(
+        &self,
+        py: Python<'py>,
+        r_hat: &Bound<'py, PyAny>,
+        distance_m: f64,
+        part: usize,
+        validity: &str,
+    ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+        let tp = self
+            .inner
+            .tensor_partials(
+                &vector(r_hat, "r_hat")?,
+                distance_m,
+                part,
+                self::validity(validity)?,
+            )
+            .py()?;
+        let d = pyo3::types::PyDict::new(py);
+        let flat2 = |a: &[[f64; 3]; 3]| a.iter().flatten().copied().collect::<Vec<f64>>();
+        let flat3 =
+            |a: &[[[f64; 3]; 3]; 3]| a.iter().flatten().flatten().copied().collect::<Vec<f64>>();
+        let flat4 = |a: &[[[[f64; 3]; 3]; 3]; 3]| {
+            a.iter()
+                .flatten()
+                .flatten()
+                .flatten()
+                .copied()
+                .collect::<Vec<f64>>()
+        };
+        d.set_item("d_j1", array_out(py, &[3, 3], flat2(&tp.d_j1))?)?;
+        d.set_item("d_j2", array_out(py, &[3, 3, 3], flat3(&tp.d_j2))?)?;
+        d.set_item("d_j3", array_out(py, &[3, 3, 3, 3], flat4(&tp.d_j3))?)?;
+        d.set_item(
+            "d_j2_unique",
+            array_out(
+                py,
+                &[3, 6],
+                tp.d_j2_unique.iter().flatten().copied().collect(),
+            )?,
+        )?;
+        d.set_item(
+            "d_j3_unique",
+            array_out(
+                py,
+                &[3, 10],
+                tp.d_j3_unique.iter().flatten().copied().collect(),
+            )?,
+        )?;
+        d.set_item("d_k2", array_out(py, &[3, 3, 3], flat3(&tp.d_k2))?)?;
+        d.set_item("d_k3", array_out(py, &[3, 3, 3, 3], flat4(&tp.d_k3))?)?;
+        d.set_item(
+            "d_k3_unique",
+            array_out(
+                py,
+                &[3, 18],
+                tp.d_k3_unique.iter().flatten().copied().collect(),
+            )?,
+        )?;
+        d.set_item("d_l", array_out(py, &[3, 3, 3], flat3(&tp.d_l))?)?;
+        Ok(d)
+    }
+
+    /// (dM/dR_K2, dM/dR_K3, dM/dR_L) of part `part`'s reduced moment (eq 33), each (3, 3).
+    #[pyo3(signature = (r_hat, distance_m, part = 0, validity = "error"))]
+    fn centre_partials<'py>(
+        &self,
+        py: Python<'py>,
+        r_hat: &Bound<'py, PyAny>,
+        distance_m: f64,
+        part: usize,
+        validity: &str,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let (a, b, c) = self
+            .inner
+            .centre_partials(
+                &vector(r_hat, "r_hat")?,
+                distance_m,
+                part,
+                self::validity(validity)?,
+            )
+            .py()?;
+        Ok((mat_out(py, &a), mat_out(py, &b), mat_out(py, &c)))
+    }
+
     /// The sail with every part's moment tensors replaced by the reduced model (eq 33).
     fn reduced(&self) -> PyResult<Self> {
         Ok(Sail {
@@ -253,4 +454,16 @@ impl Sail {
             self.inner.pressure()
         )
     }
+}
+
+fn mat_rows(m: &sail_core::Mat3) -> Vec<f64> {
+    (0..3)
+        .flat_map(|i| (0..3).map(move |j| m[(i, j)]))
+        .collect()
+}
+
+fn rows36(m: &sail_core::partials::OpticsJacobian) -> Vec<f64> {
+    (0..3)
+        .flat_map(|i| (0..6).map(move |j| m[(i, j)]))
+        .collect()
 }
