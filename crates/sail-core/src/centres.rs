@@ -91,6 +91,15 @@ impl SailTensors {
     ///
     /// # Errors
     /// [`SailError::Numerical`] if an SVD fails (not expected for finite tensors).
+    ///
+    /// # Examples
+    /// ```
+    /// let c = sail_core::shapes::four_quadrant(100.0, 0.04)?.centres_of_pressure()?;
+    /// assert!((c.r_k2.z + 88.54).abs() < 0.005);     // eq 70
+    /// assert!((c.r_l.z + 1.7801).abs() < 5e-5);     // eq 71
+    /// assert!(c.residual_l_iso < 1e-12);            // exact with the isotropic term
+    /// # Ok::<(), sail_core::SailError>(())
+    /// ```
     pub fn centres_of_pressure(&self) -> Result<CentresOfPressure> {
         let r0 = self.reference_point;
         // L ≈ J1 ⊗ R (+ λ I): rows (i, j) = 3i + j.

@@ -215,6 +215,16 @@ pub fn max_force_stationary_planar(sail: &Sail) -> Result<Vec<StationaryPoint>> 
 ///
 /// # Errors
 /// As [`max_force_stationary_planar`].
+///
+/// # Examples
+/// ```
+/// use sail_core::{guidance::max_force_attitude_planar, shapes::quadrant, Optics, Sail};
+/// let sail = Sail::new(quadrant(100.0, 0.04)?, Optics::ideal())?;
+/// let (alpha, delta) = max_force_attitude_planar(&sail)?; // eq 110: −6.0856° at δ = 0
+/// assert!((alpha.to_degrees() - 6.0856).abs() < 5e-4);
+/// assert!((delta - std::f64::consts::PI).abs() < 1e-12);
+/// # Ok::<(), sail_core::SailError>(())
+/// ```
 pub fn max_force_attitude_planar(sail: &Sail) -> Result<(f64, f64)> {
     let (x_neg, x_pos) = (planar_limit(sail, -1.0)?, planar_limit(sail, 1.0)?);
     let (value, slope) = planar_force_fns(sail, AU_M);

@@ -29,6 +29,16 @@ impl Optics {
     /// # Errors
     /// [`SailError::InvalidArgument`] naming the field when a value is not finite, ρ or s is
     /// outside [0, 1], a B or ε is negative, or ε_f + ε_b = 0.
+    ///
+    /// # Examples
+    /// ```
+    /// use sail_core::Optics;
+    /// let o = Optics::new(0.9, 1.0, 0.8, 0.5, 0.05, 0.3)?;
+    /// assert!((o.a1() - 1.9).abs() < 1e-15 && (o.a3() - 0.1).abs() < 1e-15);
+    /// let err = Optics::new(1.2, 1.0, 0.8, 0.5, 0.05, 0.3).unwrap_err();
+    /// assert!(err.to_string().contains("rho"));
+    /// # Ok::<(), sail_core::SailError>(())
+    /// ```
     pub fn new(
         rho: f64,
         s: f64,

@@ -73,6 +73,15 @@ impl SolarPressure {
     /// # Errors
     /// [`SailError::InvalidArgument`] naming `distance_m` if it is not finite or not above the
     /// solar radius.
+    ///
+    /// # Examples
+    /// ```
+    /// use sail_core::{SolarPressure, AU_M};
+    /// let p = SolarPressure::finite_disk(4.56e-6)?;
+    /// assert!((p.pressure(AU_M)? - 4.56e-6).abs() < 1e-20);
+    /// assert!(p.pressure(1.0).is_err()); // inside the Sun
+    /// # Ok::<(), sail_core::SailError>(())
+    /// ```
     pub fn pressure(&self, distance_m: f64) -> Result<f64> {
         check_r(distance_m)?;
         Ok(match *self {

@@ -169,6 +169,14 @@ pub fn rot_z(angle: f64) -> Mat3 {
 ///
 /// # Errors
 /// As [`quadrant`].
+///
+/// # Examples
+/// ```
+/// let t = sail_core::shapes::four_quadrant(100.0, 0.04)?;
+/// assert!((t.j1.z - 1.0e4).abs() < 1e-6);          // eq 145: the projected area
+/// assert!((t.j2[(0, 0)] - 101.26).abs() < 0.005);  // eq 146
+/// # Ok::<(), sail_core::SailError>(())
+/// ```
 pub fn four_quadrant(side_m: f64, billow: f64) -> Result<SailTensors> {
     let q = quadrant(side_m, billow)?;
     let mut total = q.clone();
