@@ -46,6 +46,7 @@ pub mod optics;
 pub mod parametric;
 pub mod partials;
 pub mod pressure;
+pub mod propagation;
 pub mod sail;
 pub mod shapes;
 pub mod steering;

@@ -83,3 +83,76 @@ impl SteeringLaw for FixedSunAngle {
         "fixed_sun_angle"
     }
 }
+
+/// The locally optimal energy law of an ideal flat sail about the Sun (paper 000, eq 107, after
+/// McInnes): the sun-line angle that maximizes da/dt = (2a²/h)[e sin f F_r + (1 + e cos f) F_θ]
+/// for the ideal flat-sail force F_p = 2PA(cos³α, 0, sin α cos²α) (eq 106), i.e. the root of
+/// 0 = 2(1 + e cos f) − 6 e sin f tan α − 4(1 + e cos f) tan²α that gives the larger rate.
+/// Applied to any sail it points that sail as if it were flat and ideal (the comparison law of
+/// the paper's Figs 2–3). The central body of the [`LawContext`] must be the Sun.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct FlatSailMaxEnergy;
+
+impl FlatSailMaxEnergy {
+    /// The optimal α (rad, in (−π/2, π/2)) for 1 + e cos f = `one_plus_e_cos_f` (> 0: it is
+    /// p/r on any conic) and e sin f = `e_sin_f`.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `one_plus_e_cos_f` unless finite and > 0, or
+    /// `e_sin_f` unless finite.
+    pub fn sun_angle(one_plus_e_cos_f: f64, e_sin_f: f64) -> Result<f64> {
+        let (c, s) = (one_plus_e_cos_f, e_sin_f);
+        if !(c.is_finite() && c > 0.0) {
+            return Err(SailError::invalid(
+                "one_plus_e_cos_f",
+                "a finite number > 0 (p / r)",
+                c,
+            ));
+        }
+        crate::error::finite("e_sin_f", s)?;
+        // 2c T² + 3s T − c = 0: real roots of opposite sign (product −1/2), computed without
+        // cancellation.
+        let q = -0.5 * (3.0 * s + (9.0 * s * s + 8.0 * c * c).sqrt().copysign(s));
+        let rate = |t: f64| (s + c * t) / (1.0 + t * t).powf(1.5); // ∝ cos³α (s + c tan α)
+        let (t1, t2) = (q / (2.0 * c), -c / q);
+        Ok(if rate(t1) >= rate(t2) { t1 } else { t2 }.atan())
+    }
+
+    /// The optimal α for the osculating orbit of `ctx` (1 + e cos f = h²/(μr),
+    /// e sin f = h (r·v)/(μr)).
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `mu_m3_s2` unless finite and > 0, or `state` for
+    /// r = 0 or r ∥ v.
+    pub fn sun_angle_at(ctx: &LawContext) -> Result<f64> {
+        let mu = ctx.mu_m3_s2;
+        if !(mu.is_finite() && mu > 0.0) {
+            return Err(SailError::invalid(
+                "mu_m3_s2",
+                "a finite gravitational parameter > 0",
+                mu,
+            ));
+        }
+        let r = ctx.r_m.norm();
+        let h = ctx.r_m.cross(&ctx.v_m_s).norm();
+        if !(r > 0.0 && h > 0.0 && r.is_finite() && h.is_finite()) {
+            return Err(SailError::invalid(
+                "state",
+                "finite, non-zero r and v, not parallel",
+                [r, h],
+            ));
+        }
+        FlatSailMaxEnergy::sun_angle(h * h / (mu * r), h * ctx.r_m.dot(&ctx.v_m_s) / (mu * r))
+    }
+}
+
+impl SteeringLaw for FlatSailMaxEnergy {
+    fn body_to_inertial(&self, ctx: &LawContext) -> Result<Mat3> {
+        let alpha = FlatSailMaxEnergy::sun_angle_at(ctx)?;
+        let (r, th, h) = ctx.orbit_frame()?;
+        Ok(planar_body_to_inertial(&r, &th, &h, alpha))
+    }
+    fn name(&self) -> &str {
+        "flat_sail_max_energy"
+    }
+}

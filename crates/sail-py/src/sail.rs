@@ -10,6 +10,9 @@ use pyo3::prelude::*;
 use sail_core as core;
 use sail_core::{Validity, Vec3};
 
+/// Four arrays returned together.
+type Four<'py> = (Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>);
+
 /// Batches at least this long are evaluated with the GIL released.
 const DETACH_ABOVE: usize = 256;
 
@@ -311,12 +314,7 @@ impl Sail {
         delta: f64,
         distance_m: f64,
         validity: &str,
-    ) -> PyResult<(
-        Bound<'py, PyAny>,
-        Bound<'py, PyAny>,
-        Bound<'py, PyAny>,
-        Bound<'py, PyAny>,
-    )> {
+    ) -> PyResult<Four<'py>> {
         let p = self
             .inner
             .angle_partials(alpha, delta, distance_m, self::validity(validity)?)
