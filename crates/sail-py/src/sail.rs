@@ -11,7 +11,12 @@ use sail_core as core;
 use sail_core::{Validity, Vec3};
 
 /// Four arrays returned together.
-type Four<'py> = (Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>);
+type Four<'py> = (
+    Bound<'py, PyAny>,
+    Bound<'py, PyAny>,
+    Bound<'py, PyAny>,
+    Bound<'py, PyAny>,
+);
 
 /// Batches at least this long are evaluated with the GIL released.
 const DETACH_ABOVE: usize = 256;
