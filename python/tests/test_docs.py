@@ -40,3 +40,20 @@ def test_main_job_runs_and_saves_the_plot(tmp_path):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "R_K2  = [  0.       0.     -88.5367]" in res.stdout
     assert "at alpha = 0: |F| = 8.358247e-02 N" in res.stdout
+
+
+def test_heliocentric_study_example(tmp_path):
+    png = tmp_path / "study.png"
+    res = subprocess.run(
+        [sys.executable, str(ROOT / "examples" / "heliocentric_study.py"), "--out", str(png)],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    rows = {line.split()[0]: line.split() for line in res.stdout.splitlines() if line.split()[:1] in (["max_energy"], ["flat_sail"])}
+    assert set(rows) == {"max_energy", "flat_sail"}
+    a = {k: float(v[1]) for k, v in rows.items()}
+    # both laws raise the orbit to about 1.87 AU in a year; they differ by well under 0.1 %
+    assert all(1.8 < x < 1.95 for x in a.values())
+    assert abs(a["max_energy"] - a["flat_sail"]) < 1e-3 * a["flat_sail"]

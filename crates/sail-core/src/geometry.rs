@@ -84,7 +84,7 @@ impl NormalSet {
         };
         let half = normals
             .iter()
-            .map(|n| axis.dot(n).clamp(-1.0, 1.0).acos())
+            .map(|n| axis.cross(n).norm().atan2(axis.dot(n))) // accurate near 0, unlike acos
             .fold(0.0_f64, f64::max);
         NormalSet::Finite {
             normals: Arc::new(normals),
@@ -98,7 +98,7 @@ impl NormalSet {
     pub fn count_back_lit(&self, r_hat: &Vec3) -> usize {
         let cone_ok = |axis: &Vec3, half: f64| {
             // max over the cone of n·r = cos(max(0, φ − θ)), φ the angle between axis and r̂.
-            let phi = axis.dot(r_hat).clamp(-1.0, 1.0).acos();
+            let phi = axis.cross(r_hat).norm().atan2(axis.dot(r_hat));
             (phi - half).max(0.0).cos() <= LIT_TOLERANCE
         };
         match self {

@@ -41,6 +41,7 @@ pub mod error;
 pub mod evaluation;
 pub mod geometry;
 pub mod guidance;
+pub mod leo;
 pub mod mesh;
 pub mod optics;
 pub mod parametric;
@@ -78,9 +79,11 @@ pub fn skew(v: &Vec3) -> Mat3 {
 /// # Errors
 /// [`SailError::InvalidArgument`] for a zero, NaN or infinite vector.
 pub fn unit(name: &str, v: &Vec3) -> Result<Vec3> {
-    let n = v.norm();
-    if v.iter().all(|c| c.is_finite()) && n > 0.0 && n.is_finite() {
-        Ok(v / n)
+    let m = v.amax();
+    if v.iter().all(|c| c.is_finite()) && m > 0.0 {
+        // scaled by the largest component first: the squares neither under- nor overflow
+        let w = v / m;
+        Ok(w / w.norm())
     } else {
         Err(SailError::invalid(
             name,
@@ -88,4 +91,13 @@ pub fn unit(name: &str, v: &Vec3) -> Result<Vec3> {
             [v.x, v.y, v.z],
         ))
     }
+}
+
+/// Euclidean norm without under- or overflow of the squares (scaled by the largest component).
+pub fn norm_scaled(v: &Vec3) -> f64 {
+    let m = v.amax();
+    if m == 0.0 || !m.is_finite() {
+        return m;
+    }
+    m * (v / m).norm()
 }

@@ -6,6 +6,10 @@ use crate::tensors::SailTensors;
 use crate::Vec3;
 use std::path::Path;
 
+/// Vertex coordinates are limited to this magnitude so that the moment tensors (position ×
+/// area, ~coordinate³) stay finite.
+pub const MAX_COORDINATE_M: f64 = 1e100;
+
 /// A triangle mesh of the sail surface. The facet normal is `(v1 − v0) × (v2 − v0)` normalised:
 /// counter-clockwise winding seen from the Sun gives the sun-facing normal.
 #[derive(Debug, Clone, PartialEq)]
@@ -28,10 +32,13 @@ impl TriangleMesh {
             return Err(SailError::invalid("triangles", "at least one triangle", 0));
         }
         for (i, v) in vertices.iter().enumerate() {
-            if !v.iter().all(|x| x.is_finite()) {
+            if !v
+                .iter()
+                .all(|x| x.is_finite() && x.abs() <= MAX_COORDINATE_M)
+            {
                 return Err(SailError::invalid(
                     format!("vertices[{i}]"),
-                    "finite coordinates",
+                    format!("finite coordinates within ±{MAX_COORDINATE_M:e} m"),
                     [v.x, v.y, v.z],
                 ));
             }
@@ -51,7 +58,8 @@ impl TriangleMesh {
                 .norm_squared()
                 .max((c - a).norm_squared())
                 .max((c - b).norm_squared());
-            if cross.norm() <= 1e-12 * scale || scale == 0.0 || cross.norm().is_nan() {
+            let cn = crate::norm_scaled(&cross);
+            if cn.is_nan() || scale == 0.0 || cn <= 1e-12 * scale {
                 return Err(SailError::invalid(
                     format!("triangles[{j}]"),
                     "a non-degenerate triangle (three distinct, non-collinear vertices)",
@@ -93,7 +101,8 @@ impl TriangleMesh {
                 self.vertices[t[2]],
             );
             let cross = (b - a).cross(&(c - a));
-            let norm = cross.norm();
+            // validated non-degenerate: the scaled norm and normal are exact to rounding
+            let norm = crate::norm_scaled(&cross);
             f.normals.push(cross / norm);
             f.areas.push(0.5 * norm);
             f.centroids.push((a + b + c) / 3.0);

@@ -118,6 +118,20 @@ impl Sail {
     ) -> Result<ForceMoment> {
         let r = crate::unit("r_hat", r_hat)?;
         let p = self.pressure.pressure(distance_m)?;
+        if validity == Validity::Error {
+            // count over every part, so the error reports all back-lit facets
+            let back = self
+                .parts
+                .iter()
+                .map(|p| p.tensors.back_lit_count(&r))
+                .sum::<Result<usize>>()?;
+            if back > 0 {
+                return Err(SailError::NotLit {
+                    r_hat: [r.x, r.y, r.z],
+                    back_lit: back,
+                });
+            }
+        }
         let mut out = ForceMoment {
             force: Vec3::zeros(),
             moment: Vec3::zeros(),
@@ -126,16 +140,7 @@ impl Sail {
             let t = &part.tensors;
             let fm = match validity {
                 Validity::Unchecked => tensor_force_moment(t, &part.optics, &r),
-                Validity::Error => {
-                    let back = t.back_lit_count(&r)?;
-                    if back > 0 {
-                        return Err(SailError::NotLit {
-                            r_hat: [r.x, r.y, r.z],
-                            back_lit: back,
-                        });
-                    }
-                    tensor_force_moment(t, &part.optics, &r)
-                }
+                Validity::Error => tensor_force_moment(t, &part.optics, &r),
                 Validity::FacetSum => {
                     if t.back_lit_count(&r)? == 0 {
                         tensor_force_moment(t, &part.optics, &r)

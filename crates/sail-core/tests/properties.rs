@@ -7,10 +7,11 @@
 //! Every property compares two floating-point evaluations of one exact quantity. When both are
 //! sums of the same per-facet terms (in another order, or with the factors of a term multiplied
 //! in another order), the difference is bounded by about (n + c)·ε·Σ|term|, with ε = 1.1e-16,
-//! n ≤ 82 facets and c a few flops per term: below 1.5e-14·Σ|term|. So these are compared with
-//! [`REL`] = 1e-12 times the *scale* Σ|term| of the quantity, about 70 times the worst case and
-//! still far below the effect of any wrong or missing term (one facet of the soup contributes
-//! at least 1e-6 of the scale). The scales, computed from the soup itself:
+//! n ≤ 80 facets (two soups, or a soup and its mirror image) and c a few flops per term:
+//! below 1.5e-14·Σ|term|. So these are compared with [`REL`] = 1e-12 times the *scale* Σ|term|
+//! of the quantity, about 70 times the worst case and still far below the effect of any wrong
+//! or missing term (the smallest accepted triangle, 1.25e-3 m², is 2.5e-9 of the largest
+//! possible total area, 2500 times REL). The scales, computed from the soup itself:
 //! - force tensors J1, J2, J3: the total area A = Σ a_f (|n_i n_j …| ≤ 1);
 //! - moment tensors K2, K3, L: the lever area Σ a_f |c_f| (c_f the centroid), plus |R|·A when
 //!   a reference point R enters;
@@ -40,9 +41,10 @@ const REL: f64 = 1e-12;
 /// Absolute floor, as a fraction of the scale Σ|term|, for comparisons relative to the result.
 const FLOOR: f64 = 1e-14;
 /// Relative tolerance (to the scale) when a mesh is rebuilt from rotated or shifted vertices:
-/// the vertices are then rounded, which moves an edge e by ε·|v| (|v| ≤ 190 m) and the unit
-/// normal by up to ε·|v|·|e|/(2 a) ≤ ε·190/(MIN_SHAPE·MIN_EDGE) ≈ 4e-12, and the centroid by
-/// ε·|v|. 1e-9 leaves a wide margin and still catches any formula error (those are O(1)).
+/// the vertices are then rounded, which moves an edge e by ε·|v| (|v| ≤ 150·√3 ≈ 260 m after a
+/// shift of up to 100 m per axis) and the unit normal by up to ε·|v|·|e|/(2 a) ≤
+/// ε·260/(MIN_SHAPE·MIN_EDGE) ≈ 6e-12, and the centroid by ε·|v|. 1e-9 leaves a wide margin
+/// and still catches any formula error (those are O(1)).
 const REBUILD: f64 = 1e-9;
 /// 4 ≥ a1 + |a2| + a3 for every valid optics (a1 ≤ 2, |a2| ≤ 1, a3 ≤ 1): the force and moment
 /// per unit of tensor scale.
@@ -499,6 +501,12 @@ proptest! {
             close(&format!("K3[{i}][j][j] = -eps_ijk L_jk"), k3_ijj, -eps_l[i], tk)?;
         }
         close_vec("trace_last_two(J3) = J1", &t.j3.trace_last_two(), &t.j1, tj)?;
+        // The contractions of Tensor3 against a written-out sum, for a fixed unit r.
+        let r = Vec3::new(0.48, -0.6, 0.64);
+        let k3rr = Vec3::from_fn(|i, _| {
+            (0..3).map(|j| (0..3).map(|k| t.k3.get(i, j, k) * r[j] * r[k]).sum::<f64>()).sum()
+        });
+        close_vec("K3:rr", &t.k3.dot_last_two(&r), &k3rr, tk)?;
         // J1 itself against the soup (Σ a n̂ = ½ Σ (v1 − v0) × (v2 − v0)).
         let j1: Vec3 = soup.iter().map(|t| 0.5 * cross_of(t)).sum();
         close_vec("J1 = Σ a n", &t.j1, &j1, tj)?;
@@ -579,7 +587,8 @@ proptest! {
     /// tensors also equal the tensors of the rotated mesh, to REBUILD (the vertices are rounded).
     #[test]
     fn rotation_rotates_force_and_moment(
-        soup in soup(), o in optics(), q in rotation(), r in any_direction(), rl in lit_direction()
+        soup in soup(), o in optics(), q in rotation(), r in any_direction(), rl in lit_direction(),
+        big_r in point(100.0),
     ) {
         let t = tensors_of(&soup)?;
         let s = scale_of(&soup);
@@ -591,6 +600,17 @@ proptest! {
 
         let rebuilt = tensors_of(&transformed(&soup, |v| q * v))?;
         close_tensors("rotated tensors vs rotated mesh", &tr, &rebuilt, REBUILD * s.area, REBUILD * s.lever)?;
+
+        // About a reference point R ≠ 0, the reference point rotates with the body: the
+        // rotated tensors are those of the rotated mesh about q R. (The moment scale grows by
+        // |R|·A from the move.)
+        let k_scale = s.lever + big_r.norm() * s.area;
+        let tr_r = t.about(&big_r).and_then(|t| t.rotated(&q)).map_err(|e| fail("about/rotated", e))?;
+        let rebuilt_r = rebuilt.about(&(q * big_r)).map_err(|e| fail("about", e))?;
+        close_tensors("rotated tensors about R vs rotated mesh about qR", &tr_r, &rebuilt_r, REBUILD * s.area, REBUILD * k_scale)?;
+        let fm_r = tensor_force_moment(&t.about(&big_r).map_err(|e| fail("about", e))?, &o, &r);
+        let want = ForceMoment { force: q * fm_r.force, moment: q * fm_r.moment };
+        close_fm("rotated tensors about R", &tensor_force_moment(&tr_r, &o, &(q * r)), &want, REL, COEF * s.area, COEF * k_scale)?;
 
         // The regions rotate too: the same facets are back-lit for q r̂ as before for r̂.
         let count = |t: &SailTensors, r: &Vec3| t.back_lit_count(r).map_err(|e| fail("back_lit_count", e));
@@ -709,7 +729,10 @@ proptest! {
     /// `Validity::FacetSum` gives the facet sum (checked against `facet_sum` and against the
     /// physics written out here), relative criterion as for the lit case.
     #[test]
-    fn facet_sum_policy_when_back_lit(soup in soup(), o in optics(), r in direction_near(Vec3::x(), 30_f64.to_radians())) {
+    fn facet_sum_policy_when_back_lit(
+        soup in soup(), o in optics(), r in direction_near(Vec3::x(), 30_f64.to_radians()),
+        big_r in point(100.0), q in rotation(),
+    ) {
         let mut soup = soup;
         let c = Vec3::new(10.0, -5.0, 3.0);
         soup.push([c, c + Vec3::new(5.0, 0.0, -5.0), c + Vec3::new(0.0, 5.0, 0.0)]);
@@ -739,5 +762,23 @@ proptest! {
         close_fm_relative("FacetSum vs facet_sum", &got, &sum, fs, ms)?;
         let physics = scaled(reference_sum(&soup, &o, &r), p);
         close_fm_relative("FacetSum vs the physics", &got, &physics, fs, ms)?;
+
+        // About a reference point R the fallback's moment is taken about R: M − R × F. The
+        // moment scale grows by |R|·A.
+        let ms_r = p * COEF * (s.lever + big_r.norm() * s.area);
+        let sail_r = sail_of(&t.about(&big_r).map_err(|e| fail("about", e))?, &o)?;
+        let got_r = eval(&sail_r, &r, Validity::FacetSum)?;
+        let want_r = scaled(facet_sum(&mesh.facets(), &o, &r, &big_r), p);
+        close_fm_relative("FacetSum about R vs facet_sum about R", &got_r, &want_r, fs, ms_r)?;
+        let moved = ForceMoment { force: physics.force, moment: physics.moment - big_r.cross(&physics.force) };
+        close_fm("FacetSum about R vs the physics moved to R", &got_r, &moved, REL, fs, ms_r)?;
+
+        // Rotated tensors keep rotated facets (normals and centroids): the fallback for q r̂
+        // is q times the fallback for r̂. Rotating the facets rounds each normal and centroid
+        // (3-term dot products), so REL·(|want| + scale).
+        let sail_q = sail_of(&t.rotated(&q).map_err(|e| fail("rotated", e))?, &o)?;
+        let got_q = eval(&sail_q, &(q * r), Validity::FacetSum)?;
+        let want_q = ForceMoment { force: q * got.force, moment: q * got.moment };
+        close_fm("FacetSum of rotated tensors", &got_q, &want_q, REL, fs, ms)?;
     }
 }

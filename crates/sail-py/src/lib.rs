@@ -4,6 +4,7 @@
 mod convert;
 mod errors;
 mod guidance;
+mod leo;
 mod optics;
 mod propagation;
 mod sail;
@@ -21,6 +22,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<sail::Sail>()?;
     guidance::register(m)?;
     propagation::register(m)?;
+    leo::register(m)?;
     m.add(
         "InvalidInputError",
         py.get_type::<errors::InvalidInputError>(),

@@ -1,0 +1,168 @@
+//! Gauss' variational equations: element rates from a perturbing acceleration given in r,θ,h
+//! or in t,n,h (paper 001 eqs 15 and 17 and the rest of the set; Battin 1999 §10.5, Walker,
+//! Ireland & Owens 1985 for the equinoctial form).
+
+use super::elements::{Equinoctial, Keplerian, E_CIRCULAR};
+use super::{finite_vec, positive};
+use crate::error::Result;
+use crate::Vec3;
+
+/// Rates of the classical elements, per second (a in m/s). The rates of ω and f (and of M)
+/// are `None` for a circular orbit (e < [`E_CIRCULAR`]) and that of Ω (and ω) for an equatorial
+/// one (sin i < 1e-14), where these elements are undefined; use [`equinoctial_rates`] there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KeplerianRates {
+    /// da/dt, m/s.
+    pub a: f64,
+    /// de/dt, 1/s.
+    pub e: f64,
+    /// di/dt, rad/s (eq 15).
+    pub i: f64,
+    /// dΩ/dt, rad/s.
+    pub raan: Option<f64>,
+    /// dω/dt, rad/s.
+    pub argp: Option<f64>,
+    /// df/dt (true anomaly, including the Keplerian motion h/r²), rad/s.
+    pub true_anomaly: Option<f64>,
+    /// dM/dt (mean anomaly, including the mean motion n), rad/s.
+    pub mean_anomaly: Option<f64>,
+    /// dθ/dt with θ = ω + f (argument of latitude), rad/s; regular at e = 0.
+    pub argument_of_latitude: Option<f64>,
+}
+
+/// Rates of the modified equinoctial elements (p in m/s, L including the Keplerian motion).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EquinoctialRates {
+    /// dp/dt, m/s.
+    pub p: f64,
+    /// df/dt, 1/s.
+    pub f: f64,
+    /// dg/dt, 1/s.
+    pub g: f64,
+    /// dh/dt, 1/s.
+    pub h: f64,
+    /// dk/dt, 1/s.
+    pub k: f64,
+    /// dL/dt, rad/s.
+    pub l: f64,
+}
+
+/// The r,θ,h components of an acceleration given in t,n,h, on the orbit `el`: with the
+/// flight-path angle γ, tan γ = e sin f / (1 + e cos f), a_r = a_t sin γ − a_n cos γ,
+/// a_θ = a_t cos γ + a_n sin γ.
+pub fn tnh_to_rth(el: &Keplerian, a_tnh: &Vec3) -> Vec3 {
+    let (sf, cf) = el.true_anomaly.sin_cos();
+    let (vr, vt) = (el.e * sf, 1.0 + el.e * cf);
+    let vn = vr.hypot(vt);
+    let (sg, cg) = (vr / vn, vt / vn);
+    Vec3::new(
+        a_tnh.x * sg - a_tnh.y * cg,
+        a_tnh.x * cg + a_tnh.y * sg,
+        a_tnh.z,
+    )
+}
+
+/// Classical element rates for the acceleration `a_rth` (m/s², r,θ,h) on the orbit `el`
+/// about a body with parameter `mu` (m³/s²). With p = a(1 − e²), h = √(μp), r = p/(1 + e cos f),
+/// θ = ω + f:
+///
+/// - da/dt = (2a²/h)(e sin f a_r + (p/r) a_θ)
+/// - de/dt = (1/h)(p sin f a_r + ((p + r) cos f + r e) a_θ)
+/// - di/dt = (r cos θ / h) a_h (eq 15)
+/// - dΩ/dt = r sin θ a_h / (h sin i)
+/// - dω/dt = (−p cos f a_r + (p + r) sin f a_θ)/(h e) − r sin θ cos i a_h / (h sin i)
+/// - df/dt = h/r² + (p cos f a_r − (p + r) sin f a_θ)/(h e)
+/// - dM/dt = n + (b/(a h e))((p cos f − 2 r e) a_r − (p + r) sin f a_θ), b = a√(1 − e²)
+///
+/// # Errors
+/// [`crate::SailError::InvalidArgument`] naming `mu` (not > 0), `a_rth` (not finite) or an
+/// element out of range (see [`Keplerian::new`]).
+pub fn keplerian_rates_rth(el: &Keplerian, mu: f64, a_rth: &Vec3) -> Result<KeplerianRates> {
+    positive("mu", mu)?;
+    finite_vec("a_rth", a_rth)?;
+    let el = Keplerian::new(el.a, el.e, el.i, el.raan, el.argp, el.true_anomaly)?;
+    let (ar, at, ah) = (a_rth.x, a_rth.y, a_rth.z);
+    let (a, e) = (el.a, el.e);
+    let p = el.semi_latus_rectum();
+    let h = (mu * p).sqrt();
+    let (sf, cf) = el.true_anomaly.sin_cos();
+    let r = p / (1.0 + e * cf);
+    let th = el.argument_of_latitude();
+    let (sth, cth) = th.sin_cos();
+    let (si, ci) = el.i.sin_cos();
+    let equatorial = si < 1e-14;
+    let circular = e < E_CIRCULAR;
+    let node = (!equatorial).then(|| r * sth * ah / (h * si));
+    let peri_in_plane = (-p * cf * ar + (p + r) * sf * at) / (h * e);
+    let argp = match (circular, node) {
+        (false, Some(nd)) => Some(peri_in_plane - nd * ci),
+        _ => None,
+    };
+    let f_rate = (!circular).then(|| h / (r * r) + (p * cf * ar - (p + r) * sf * at) / (h * e));
+    let n = (mu / (a * a * a)).sqrt();
+    let b = a * (1.0 - e * e).sqrt();
+    let m_rate = (!circular)
+        .then(|| n + b / (a * h * e) * ((p * cf - 2.0 * r * e) * ar - (p + r) * sf * at));
+    // θ̇ = h/r² − r sin θ cos i a_h / (h sin i): the in-plane 1/e terms of ω̇ and ḟ cancel.
+    let theta_rate = node.map(|nd| h / (r * r) - nd * ci);
+    Ok(KeplerianRates {
+        a: 2.0 * a * a / h * (e * sf * ar + p / r * at),
+        e: (p * sf * ar + ((p + r) * cf + r * e) * at) / h,
+        i: r * cth / h * ah,
+        raan: node,
+        argp,
+        true_anomaly: f_rate,
+        mean_anomaly: m_rate,
+        argument_of_latitude: theta_rate,
+    })
+}
+
+/// Classical element rates for an acceleration given in t,n,h (converted with [`tnh_to_rth`]).
+/// In this frame da/dt = 2a²v a_t / μ (eq 17) and di/dt = (r cos θ / h) a_h (eq 15).
+///
+/// # Errors
+/// As [`keplerian_rates_rth`], naming `a_tnh`.
+pub fn keplerian_rates_tnh(el: &Keplerian, mu: f64, a_tnh: &Vec3) -> Result<KeplerianRates> {
+    finite_vec("a_tnh", a_tnh)?;
+    keplerian_rates_rth(el, mu, &tnh_to_rth(el, a_tnh))
+}
+
+/// Modified-equinoctial element rates (Walker, Ireland & Owens 1985) for `a_rth` (r,θ,h).
+/// With w = 1 + f cos L + g sin L, s² = 1 + h² + k², q = √(p/μ):
+/// ṗ = 2p q a_θ / w; ḟ = q[a_r sin L + ((w + 1) cos L + f) a_θ / w − (h sin L − k cos L) g a_h / w];
+/// ġ = q[−a_r cos L + ((w + 1) sin L + g) a_θ / w + (h sin L − k cos L) f a_h / w];
+/// ḣ = q s² cos L a_h / (2w); k̇ = q s² sin L a_h / (2w);
+/// L̇ = √(μp)(w/p)² + q (h sin L − k cos L) a_h / w. Regular at e = 0 and i = 0.
+///
+/// # Errors
+/// [`crate::SailError::InvalidArgument`] naming `mu` or `p` (not > 0) or `a_rth` (not finite).
+pub fn equinoctial_rates(el: &Equinoctial, mu: f64, a_rth: &Vec3) -> Result<EquinoctialRates> {
+    positive("mu", mu)?;
+    positive("p", el.p)?;
+    finite_vec("a_rth", a_rth)?;
+    let (ar, at, ah) = (a_rth.x, a_rth.y, a_rth.z);
+    let Equinoctial { p, f, g, h, k, l } = *el;
+    let (sl, cl) = l.sin_cos();
+    let w = 1.0 + f * cl + g * sl;
+    let s2 = 1.0 + h * h + k * k;
+    let q = (p / mu).sqrt();
+    let z = h * sl - k * cl;
+    Ok(EquinoctialRates {
+        p: 2.0 * p * q * at / w,
+        f: q * (ar * sl + ((w + 1.0) * cl + f) * at / w - z * g * ah / w),
+        g: q * (-ar * cl + ((w + 1.0) * sl + g) * at / w + z * f * ah / w),
+        h: q * s2 * cl * ah / (2.0 * w),
+        k: q * s2 * sl * ah / (2.0 * w),
+        l: (mu * p).sqrt() * (w / p).powi(2) + q * z * ah / w,
+    })
+}
+
+/// The rate of the pericentre radius a(1 − e) (m/s): (1 − e) da/dt − a de/dt, for `a_rth`.
+/// The paper (§V) suggests d(a(1 − e))/dt ≥ 0 as the constraint for eccentric orbits.
+///
+/// # Errors
+/// As [`keplerian_rates_rth`].
+pub fn perigee_radius_rate(el: &Keplerian, mu: f64, a_rth: &Vec3) -> Result<f64> {
+    let r = keplerian_rates_rth(el, mu, a_rth)?;
+    Ok((1.0 - el.e) * r.a - el.a * r.e)
+}

@@ -1,0 +1,125 @@
+//! The paper's spacecraft: a flat plate under SRP (eqs 11–14) and free-molecular flow
+//! (eqs 4–10), accelerations in t,n,h.
+
+use super::aero::FreeMolecular;
+use super::{finite_vec, positive};
+use crate::error::{Result, SailError};
+use crate::Vec3;
+
+/// A flat plate with characteristic acceleration `a0` (eq 13), area-to-mass ratio and
+/// gas–surface parameters. `a0` and `area_to_mass` are independent inputs, as in the paper
+/// (which derives A/m from a0 with η = 0.85, P = 4.56e-6 N/m²; see
+/// [`super::srp::area_to_mass_from_a0`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlatPlate {
+    /// Characteristic SRP acceleration a0 = 2ηPA/m, m/s² (≥ 0).
+    pub a0: f64,
+    /// Area-to-mass ratio A/m, m²/kg (> 0).
+    pub area_to_mass: f64,
+    /// The gas–surface parameters.
+    pub gas: FreeMolecular,
+}
+
+impl FlatPlate {
+    /// A validated plate.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `a0` (not finite, < 0), `area_to_mass` (not > 0) or
+    /// a gas parameter (see [`FreeMolecular::new`]).
+    pub fn new(a0: f64, area_to_mass: f64, gas: FreeMolecular) -> Result<Self> {
+        if !(a0.is_finite() && a0 >= 0.0) {
+            return Err(SailError::invalid(
+                "a0",
+                "a finite acceleration ≥ 0 m/s²",
+                a0,
+            ));
+        }
+        positive("area_to_mass", area_to_mass)?;
+        let gas = FreeMolecular::new(gas.sigma_n, gas.sigma_t, gas.vb_over_v)?;
+        Ok(FlatPlate {
+            a0,
+            area_to_mass,
+            gas,
+        })
+    }
+
+    /// SRP acceleration (m/s²) for the plate normal `normal` and the spacecraft-to-Sun unit
+    /// vector `sun`, both in t,n,h (eq 12 with the sun-facing side, see
+    /// [`super::srp::flat_plate_srp`]).
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `normal` or `sun` (zero, not finite).
+    pub fn srp_acceleration(&self, normal: &Vec3, sun: &Vec3) -> Result<Vec3> {
+        super::srp::flat_plate_srp(self.a0, normal, sun)
+    }
+
+    /// Aerodynamic acceleration (m/s², t,n,h) moving at `speed` (m/s) along t̂ through gas of
+    /// `density` (kg/m³): ½ρv²(A/m)(c_L L̂ + c_D D̂) (eqs 4–10; the paper's flow along the
+    /// orbital velocity).
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `normal` (zero, not finite), `density` (not finite,
+    /// < 0) or `speed` (not finite, < 0).
+    pub fn aero_acceleration(&self, normal: &Vec3, density: f64, speed: f64) -> Result<Vec3> {
+        if !(speed.is_finite() && speed >= 0.0) {
+            return Err(SailError::invalid("speed", "a finite speed ≥ 0 m/s", speed));
+        }
+        if speed == 0.0 {
+            check_density(density)?;
+            crate::unit("normal", normal)?;
+            return Ok(Vec3::zeros());
+        }
+        self.aero_acceleration_relative(normal, density, &Vec3::new(speed, 0.0, 0.0))
+    }
+
+    /// Aerodynamic acceleration (m/s²) for the velocity `velocity` relative to the atmosphere
+    /// (m/s, same frame as `normal`; e.g. from [`super::frames::relative_velocity`] for a
+    /// co-rotating atmosphere): the flow direction is v̂ instead of t̂.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `normal` (zero, not finite), `density` (not finite,
+    /// < 0) or `velocity` (not finite). A zero velocity gives zero.
+    pub fn aero_acceleration_relative(
+        &self,
+        normal: &Vec3,
+        density: f64,
+        velocity: &Vec3,
+    ) -> Result<Vec3> {
+        check_density(density)?;
+        let n = crate::unit("normal", normal)?;
+        finite_vec("velocity", velocity)?;
+        let v = velocity.norm();
+        if v == 0.0 {
+            return Ok(Vec3::zeros());
+        }
+        let t = velocity / v;
+        let q = 0.5 * density * v * v * self.area_to_mass;
+        Ok(q * self.gas.coefficient_vector(&n, &t))
+    }
+
+    /// The total non-gravitational acceleration of eq 2, a_aero + a_SRP (m/s², t,n,h).
+    ///
+    /// # Errors
+    /// As [`FlatPlate::srp_acceleration`] and [`FlatPlate::aero_acceleration`].
+    pub fn acceleration(
+        &self,
+        normal: &Vec3,
+        sun: &Vec3,
+        density: f64,
+        speed: f64,
+    ) -> Result<Vec3> {
+        Ok(self.srp_acceleration(normal, sun)? + self.aero_acceleration(normal, density, speed)?)
+    }
+}
+
+fn check_density(density: f64) -> Result<f64> {
+    if density.is_finite() && density >= 0.0 {
+        Ok(density)
+    } else {
+        Err(SailError::invalid(
+            "density",
+            "a finite density ≥ 0 kg/m³",
+            density,
+        ))
+    }
+}
