@@ -80,12 +80,7 @@ impl PlanarRange {
 fn planar_limit(sail: &Sail, dir: f64) -> Result<f64> {
     let lit = |a: f64| -> Result<bool> {
         let r = gnomonic_direction(dir * a.tan(), 0.0);
-        Ok(sail
-            .parts()
-            .iter()
-            .map(|p| p.tensors.back_lit_count(&r))
-            .sum::<Result<usize>>()?
-            == 0)
+        Ok(sail.back_lit_count(&r)? == 0)
     };
     if !lit(0.0)? {
         return Err(SailError::invalid(
@@ -257,12 +252,7 @@ fn maximize_sphere(
 ) -> Result<(f64, f64, f64)> {
     let valid = |x: f64, y: f64| -> Result<bool> {
         let r = gnomonic_direction(x, y);
-        Ok(sail
-            .parts()
-            .iter()
-            .map(|p| p.tensors.back_lit_count(&r))
-            .sum::<Result<usize>>()?
-            == 0)
+        Ok(sail.back_lit_count(&r)? == 0)
     };
     let f = |x: f64, y: f64| -> Result<f64> {
         if !valid(x, y)? {

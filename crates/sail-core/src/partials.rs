@@ -408,17 +408,7 @@ impl Sail {
     fn checked_direction(&self, r_hat: &Vec3, validity: Validity) -> Result<Vec3> {
         let r = crate::unit("r_hat", r_hat)?;
         if validity != Validity::Unchecked {
-            let back: usize = self
-                .parts()
-                .iter()
-                .map(|p| p.tensors.back_lit_count(&r))
-                .sum::<Result<usize>>()?;
-            if back > 0 {
-                return Err(SailError::NotLit {
-                    r_hat: [r.x, r.y, r.z],
-                    back_lit: back,
-                });
-            }
+            self.ensure_lit(&r)?;
         }
         Ok(r)
     }

@@ -119,18 +119,7 @@ impl Sail {
         let r = crate::unit("r_hat", r_hat)?;
         let p = self.pressure.pressure(distance_m)?;
         if validity == Validity::Error {
-            // count over every part, so the error reports all back-lit facets
-            let back = self
-                .parts
-                .iter()
-                .map(|p| p.tensors.back_lit_count(&r))
-                .sum::<Result<usize>>()?;
-            if back > 0 {
-                return Err(SailError::NotLit {
-                    r_hat: [r.x, r.y, r.z],
-                    back_lit: back,
-                });
-            }
+            self.ensure_lit(&r)?;
         }
         let mut out = ForceMoment {
             force: Vec3::zeros(),
@@ -167,6 +156,34 @@ impl Sail {
         out.force *= p;
         out.moment *= p;
         Ok(out)
+    }
+
+    /// Back-lit facets (or normal samples) of every part for the Sun direction `r_hat`.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] for a zero or non-finite `r_hat`.
+    pub fn back_lit_count(&self, r_hat: &Vec3) -> Result<usize> {
+        self.parts
+            .iter()
+            .map(|p| p.tensors.back_lit_count(r_hat))
+            .sum()
+    }
+
+    /// `Ok(())` when the tensor model is valid for `r_hat`, else [`SailError::NotLit`] with
+    /// the back-lit count over all parts.
+    ///
+    /// # Errors
+    /// [`SailError::NotLit`]; [`SailError::InvalidArgument`] for a bad `r_hat`.
+    pub fn ensure_lit(&self, r_hat: &Vec3) -> Result<()> {
+        let back = self.back_lit_count(r_hat)?;
+        if back > 0 {
+            let r = crate::unit("r_hat", r_hat)?;
+            return Err(SailError::NotLit {
+                r_hat: [r.x, r.y, r.z],
+                back_lit: back,
+            });
+        }
+        Ok(())
     }
 
     /// Force, N, body frame (eq 10), checked for validity ([`Validity::Error`]).

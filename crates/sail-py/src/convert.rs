@@ -219,3 +219,17 @@ pub fn stacked_out<'py>(
         array_out(py, &s, data)
     }
 }
+
+/// The validity policy from its Python name.
+pub fn validity(v: &str) -> PyResult<sail_core::Validity> {
+    match v {
+        "error" => Ok(sail_core::Validity::Error),
+        "facet_sum" => Ok(sail_core::Validity::FacetSum),
+        "unchecked" => Ok(sail_core::Validity::Unchecked),
+        _ => Err(invalid(
+            "validity",
+            "\"error\", \"facet_sum\" or \"unchecked\"",
+            v,
+        )),
+    }
+}

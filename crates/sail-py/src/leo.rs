@@ -11,7 +11,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use sail_core as core;
 use sail_core::leo as l;
-use sail_core::{SailError, Validity, Vec3};
+use sail_core::{SailError, Vec3};
 
 /// Prefixes the batch row to the argument name of an error.
 fn row_error(e: SailError, row: usize, single: bool) -> SailError {
@@ -86,19 +86,6 @@ fn fit(v: Vec<f64>, single: bool, n: usize, name: &str) -> PyResult<Vec<f64>> {
             &format!("a number or an array of length {n}"),
             format!("length {}", v.len()),
         ))
-    }
-}
-
-fn validity(v: &str) -> PyResult<Validity> {
-    match v {
-        "error" => Ok(Validity::Error),
-        "facet_sum" => Ok(Validity::FacetSum),
-        "unchecked" => Ok(Validity::Unchecked),
-        _ => Err(invalid(
-            "validity",
-            "\"error\", \"facet_sum\" or \"unchecked\"",
-            v,
-        )),
     }
 }
 
@@ -704,7 +691,7 @@ fn aero_force_moment<'py>(
     validity: &str,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
     let model = l::TensorAero::new(gas(sigma_n, sigma_t, vb_over_v)?);
-    let pol = self::validity(validity)?;
+    let pol = crate::convert::validity(validity)?;
     let (vs, single) = vectors(velocity, "velocity")?;
     let (rho, s2) = scalars(density, "density")?;
     let rho = fit(rho, s2, vs.len(), "density")?;

@@ -10,24 +10,11 @@ use pyo3::types::PyDict;
 use sail_core as core;
 use sail_core::propagation::{self as prop, DAY_S, MU_SUN_M3_S2};
 use sail_core::steering::{FixedSunAngle, FlatSailMaxEnergy, SteeringLaw};
-use sail_core::{Validity, Vec3};
+use sail_core::Vec3;
 use std::sync::Arc;
 
 /// The law names `heliocentric_run` accepts, for the error message.
 const LAWS: &str = "\"max_energy\", \"max_energy_3d\", \"flat_sail\" or \"fixed\"";
-
-fn validity(v: &str) -> PyResult<Validity> {
-    match v {
-        "error" => Ok(Validity::Error),
-        "facet_sum" => Ok(Validity::FacetSum),
-        "unchecked" => Ok(Validity::Unchecked),
-        _ => Err(invalid(
-            "validity",
-            "\"error\", \"facet_sum\" or \"unchecked\"",
-            v,
-        )),
-    }
-}
 
 fn steering_law(
     law: &str,
@@ -210,7 +197,7 @@ fn heliocentric_run(
             sample_days,
         ));
     }
-    let validity = self::validity(validity)?;
+    let validity = crate::convert::validity(validity)?;
     let initial = match (r0_m, v0_m_s) {
         (None, None) => None,
         (Some(r), Some(v)) => {

@@ -3,12 +3,12 @@
 use crate::convert::{
     array_out, distances, mat_out, stacked_out, vec_out, vecs_out, vector, vectors,
 };
-use crate::errors::{invalid, IntoPy};
+use crate::errors::IntoPy;
 use crate::optics::{Optics, SolarPressure};
 use crate::tensors::SailTensors;
 use pyo3::prelude::*;
 use sail_core as core;
-use sail_core::{Validity, Vec3};
+use sail_core::Vec3;
 
 /// Four arrays returned together.
 type Four<'py> = (
@@ -20,19 +20,6 @@ type Four<'py> = (
 
 /// Batches at least this long are evaluated with the GIL released.
 const DETACH_ABOVE: usize = 256;
-
-fn validity(v: &str) -> PyResult<Validity> {
-    match v {
-        "error" => Ok(Validity::Error),
-        "facet_sum" => Ok(Validity::FacetSum),
-        "unchecked" => Ok(Validity::Unchecked),
-        _ => Err(invalid(
-            "validity",
-            "\"error\", \"facet_sum\" or \"unchecked\"",
-            v,
-        )),
-    }
-}
 
 /// A sail: parts (tensors with their optics) and a solar pressure model.
 #[pyclass(module = "solarsail._native", name = "Sail", frozen, from_py_object)]
@@ -170,7 +157,7 @@ impl Sail {
         distance_m: &Bound<'py, PyAny>,
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let v = self::validity(validity)?;
+        let v = crate::convert::validity(validity)?;
         let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
             Ok(s.evaluate(r, d, v)?.force)
         })?;
@@ -186,7 +173,7 @@ impl Sail {
         distance_m: &Bound<'py, PyAny>,
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let v = self::validity(validity)?;
+        let v = crate::convert::validity(validity)?;
         let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
             Ok(s.evaluate(r, d, v)?.moment)
         })?;
@@ -202,7 +189,7 @@ impl Sail {
         distance_m: &Bound<'py, PyAny>,
         validity: &str,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-        let v = self::validity(validity)?;
+        let v = crate::convert::validity(validity)?;
         let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| s.evaluate(r, d, v))?;
         let f: Vec<Vec3> = out.iter().map(|x| x.force).collect();
         let m: Vec<Vec3> = out.iter().map(|x| x.moment).collect();
@@ -219,7 +206,7 @@ impl Sail {
         point: &Bound<'py, PyAny>,
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let v = self::validity(validity)?;
+        let v = crate::convert::validity(validity)?;
         let p = vector(point, "point")?;
         let (out, single) =
             self.batch(py, r_hat, distance_m, |s, r, d| s.moment_about(r, d, &p, v))?;
@@ -235,7 +222,7 @@ impl Sail {
         distance_m: &Bound<'py, PyAny>,
         validity: &str,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-        let v = self::validity(validity)?;
+        let v = crate::convert::validity(validity)?;
         let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
             s.centre_of_pressure_line(r, d, v)
         })?;
@@ -253,7 +240,7 @@ impl Sail {
         distance_m: &Bound<'py, PyAny>,
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let v = self::validity(validity)?;
+        let v = crate::convert::validity(validity)?;
         let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
             Ok(mat_rows(&s.direction_jacobians(r, d, v)?.force))
         })?;
@@ -269,7 +256,7 @@ impl Sail {
         distance_m: &Bound<'py, PyAny>,
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let v = self::validity(validity)?;
+        let v = crate::convert::validity(validity)?;
         let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
             Ok(mat_rows(&s.direction_jacobians(r, d, v)?.moment))
         })?;
@@ -286,7 +273,7 @@ impl Sail {
         part: usize,
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let v = self::validity(validity)?;
+        let v = crate::convert::validity(validity)?;
         let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
             Ok(rows36(&s.optics_jacobians(r, d, part, v)?.0))
         })?;
@@ -303,7 +290,7 @@ impl Sail {
         part: usize,
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let v = self::validity(validity)?;
+        let v = crate::convert::validity(validity)?;
         let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
             Ok(rows36(&s.optics_jacobians(r, d, part, v)?.1))
         })?;
@@ -322,7 +309,12 @@ impl Sail {
     ) -> PyResult<Four<'py>> {
         let p = self
             .inner
-            .angle_partials(alpha, delta, distance_m, self::validity(validity)?)
+            .angle_partials(
+                alpha,
+                delta,
+                distance_m,
+                crate::convert::validity(validity)?,
+            )
             .py()?;
         Ok((
             vec_out(py, &p[0]),
@@ -341,7 +333,7 @@ impl Sail {
         distance_m: &Bound<'py, PyAny>,
         validity: &str,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-        let v = self::validity(validity)?;
+        let v = crate::convert::validity(validity)?;
         let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
             s.distance_partials(r, d, v)
         })?;
@@ -368,7 +360,7 @@ impl Sail {
                 &vector(r_hat, "r_hat")?,
                 distance_m,
                 part,
-                self::validity(validity)?,
+                crate::convert::validity(validity)?,
             )
             .py()?;
         let d = pyo3::types::PyDict::new(py);
@@ -432,7 +424,7 @@ impl Sail {
                 &vector(r_hat, "r_hat")?,
                 distance_m,
                 part,
-                self::validity(validity)?,
+                crate::convert::validity(validity)?,
             )
             .py()?;
         Ok((mat_out(py, &a), mat_out(py, &b), mat_out(py, &c)))
