@@ -398,6 +398,51 @@ fn tensor_partials_are_exact_for_the_linear_model() {
             assert!((fa[i] - f0[i] - h * tp.d_j3_unique[i][u]).abs() < tol);
         }
     }
+    // Second route, through the generic evaluation itself: the model is linear in the tensors,
+    // so evaluating it on a tensor set with a single unit entry gives that entry's partial
+    // exactly (no step), for every entry of every tensor.
+    let zero = SailTensors::from_parts(
+        Vec3::zeros(),
+        sail_core::Mat3::zeros(),
+        sail_core::Tensor3::zeros(),
+        sail_core::Mat3::zeros(),
+        sail_core::Tensor3::zeros(),
+        sail_core::Mat3::zeros(),
+        Vec3::zeros(),
+        Vec::new(),
+    )
+    .unwrap();
+    let exact = 1e-15 * f0.norm().max(m0.norm());
+    for k in 0..3 {
+        let mut u = zero.clone();
+        u.j1[k] = 1.0;
+        let (f, _) = eval(&u);
+        for i in 0..3 {
+            assert!((f[i] - tp.d_j1[i][k]).abs() < exact);
+        }
+        for l in 0..3 {
+            let (mut a, mut b, mut c) = (zero.clone(), zero.clone(), zero.clone());
+            a.j2[(k, l)] = 1.0;
+            b.k2[(k, l)] = 1.0;
+            c.l[(k, l)] = 1.0;
+            let ((fa, _), (_, mb), (_, mc)) = (eval(&a), eval(&b), eval(&c));
+            for i in 0..3 {
+                assert!((fa[i] - tp.d_j2[i][k][l]).abs() < exact);
+                assert!((mb[i] - tp.d_k2[i][k][l]).abs() < exact);
+                assert!((mc[i] - tp.d_l[i][k][l]).abs() < exact);
+            }
+            for m in 0..3 {
+                let (mut a, mut b) = (zero.clone(), zero.clone());
+                a.j3.data[k][l][m] = 1.0;
+                b.k3.data[k][l][m] = 1.0;
+                let ((fa, _), (_, mb)) = (eval(&a), eval(&b));
+                for i in 0..3 {
+                    assert!((fa[i] - tp.d_j3[i][k][l][m]).abs() < exact);
+                    assert!((mb[i] - tp.d_k3[i][k][l][m]).abs() < exact);
+                }
+            }
+        }
+    }
     // Euler's theorem for the linear terms: Σ ∂F/∂J2_kl J2_kl is the a2 term of F
     let mut s = Vec3::zeros();
     for i in 0..3 {
@@ -437,6 +482,13 @@ fn centre_partials_by_differences() {
                     .unwrap()
             };
             let fd = (shifted(1.0) - shifted(-1.0)) / (2.0 * h);
+            // second route: the reduced moment is linear in each centre, so a unit shift
+            // gives the column exactly
+            let unit_shift = (shifted(1.0 / h) - shifted(0.0)) / 1.0;
+            assert!(
+                close(&d.column(k).into_owned(), &unit_shift, 1e-9, d.norm()),
+                "centre {which} column {k} (linear)"
+            );
             assert!(
                 close(&d.column(k).into_owned(), &fd, 1e-9, d.norm()),
                 "centre {which} column {k}"
