@@ -70,7 +70,19 @@ pub enum NormalSet {
         bound_axis: Vec3,
         /// Half-angle of that cone, radians (may exceed π/2, then the pre-test never passes).
         bound_half_angle: f64,
+        /// (sin, cos) of `bound_half_angle`, kept so the pre-test needs no trigonometry.
+        bound_sin_cos: (f64, f64),
     },
+}
+
+/// `true` when every unit vector within the half-angle θ (given as (sin θ, cos θ)) of `axis`
+/// has n·r̂ ≤ [`LIT_TOLERANCE`]: the largest n·r̂ over the cone is cos(φ − θ) when the angle φ
+/// between axis and r̂ exceeds θ (and 1 otherwise).
+fn cone_faces_away(axis: &Vec3, (sin_t, cos_t): (f64, f64), r_hat: &Vec3) -> bool {
+    let c = axis.dot(r_hat);
+    let s = axis.cross(r_hat).norm();
+    // φ > θ  ⟺  sin(φ − θ) > 0;  then max n·r̂ = cos(φ − θ)
+    s * cos_t - c * sin_t > 0.0 && c * cos_t + s * sin_t <= LIT_TOLERANCE
 }
 
 impl NormalSet {
@@ -90,25 +102,24 @@ impl NormalSet {
             normals: Arc::new(normals),
             bound_axis: axis,
             bound_half_angle: half,
+            bound_sin_cos: half.sin_cos(),
         }
     }
 
     /// How many normals are lit from behind for the Sun direction `r_hat` (unit). A cone that
     /// is not entirely facing the Sun counts as one.
     pub fn count_back_lit(&self, r_hat: &Vec3) -> usize {
-        let cone_ok = |axis: &Vec3, half: f64| {
-            // max over the cone of n·r = cos(max(0, φ − θ)), φ the angle between axis and r̂.
-            let phi = axis.cross(r_hat).norm().atan2(axis.dot(r_hat));
-            (phi - half).max(0.0).cos() <= LIT_TOLERANCE
-        };
         match self {
-            NormalSet::Cone { axis, half_angle } => usize::from(!cone_ok(axis, *half_angle)),
+            NormalSet::Cone { axis, half_angle } => {
+                usize::from(!cone_faces_away(axis, half_angle.sin_cos(), r_hat))
+            }
             NormalSet::Finite {
                 normals,
                 bound_axis,
-                bound_half_angle,
+                bound_sin_cos,
+                ..
             } => {
-                if cone_ok(bound_axis, *bound_half_angle) {
+                if cone_faces_away(bound_axis, *bound_sin_cos, r_hat) {
                     0
                 } else {
                     normals
@@ -130,10 +141,12 @@ impl NormalSet {
                 normals,
                 bound_axis,
                 bound_half_angle,
+                bound_sin_cos,
             } => NormalSet::Finite {
                 normals: Arc::new(normals.iter().map(|n| q * n).collect()),
                 bound_axis: q * bound_axis,
                 bound_half_angle: *bound_half_angle,
+                bound_sin_cos: *bound_sin_cos,
             },
         }
     }
