@@ -9,6 +9,13 @@ use sail_core::{Mat3, Tensor3, Vec3};
 
 /// `numpy.asarray(obj, dtype=float64)` as an owned n-d array, or an error naming `name`.
 pub fn f64_array(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<ArrayD<f64>> {
+    // fast paths: a float64 ndarray as it is, a Python float as a 0-d array
+    if let Ok(arr) = obj.cast::<PyArrayDyn<f64>>() {
+        return Ok(arr.readonly().as_array().to_owned());
+    }
+    if let Ok(x) = obj.cast::<pyo3::types::PyFloat>() {
+        return Ok(ArrayD::from_elem(IxDyn(&[]), x.value()));
+    }
     let py = obj.py();
     let np = py.import("numpy")?;
     let arr = np
