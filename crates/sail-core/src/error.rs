@@ -50,6 +50,25 @@ pub enum SailError {
         /// Which routine failed.
         what: String,
     },
+    /// An error from inside a longer computation (a propagation step, a search), with where
+    /// it happened; [`SailError::root`] gives the underlying error.
+    #[error("{context}: {source}")]
+    During {
+        /// Where, e.g. `at t = 1.2e5 s, in force model "sail"`.
+        context: String,
+        /// The underlying error.
+        source: Box<SailError>,
+    },
+}
+
+impl SailError {
+    /// The underlying error, through any [`SailError::During`] layers.
+    pub fn root(&self) -> &SailError {
+        match self {
+            SailError::During { source, .. } => source.root(),
+            other => other,
+        }
+    }
 }
 
 /// Result alias used throughout the crate.

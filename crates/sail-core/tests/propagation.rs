@@ -905,7 +905,9 @@ fn a_law_or_model_failing_mid_run_ends_it_with_an_error_that_says_when() {
         &cfg,
     )
     .unwrap_err();
-    assert!(matches!(err, SailError::NotLit { .. }), "{err:?}");
+    assert!(matches!(err.root(), SailError::NotLit { .. }), "{err:?}");
+    // and says when and where it happened
+    assert!(err.to_string().contains("at t = 0"), "{err}");
     // A NaN law angle gives a non-rotation: a numerical error naming the law, not a NaN state.
     let err =
         heliocentric_run(&sail, Arc::new(FixedSunAngle { alpha: f64::NAN }), &cfg).unwrap_err();

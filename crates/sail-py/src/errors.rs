@@ -32,11 +32,12 @@ pyo3::create_exception!(
 /// Converts a core error into the matching Python exception.
 pub fn to_py(e: SailError) -> PyErr {
     let msg = e.to_string();
-    match e {
+    match e.root() {
         SailError::InvalidArgument { .. } => InvalidInputError::new_err(msg),
         SailError::NotLit { .. } | SailError::NoFacets { .. } => ModelValidityError::new_err(msg),
         SailError::MeshFile { .. } => MeshFileError::new_err(msg),
         SailError::Numerical { .. } => NumericalError::new_err(msg),
+        SailError::During { .. } => NumericalError::new_err(msg), // root() never is
     }
 }
 
@@ -54,5 +55,22 @@ pub trait IntoPy<T> {
 impl<T> IntoPy<T> for Result<T, SailError> {
     fn py(self) -> PyResult<T> {
         self.map_err(to_py)
+    }
+}
+
+/// Appends the batch row to the argument name of an error from row `row` of a batch (a single
+/// input keeps the plain name).
+pub fn row_error(e: SailError, row: usize, single: bool) -> SailError {
+    match e {
+        SailError::InvalidArgument {
+            name,
+            expected,
+            got,
+        } if !single => SailError::InvalidArgument {
+            name: format!("{name}[{row}]"),
+            expected,
+            got,
+        },
+        other => other,
     }
 }

@@ -3,7 +3,7 @@
 //! shadow and J2. Conversions only; the computation is in `sail_core::leo`.
 
 use crate::convert::{f64_array, scalars_out, vec_out, vecs_out, vector, vectors};
-use crate::errors::{invalid, IntoPy};
+use crate::errors::{invalid, row_error, IntoPy};
 use crate::tensors::SailTensors;
 use numpy::ndarray::Array2;
 use numpy::IntoPyArray;
@@ -12,22 +12,6 @@ use pyo3::types::PyDict;
 use sail_core as core;
 use sail_core::leo as l;
 use sail_core::{SailError, Vec3};
-
-/// Prefixes the batch row to the argument name of an error.
-fn row_error(e: SailError, row: usize, single: bool) -> SailError {
-    match e {
-        SailError::InvalidArgument {
-            name,
-            expected,
-            got,
-        } if !single => SailError::InvalidArgument {
-            name: format!("{name}[{row}]"),
-            expected,
-            got,
-        },
-        other => other,
-    }
-}
 
 /// Vectors (3,) or (N, 3) from several arguments broadcast to a common length.
 fn broadcast_vectors(

@@ -3,7 +3,7 @@
 use crate::convert::{
     array_out, distances, mat_out, stacked_out, vec_out, vecs_out, vector, vectors,
 };
-use crate::errors::IntoPy;
+use crate::errors::{row_error, IntoPy};
 use crate::optics::{Optics, SolarPressure};
 use crate::tensors::SailTensors;
 use pyo3::prelude::*;
@@ -53,22 +53,6 @@ impl Sail {
             run()
         };
         Ok((out.py()?, single))
-    }
-}
-
-/// Prefixes the row of a batch to argument names in errors.
-fn row_error(e: core::SailError, row: usize, single: bool) -> core::SailError {
-    match e {
-        core::SailError::InvalidArgument {
-            name,
-            expected,
-            got,
-        } if !single => core::SailError::InvalidArgument {
-            name: format!("{name}[{row}]"),
-            expected,
-            got,
-        },
-        other => other,
     }
 }
 

@@ -290,7 +290,15 @@ pub(crate) fn with_context(e: SailError, what: &str) -> SailError {
         SailError::Numerical { what: w } => SailError::Numerical {
             what: format!("{w} ({what})"),
         },
-        other => other,
+        // variants without a free-text field keep the context in a wrapper
+        SailError::During { context, source } => SailError::During {
+            context: format!("{context} ({what})"),
+            source,
+        },
+        other => SailError::During {
+            context: what.to_string(),
+            source: Box::new(other),
+        },
     }
 }
 
