@@ -31,6 +31,7 @@ pub mod elements;
 pub mod events;
 pub mod heliocentric;
 pub mod integrator;
+pub mod leo;
 
 pub use dynamics::{
     check_mu, Dynamics, ForceModel, OrbitState, PointMassGravity, SailForce, SunAtOrigin,
@@ -45,3 +46,4 @@ pub use integrator::{
     integrate, DenseOutput, DenseStep, IntegratorOptions, OdeSystem, Output, Point, Solution,
     Stats, Stop,
 };
+pub use leo::{FlatPlateLeo, J2Gravity, LeoContext, PlateSteering};
