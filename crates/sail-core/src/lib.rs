@@ -35,6 +35,8 @@
 //! # Ok::<(), sail_core::SailError>(())
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod centres;
 pub mod circular;
 pub mod error;
