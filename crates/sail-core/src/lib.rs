@@ -66,6 +66,11 @@ pub use sail::{ForceMoment, Sail, SailPart, Validity};
 pub use tensor3::Tensor3;
 pub use tensors::SailTensors;
 
+/// The README's Rust example, run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;
+
 /// 3-vector of f64 (nalgebra).
 pub type Vec3 = nalgebra::Vector3<f64>;
 /// 3×3 matrix of f64 (nalgebra).
