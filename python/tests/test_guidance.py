@@ -13,6 +13,8 @@ def test_max_force_attitude_single_quadrant_eq_110():
     assert delta == pytest.approx(np.pi)
     pts = ss.max_force_stationary_points(sail)
     assert any(p["kind"] == "maximum" and abs(np.degrees(p["alpha"]) - 6.0856) < 5e-4 for p in pts)
+    pts3 = ss.max_force_stationary_points(sail, planar=False)
+    assert any(p["kind"] == "maximum" and abs(np.degrees(p["alpha"]) - 6.0856) < 5e-4 for p in pts3)
     a3, d3 = ss.max_force_attitude(sail, planar=False)
     f = lambda a, d: np.linalg.norm(sail.force(ss.sun_direction(a, d), ss.AU_M))
     assert f(a3, d3) >= f(alpha, delta) * (1 - 1e-12)

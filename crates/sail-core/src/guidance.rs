@@ -38,7 +38,7 @@ pub struct StationaryPoint {
     pub delta: f64,
     /// The objective there (|F| in N for the force law).
     pub value: f64,
-    /// `Maximum`, `Minimum` or `Saddle` (`Maximum`/`Minimum` only in the planar search).
+    /// `Maximum`, `Minimum` or `Saddle` (`Saddle` only in the two-dimensional search).
     pub kind: StationaryKind,
 }
 
@@ -300,6 +300,117 @@ fn maximize_sphere(
         }
     }
     Ok((x, y, v))
+}
+
+/// ∇|F|² in gnomonic coordinates (x, y) at 1 AU, from the analytic direction Jacobian.
+fn force2_gradient(sail: &Sail, x: f64, y: f64) -> Result<(f64, f64)> {
+    let r = gnomonic_direction(x, y);
+    let f = sail.evaluate(&r, AU_M, Validity::Unchecked)?.force;
+    let j = sail
+        .direction_jacobians(&r, AU_M, Validity::Unchecked)?
+        .force;
+    // r̂ = −w/|w|, w = (x, y, 1): ∂r̂/∂x = −(e_x − (w·e_x) w/|w|²)/|w|, likewise y
+    let w = Vec3::new(x, y, 1.0);
+    let n2 = w.norm_squared();
+    let n = n2.sqrt();
+    let dx = -(Vec3::x() - w * (x / n2)) / n;
+    let dy = -(Vec3::y() - w * (y / n2)) / n;
+    Ok((2.0 * f.dot(&(j * dx)), 2.0 * f.dot(&(j * dy))))
+}
+
+/// Every stationary point of |F| over the valid Sun directions (eq 108 in 3-D): Newton's
+/// method on the analytic gradient of |F|² in gnomonic coordinates, started from a polar grid
+/// of 24 × 36 attitudes up to the validity limit, duplicates merged, each classified by its
+/// Hessian (central differences of the analytic gradient) as a maximum, minimum or saddle.
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `sail` if it is not valid facing the Sun.
+pub fn max_force_stationary_points(sail: &Sail) -> Result<Vec<StationaryPoint>> {
+    planar_limit(sail, 1.0)?;
+    let valid = |x: f64, y: f64| -> Result<bool> {
+        Ok(sail.back_lit_count(&gnomonic_direction(x, y))? == 0)
+    };
+    let hess = |x: f64, y: f64| -> Result<[f64; 4]> {
+        let h = 1e-6 * (1.0 + x.hypot(y));
+        let (gxp, gyp) = force2_gradient(sail, x + h, y)?;
+        let (gxm, gym) = force2_gradient(sail, x - h, y)?;
+        let (hxp, hyp) = force2_gradient(sail, x, y + h)?;
+        let (hxm, hym) = force2_gradient(sail, x, y - h)?;
+        let (a, b) = ((gxp - gxm) / (2.0 * h), (gyp - gym) / (2.0 * h));
+        let (c, d) = ((hxp - hxm) / (2.0 * h), (hyp - hym) / (2.0 * h));
+        Ok([a, 0.5 * (b + c), 0.5 * (b + c), d])
+    };
+    let f0 = sail
+        .evaluate(&gnomonic_direction(0.0, 0.0), AU_M, Validity::Unchecked)?
+        .force
+        .norm_squared();
+    let mut found: Vec<(f64, f64, [f64; 4])> = Vec::new();
+    for i in 0..24 {
+        let t = (i as f64 * 3.5_f64.to_radians()).tan();
+        for j in 0..36 {
+            let dl = j as f64 * 10.0_f64.to_radians();
+            let (mut x, mut y) = (t * dl.cos(), t * dl.sin());
+            if !valid(x, y)? {
+                continue;
+            }
+            let mut converged = false;
+            for _ in 0..50 {
+                let (gx, gy) = force2_gradient(sail, x, y)?;
+                let h = hess(x, y)?;
+                let det = h[0] * h[3] - h[1] * h[2];
+                if det == 0.0 || !det.is_finite() {
+                    break;
+                }
+                let (sx, sy) = ((h[3] * gx - h[1] * gy) / det, (h[0] * gy - h[2] * gx) / det);
+                x -= sx;
+                y -= sy;
+                if !(x.is_finite() && y.is_finite()) || x.hypot(y) > 1e3 {
+                    break;
+                }
+                if sx.hypot(sy) < 1e-13 * (1.0 + x.hypot(y)) {
+                    converged = true;
+                    break;
+                }
+            }
+            if !converged || !valid(x, y)? {
+                continue;
+            }
+            let (gx, gy) = force2_gradient(sail, x, y)?;
+            if gx.hypot(gy) > 1e-9 * f0 {
+                continue;
+            }
+            if found
+                .iter()
+                .all(|p| (p.0 - x).hypot(p.1 - y) > 1e-7 * (1.0 + x.hypot(y)))
+            {
+                found.push((x, y, hess(x, y)?));
+            }
+        }
+    }
+    found
+        .into_iter()
+        .map(|(x, y, h)| {
+            let det = h[0] * h[3] - h[1] * h[2];
+            let kind = if det < 0.0 {
+                StationaryKind::Saddle
+            } else if h[0] + h[3] < 0.0 {
+                StationaryKind::Maximum
+            } else {
+                StationaryKind::Minimum
+            };
+            let (alpha, delta) = gnomonic_to_angles(x, y);
+            let value = sail
+                .evaluate(&gnomonic_direction(x, y), AU_M, Validity::Unchecked)?
+                .force
+                .norm();
+            Ok(StationaryPoint {
+                alpha,
+                delta,
+                value,
+                kind,
+            })
+        })
+        .collect()
 }
 
 /// The attitude of maximum |F| over all valid Sun directions (α, δ) (eq 108 in 3-D).

@@ -330,3 +330,57 @@ fn max_energy_law_points_the_sail_as_planned() {
         f.y
     );
 }
+
+#[test]
+fn stationary_points_over_the_sphere() {
+    use sail_core::guidance::max_force_stationary_points;
+    // single quadrant, ideal optics: the planar maximum of eq 110 is a stationary point of the
+    // 3-D problem too (the quadrant is mirror-symmetric in y), and the best one is the maximum
+    let sail = Sail::new(quadrant(100.0, 0.04).unwrap(), Optics::ideal()).unwrap();
+    let pts = max_force_stationary_points(&sail).unwrap();
+    assert!(!pts.is_empty());
+    let planar = pts
+        .iter()
+        .find(|p| {
+            (p.alpha.to_degrees() - 6.0856).abs() < 5e-4
+                && (p.delta - std::f64::consts::PI).abs() < 1e-6
+        })
+        .unwrap_or_else(|| panic!("{pts:?}"));
+    assert_eq!(planar.kind, StationaryKind::Maximum);
+    let (a3, d3) = max_force_attitude(&sail).unwrap();
+    let f = |a: f64, d: f64| {
+        sail.evaluate(&sun_direction(a, d), AU_M, Validity::Unchecked)
+            .unwrap()
+            .force
+            .norm()
+    };
+    let best = pts
+        .iter()
+        .filter(|p| p.kind == StationaryKind::Maximum)
+        .map(|p| p.value)
+        .fold(0.0, f64::max);
+    assert!(
+        (best - f(a3, d3)).abs() < 1e-9 * best,
+        "{best} vs {}",
+        f(a3, d3)
+    );
+    // every reported point has a vanishing gradient (central differences in α and δ)
+    for p in &pts {
+        let h = 1e-5;
+        let ga = (f(p.alpha + h, p.delta) - f(p.alpha - h, p.delta)) / (2.0 * h);
+        let gd = (f(p.alpha, p.delta + h) - f(p.alpha, p.delta - h)) / (2.0 * h);
+        assert!(
+            ga.abs() < 1e-6 * p.value && gd.abs() < 1e-6 * p.value,
+            "{p:?}: {ga} {gd}"
+        );
+    }
+    // the symmetric sail: one maximum, facing the Sun
+    let four = Sail::new(four_quadrant(100.0, 0.04).unwrap(), study_optics()).unwrap();
+    let pts = max_force_stationary_points(&four).unwrap();
+    let maxima: Vec<_> = pts
+        .iter()
+        .filter(|p| p.kind == StationaryKind::Maximum)
+        .collect();
+    assert_eq!(maxima.len(), 1, "{pts:?}");
+    assert!(maxima[0].alpha < 1e-6);
+}

@@ -25,14 +25,26 @@ fn max_force_attitude(py: Python<'_>, sail: &Sail, planar: bool) -> PyResult<(f6
     .py()
 }
 
-/// Every stationary point of |F| over planar attitudes in the valid range: a list of dicts
-/// with alpha, delta [rad], value (|F| at 1 AU, N) and kind ("maximum" or "minimum").
+/// Every stationary point of |F| in the valid range: planar attitudes (delta in {0, pi}) or
+/// all Sun directions; a list of dicts with alpha, delta [rad], value (|F| at 1 AU, N) and
+/// kind ("maximum", "minimum" or "saddle").
 #[pyfunction]
+#[pyo3(signature = (sail, planar = true))]
 fn max_force_stationary_points<'py>(
     py: Python<'py>,
     sail: &Sail,
+    planar: bool,
 ) -> PyResult<Vec<Bound<'py, PyDict>>> {
-    let pts = g::max_force_stationary_planar(&sail.inner).py()?;
+    let s = &sail.inner;
+    let pts = py
+        .detach(|| {
+            if planar {
+                g::max_force_stationary_planar(s)
+            } else {
+                g::max_force_stationary_points(s)
+            }
+        })
+        .py()?;
     pts.iter()
         .map(|p| {
             let d = PyDict::new(py);
