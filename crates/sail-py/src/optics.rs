@@ -85,6 +85,17 @@ impl Optics {
     fn __eq__(&self, other: &Optics) -> bool {
         self.inner == other.inner
     }
+    /// Pickle support: rebuilt from its six fields.
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, (f64, f64, f64, f64, f64, f64))> {
+        let o = slf.get().inner;
+        Ok((
+            slf.get_type().into_any(),
+            (o.rho, o.s, o.b_front, o.b_back, o.eps_front, o.eps_back),
+        ))
+    }
+
     fn __repr__(&self) -> String {
         let o = &self.inner;
         format!(
@@ -156,6 +167,12 @@ impl SolarPressure {
         distance_m: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
         self.map(py, distance_m, |r| self.inner.derivative(r))
+    }
+
+    /// Pickle support: rebuilt by its constructor.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (f64,))> {
+        let me = slf.get();
+        Ok((slf.get_type().getattr(me.kind())?, (me.inner.p_1au_n_m2(),)))
     }
 
     fn __repr__(&self) -> String {

@@ -421,6 +421,21 @@ impl Sail {
         })
     }
 
+    /// Pickle support: rebuilt from its parts and pressure model.
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(
+        Bound<'py, PyAny>,
+        (Vec<(SailTensors, Optics)>, SolarPressure),
+    )> {
+        let me = slf.get();
+        Ok((
+            slf.get_type().getattr("from_parts")?,
+            (me.parts(), me.pressure()),
+        ))
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Sail(parts={}, area_m2={:.6}, pressure={:?})",
