@@ -5,6 +5,9 @@ use crate::errors::IntoPy;
 use pyo3::prelude::*;
 use sail_core as core;
 
+/// The six constructor arguments of `Optics`, for pickling.
+type OpticsArgs = (f64, f64, f64, f64, f64, f64);
+
 /// Optical properties of the sail film (McInnes' non-ideal model).
 #[pyclass(module = "solarsail._native", name = "Optics", frozen, from_py_object)]
 #[derive(Clone)]
@@ -86,9 +89,7 @@ impl Optics {
         self.inner == other.inner
     }
     /// Pickle support: rebuilt from its six fields.
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, (f64, f64, f64, f64, f64, f64))> {
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, OpticsArgs)> {
         let o = slf.get().inner;
         Ok((
             slf.get_type().into_any(),
