@@ -158,6 +158,36 @@ impl Sail {
         Ok(out)
     }
 
+    /// [`Sail::evaluate`] for a batch of Sun directions at one distance.
+    ///
+    /// # Errors
+    /// As [`Sail::evaluate`]; an argument error names the row, e.g. `r_hat[3]`.
+    pub fn evaluate_many(
+        &self,
+        r_hats: &[Vec3],
+        distance_m: f64,
+        validity: Validity,
+    ) -> Result<Vec<ForceMoment>> {
+        r_hats
+            .iter()
+            .enumerate()
+            .map(|(i, r)| {
+                self.evaluate(r, distance_m, validity).map_err(|e| match e {
+                    SailError::InvalidArgument {
+                        name,
+                        expected,
+                        got,
+                    } if name == "r_hat" => SailError::InvalidArgument {
+                        name: format!("r_hat[{i}]"),
+                        expected,
+                        got,
+                    },
+                    other => other,
+                })
+            })
+            .collect()
+    }
+
     /// Back-lit facets (or normal samples) of every part for the Sun direction `r_hat`.
     ///
     /// # Errors

@@ -696,3 +696,17 @@ fn not_lit_counts_back_lit_facets_of_every_part() {
         other => panic!("expected NotLit, got {other:?}"),
     }
 }
+
+#[test]
+fn batches_name_the_bad_row() {
+    let sail = Sail::new(shapes::flat_plate(1.0).unwrap(), Optics::ideal()).unwrap();
+    let rs = [
+        Vec3::new(0.0, 0.0, -1.0),
+        Vec3::new(0.1, 0.0, -1.0),
+        Vec3::zeros(),
+    ];
+    let e = sail.evaluate_many(&rs, AU_M, Validity::Error).unwrap_err();
+    assert!(e.to_string().contains("r_hat[2]"), "{e}");
+    let ok = sail.evaluate_many(&rs[..2], AU_M, Validity::Error).unwrap();
+    assert_eq!(ok[1], sail.evaluate(&rs[1], AU_M, Validity::Error).unwrap());
+}
