@@ -75,6 +75,18 @@ impl PlanarRange {
     }
 }
 
+/// Every optimizer here starts from α = 0: the sail must be valid facing the Sun.
+fn ensure_faces_sun(sail: &Sail) -> Result<()> {
+    if sail.back_lit_count(&gnomonic_direction(0.0, 0.0))? > 0 {
+        return Err(SailError::invalid(
+            "sail",
+            "a sail valid when facing the Sun (α = 0)",
+            "back-lit facets at α = 0",
+        ));
+    }
+    Ok(())
+}
+
 /// The largest gnomonic radius tan α for which `sail` is valid along the planar ray of sign
 /// `dir` (1 for δ = 0, −1 for δ = π), scanned at 0.05° steps and refined by bisection.
 fn planar_limit(sail: &Sail, dir: f64) -> Result<f64> {
@@ -82,13 +94,7 @@ fn planar_limit(sail: &Sail, dir: f64) -> Result<f64> {
         let r = gnomonic_direction(dir * a.tan(), 0.0);
         Ok(sail.back_lit_count(&r)? == 0)
     };
-    if !lit(0.0)? {
-        return Err(SailError::invalid(
-            "sail",
-            "a sail valid when facing the Sun (α = 0)",
-            "back-lit facets at α = 0",
-        ));
-    }
+    ensure_faces_sun(sail)?;
     let step = 0.05_f64.to_radians();
     let mut a = 0.0;
     while a + step < std::f64::consts::FRAC_PI_2 - 1e-9 && lit(a + step)? {
@@ -326,7 +332,7 @@ fn force2_gradient(sail: &Sail, x: f64, y: f64) -> Result<(f64, f64)> {
 /// # Errors
 /// [`SailError::InvalidArgument`] naming `sail` if it is not valid facing the Sun.
 pub fn max_force_stationary_points(sail: &Sail) -> Result<Vec<StationaryPoint>> {
-    planar_limit(sail, 1.0)?;
+    ensure_faces_sun(sail)?;
     let valid = |x: f64, y: f64| -> Result<bool> {
         Ok(sail.back_lit_count(&gnomonic_direction(x, y))? == 0)
     };
@@ -418,7 +424,7 @@ pub fn max_force_stationary_points(sail: &Sail) -> Result<Vec<StationaryPoint>> 
 /// # Errors
 /// [`SailError::InvalidArgument`] naming `sail` if it is not valid facing the Sun.
 pub fn max_force_attitude(sail: &Sail) -> Result<(f64, f64)> {
-    planar_limit(sail, 1.0)?;
+    ensure_faces_sun(sail)?;
     let (x, y, _) = maximize_sphere(sail, &|r| {
         Ok(sail.evaluate(r, AU_M, Validity::Unchecked)?.force.norm())
     })?;
@@ -472,7 +478,7 @@ pub fn max_dot_attitude(
     let d = crate::unit("d", d)?;
     let s = crate::unit("sun_to_sail", sun_to_sail)?;
     sail.pressure().pressure(distance_m)?;
-    planar_limit(sail, 1.0)?;
+    ensure_faces_sun(sail)?;
     let ds = d.dot(&s);
     let dperp = (d - ds * s).norm();
     let obj = |r: &Vec3| -> Result<f64> {

@@ -42,6 +42,20 @@ impl Default for Quadrature {
     }
 }
 
+/// The surface's domain, or an error naming `domain` if it is empty or not finite.
+fn checked_domain(surface: &impl ParametricSurface) -> Result<((f64, f64), (f64, f64))> {
+    let ((u0, u1), (v0, v1)) = surface.domain();
+    if u0.is_finite() && u1.is_finite() && v0.is_finite() && v1.is_finite() && u1 > u0 && v1 > v0 {
+        Ok(((u0, u1), (v0, v1)))
+    } else {
+        Err(SailError::invalid(
+            "domain",
+            "finite ranges with u1 > u0 and v1 > v0",
+            ((u0, u1), (v0, v1)),
+        ))
+    }
+}
+
 fn rule(n: usize, name: &str) -> Result<GaussLegendre> {
     let n = NonZeroUsize::new(n).ok_or_else(|| SailError::invalid(name, "at least 1 node", n))?;
     Ok(GaussLegendre::new(n))
@@ -62,15 +76,7 @@ fn unit_normal(s: &impl ParametricSurface, u: f64, v: f64) -> Option<(Vec3, f64)
 /// [`SailError::InvalidArgument`] if a node count is zero, the domain is empty or not finite,
 /// or the surface is degenerate (zero or non-finite area element) at a node.
 pub fn integrate(surface: &impl ParametricSurface, q: Quadrature) -> Result<SailTensors> {
-    let ((u0, u1), (v0, v1)) = surface.domain();
-    if !(u0.is_finite() && u1.is_finite() && v0.is_finite() && v1.is_finite() && u1 > u0 && v1 > v0)
-    {
-        return Err(SailError::invalid(
-            "domain",
-            "finite ranges with u1 > u0 and v1 > v0",
-            ((u0, u1), (v0, v1)),
-        ));
-    }
+    let ((u0, u1), (v0, v1)) = checked_domain(surface)?;
     let (gu, gv) = (rule(q.nodes_u, "nodes_u")?, rule(q.nodes_v, "nodes_v")?);
     let (hu, hv) = (0.5 * (u1 - u0), 0.5 * (v1 - v0));
     let mut facets = FacetSet {
@@ -143,15 +149,7 @@ pub fn mesh(
             (cells_u, cells_v),
         ));
     }
-    let ((u0, u1), (v0, v1)) = surface.domain();
-    if !(u0.is_finite() && u1.is_finite() && v0.is_finite() && v1.is_finite() && u1 > u0 && v1 > v0)
-    {
-        return Err(SailError::invalid(
-            "domain",
-            "finite ranges with u1 > u0 and v1 > v0",
-            ((u0, u1), (v0, v1)),
-        ));
-    }
+    let ((u0, u1), (v0, v1)) = checked_domain(surface)?;
     let idx = |i: usize, j: usize| i * (cells_v + 1) + j;
     let mut vertices = Vec::with_capacity((cells_u + 1) * (cells_v + 1));
     for i in 0..=cells_u {
