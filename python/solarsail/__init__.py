@@ -9,7 +9,10 @@ Conventions (the same as the Rust crate ``sail-core``):
 * ``r_hat`` is the unit vector from the Sun to the sail in the body frame; a facet is lit iff
   n . r_hat < 0. With the paper's angles, r_hat = (-cos d sin a, -sin d sin a, -cos a).
 * Vectors are numpy arrays of shape (3,) or (N, 3); lists and integer arrays are accepted.
-* Bad input raises :class:`InvalidInputError` (a ``ValueError``) naming the argument.
+* Bad input raises :class:`InvalidInputError` (a ``ValueError``) naming the argument; every
+  exception of the package is a :class:`SolarsailError`.
+* Results with several fields (e.g. :func:`max_dot_attitude`) are small read-only classes whose
+  fields read as attributes and as keys: ``res.value_n == res["value_n"]``.
 """
 
 from __future__ import annotations
@@ -17,130 +20,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._native import (
-    AU_M,
-    MU_SUN_M3_S2,
-    P_1AU_N_M2,
-    R_SUN_M,
-    CentresOfPressure,
-    InvalidInputError,
-    HeliocentricRun,
-    MeshFileError,
-    ModelValidityError,
-    NumericalError,
-    Optics,
-    Sail,
-    SailTensors,
-    SolarPressure,
-    __version__,
-    energy_law_cubic,
-    heliocentric_run,
-    max_dot_attitude,
-    max_energy_alpha,
-    max_force_attitude,
-    max_force_stationary_points,
-    optics_dependences,
-    optics_rank,
-    planar_attitude,
-    ETA_PAPER,
-    J2_EARTH,
-    MU_EARTH,
-    MU_EARTH_PAPER,
-    OBLIQUITY_PAPER_RAD,
-    OMEGA_EARTH_RAD_S,
-    R_EARTH_M,
-    R_EARTH_PAPER_M,
-    TROPICAL_YEAR_S,
-    ExponentialAtmosphere,
-    FlatPlate,
-    Nrlmsise00,
-    aero_force_moment,
-    aero_only_optimum,
-    angles_from_normal,
-    equinoctial_from_state,
-    equinoctial_rates,
-    j2_acceleration,
-    julian_date,
-    keplerian_from_state,
-    keplerian_rates,
-    low_precision_sun,
-    no_drag_solution,
-    normal_from_angles,
-    paper_sun_direction,
-    relative_velocity,
-    rth_frame,
-    shadow_conical,
-    shadow_cylindrical,
-    srp_only_optimum,
-    state_from_equinoctial,
-    state_from_keplerian,
-    sun_tnh,
-    tnh_frame,
-)
-from .parametric import parametric_tensors
+from . import _native, _results
+from ._native import *  # noqa: F401,F403  (the names in _native.__all__, __version__ too)
+from ._results import *  # noqa: F401,F403  (the result classes)
+from .parametric import parametric_tensors as parametric_tensors
 
-__all__ = [
-    "AU_M",
-    "MU_SUN_M3_S2",
-    "P_1AU_N_M2",
-    "R_SUN_M",
-    "CentresOfPressure",
-    "HeliocentricRun",
-    "InvalidInputError",
-    "MeshFileError",
-    "ModelValidityError",
-    "NumericalError",
-    "Optics",
-    "Sail",
-    "SailTensors",
-    "SolarPressure",
-    "__version__",
-    "energy_law_cubic",
-    "heliocentric_run",
-    "max_dot_attitude",
-    "max_energy_alpha",
-    "max_force_attitude",
-    "max_force_stationary_points",
-    "optics_dependences",
-    "optics_rank",
-    "planar_attitude",
-    "parametric_tensors",
-    "sun_direction",
-    "ETA_PAPER",
-    "J2_EARTH",
-    "MU_EARTH",
-    "MU_EARTH_PAPER",
-    "OBLIQUITY_PAPER_RAD",
-    "OMEGA_EARTH_RAD_S",
-    "R_EARTH_M",
-    "R_EARTH_PAPER_M",
-    "TROPICAL_YEAR_S",
-    "ExponentialAtmosphere",
-    "FlatPlate",
-    "Nrlmsise00",
-    "aero_force_moment",
-    "aero_only_optimum",
-    "angles_from_normal",
-    "equinoctial_from_state",
-    "equinoctial_rates",
-    "j2_acceleration",
-    "julian_date",
-    "keplerian_from_state",
-    "keplerian_rates",
-    "low_precision_sun",
-    "no_drag_solution",
-    "normal_from_angles",
-    "paper_sun_direction",
-    "relative_velocity",
-    "rth_frame",
-    "shadow_conical",
-    "shadow_cylindrical",
-    "srp_only_optimum",
-    "state_from_equinoctial",
-    "state_from_keplerian",
-    "sun_tnh",
-    "tnh_frame",
-]
+# The exported names: the native module's (pyo3 lists every class, function and constant the
+# binding registers in `_native.__all__`), the result classes and the pure-Python helpers.
+__all__ = ["parametric_tensors", "sun_direction"]
+__all__ += _native.__all__
+__all__ += _results.__all__
 
 
 def sun_direction(alpha, delta=0.0):

@@ -1,9 +1,16 @@
-"""Bad input raises a ValueError subclass naming the argument; nothing panics."""
+"""Bad input raises a ValueError subclass naming the argument; nothing panics. Every
+exception of the package is a SolarsailError."""
+
+import pickle
 
 import numpy as np
 import pytest
 
 import solarsail as ss
+import solarsail._native as native
+
+# The message the binding has always given: the exception classes do not change it.
+AREA_MESSAGE = "invalid `area_m2`: expected a finite area > 0 m², got -2.0"
 
 
 def test_exception_hierarchy():
@@ -11,6 +18,65 @@ def test_exception_hierarchy():
     assert issubclass(ss.ModelValidityError, ValueError)
     assert issubclass(ss.MeshFileError, ValueError)
     assert issubclass(ss.NumericalError, RuntimeError)
+
+
+@pytest.mark.parametrize(
+    "cls,builtins",
+    [
+        ("InvalidInputError", (ValueError,)),
+        ("ModelValidityError", (ValueError,)),
+        ("MeshFileError", (ValueError, OSError)),
+        ("NumericalError", (RuntimeError,)),
+    ],
+)
+def test_common_base_and_builtin_bases(cls, builtins):
+    exc = getattr(ss, cls)
+    assert issubclass(exc, ss.SolarsailError) and issubclass(ss.SolarsailError, Exception)
+    for b in builtins:
+        assert issubclass(exc, b)
+    others = {ValueError, OSError, RuntimeError} - set(builtins)
+    assert not any(issubclass(exc, o) for o in others)
+    # one class, wherever it is imported from
+    assert getattr(native, cls) is exc
+    assert exc.__module__ == "solarsail" and exc.__doc__
+    e = exc("invalid `x`: expected y, got z")
+    assert str(e) == "invalid `x`: expected y, got z" and e.args == ("invalid `x`: expected y, got z",)
+    back = pickle.loads(pickle.dumps(e))
+    assert type(back) is exc and back.args == e.args
+    assert ss.SolarsailError is native.SolarsailError
+
+
+def test_raised_errors_are_caught_by_every_base():
+    for base in (ss.InvalidInputError, ValueError, ss.SolarsailError):
+        with pytest.raises(base, match="area_m2"):
+            ss.SailTensors.flat_plate(-2.0)
+    with pytest.raises(ss.InvalidInputError) as info:
+        ss.SailTensors.flat_plate(-2.0)
+    assert type(info.value) is ss.InvalidInputError
+    assert str(info.value) == AREA_MESSAGE
+    sail = ss.Sail(ss.SailTensors.flat_plate(1.0), ss.Optics.ideal())
+    for base in (ss.ModelValidityError, ValueError, ss.SolarsailError):
+        with pytest.raises(base, match="back-lit|lit"):
+            sail.force([0, 0, 1], ss.AU_M)
+
+
+def test_mesh_file_errors_are_os_errors(tmp_path):
+    missing = tmp_path / "missing.obj"
+    for base in (ss.MeshFileError, OSError, ValueError, ss.SolarsailError):
+        with pytest.raises(base, match="missing.obj"):
+            ss.SailTensors.from_obj(missing)
+    bad = tmp_path / "bad.obj"
+    bad.write_text("v 0 0 0\nv 1 0 0\nf 1 2 9\n")
+    with pytest.raises(ss.MeshFileError) as info:
+        ss.SailTensors.from_obj(bad)
+    assert isinstance(info.value, OSError) and str(info.value) == info.value.args[0]
+
+
+def test_python_side_checks_raise_the_same_classes():
+    with pytest.raises(ss.SolarsailError, match="alpha"):
+        ss.sun_direction(float("nan"))
+    with pytest.raises(ss.InvalidInputError, match="nodes_u"):
+        ss.parametric_tensors(lambda u, v: np.stack([u, v, 0 * u], axis=1), (0, 1), (0, 1), nodes_u=0)
 
 
 @pytest.mark.parametrize(

@@ -1,4 +1,4 @@
-"""The issue-4 Python contract, exactly as written, plus batches and errors."""
+"""The LEO Python contract (paper 001 quantities), exactly as promised, plus batches and errors."""
 
 import numpy as np
 import pytest

@@ -79,7 +79,7 @@ def test_energy_laws_raise_the_energy_and_differ_little(runs):
         assert r.summary["final_a_au"] > 1.0
     gain = runs["flat_sail"].energy_j_kg[-1] - runs["flat_sail"].energy_j_kg[0]
     diff = runs["max_energy"].energy_j_kg[-1] - runs["flat_sail"].energy_j_kg[-1]
-    # The issue expects small differences: within 0.1 % of the energy gained.
+    # The two laws differ little: within 0.1 % of the energy gained.
     assert abs(diff) < 1e-3 * gain
 
 

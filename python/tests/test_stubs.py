@@ -32,6 +32,19 @@ def test_stub_lists_exactly_the_module_names():
     assert stub_names == public(dir(native))
 
 
+def test_stub_all_is_the_module_all():
+    # the stub's __all__ is what type checkers read for `from ._native import *` and for the
+    # package's `__all__ += _native.__all__`; at run time pyo3 keeps `_native.__all__`
+    (stub_all,) = [
+        node.value
+        for node in stub_tree().body
+        if isinstance(node, ast.Assign) and [t.id for t in node.targets if isinstance(t, ast.Name)] == ["__all__"]
+    ]
+    names = ast.literal_eval(stub_all)
+    assert len(names) == len(set(names))
+    assert set(names) == set(native.__all__) == public(dir(native))
+
+
 def test_stub_methods_match_signatures():
     tree = stub_tree()
     for node in tree.body:

@@ -5,12 +5,12 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use sail_core::leo::aero::{FreeMolecular, TensorAero};
-use sail_core::leo::elements::{Equinoctial, Keplerian};
-use sail_core::leo::frames::unit_from_angles;
-use sail_core::leo::gauss::{equinoctial_rates, keplerian_rates_rth, keplerian_rates_tnh};
 use sail_core::leo::msis::{Ap, MsisInput, Nrlmsise00};
-use sail_core::leo::optima::{aero_only_optimum, no_drag_solution, srp_only_optimum};
+use sail_core::leo::optima::{aero_only_optimum, no_drag_solution, srp_only_optimum, Extremum};
 use sail_core::leo::{ExponentialAtmosphere, FlatPlate, MU_EARTH};
+use sail_core::orbit::elements::{Equinoctial, Keplerian};
+use sail_core::orbit::frames::unit_from_angles;
+use sail_core::orbit::gauss::{equinoctial_rates, keplerian_rates_rth, keplerian_rates_tnh};
 use sail_core::shapes::four_quadrant_mesh;
 use sail_core::{Validity, Vec3};
 use std::hint::black_box;
@@ -75,13 +75,13 @@ fn accelerations(c: &mut Criterion) {
         })
     });
     g.bench_function("srp_only_optimum", |b| {
-        b.iter(|| srp_only_optimum(black_box(&s), 1).unwrap())
+        b.iter(|| srp_only_optimum(black_box(&s), Extremum::Max).unwrap())
     });
     g.bench_function("no_drag_solution", |b| {
-        b.iter(|| no_drag_solution(black_box(&s), 1).unwrap())
+        b.iter(|| no_drag_solution(black_box(&s), Extremum::Max).unwrap())
     });
     g.bench_function("aero_only_optimum", |b| {
-        b.iter(|| aero_only_optimum(black_box(&FreeMolecular::default()), 1).unwrap())
+        b.iter(|| aero_only_optimum(black_box(&FreeMolecular::default()), Extremum::Max).unwrap())
     });
     g.finish();
 }
@@ -89,7 +89,7 @@ fn accelerations(c: &mut Criterion) {
 fn gauss(c: &mut Criterion) {
     let el = Keplerian::new(7.0781e6, 0.01, 0.5, 0.3, 1.0, 2.0).unwrap();
     let eq = el.to_equinoctial().unwrap();
-    let (r, v) = el.to_state(MU_EARTH).unwrap();
+    let state = el.to_state(MU_EARTH).unwrap();
     let a = Vec3::new(1e-5, -2e-5, 3e-5);
     let mut g = c.benchmark_group("gauss");
     g.bench_function("keplerian_rates_rth", |b| {
@@ -102,10 +102,10 @@ fn gauss(c: &mut Criterion) {
         b.iter(|| equinoctial_rates(black_box(&eq), MU_EARTH, black_box(&a)).unwrap())
     });
     g.bench_function("state_to_keplerian", |b| {
-        b.iter(|| Keplerian::from_state(black_box(&r), black_box(&v), MU_EARTH).unwrap())
+        b.iter(|| Keplerian::from_state(black_box(&state), MU_EARTH).unwrap())
     });
     g.bench_function("state_to_equinoctial", |b| {
-        b.iter(|| Equinoctial::from_state(black_box(&r), black_box(&v), MU_EARTH).unwrap())
+        b.iter(|| Equinoctial::from_state(black_box(&state), MU_EARTH).unwrap())
     });
     g.finish();
 }

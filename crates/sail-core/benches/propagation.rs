@@ -1,11 +1,11 @@
-//! One simulated year of the study: the four-quadrant sail (100 m, 4 % billow, the
+//! One simulated year of the heliocentric study: the four-quadrant sail (100 m, 4 % billow, the
 //! study's optics, finite-disk pressure), 80 kg, from a circular orbit at 1 AU, under the
 //! ideal flat-sail energy law (eq 107), DOP853 at rtol 1e-10 with daily samples.
 //!
 //! `cargo bench -p sail-core --bench propagation`
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use sail_core::propagation::{heliocentric_run, HeliocentricConfig, DAY_S};
+use sail_core::mission::{heliocentric_run, HeliocentricConfig, DAY_S};
 use sail_core::steering::FlatSailMaxEnergy;
 use sail_core::{shapes, Optics, Sail, SolarPressure, P_1AU_N_M2};
 use std::hint::black_box;

@@ -4,7 +4,7 @@
 //! `cargo bench -p sail-core --bench tensors`
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use sail_core::sail::{facet_sum, tensor_force_moment};
+use sail_core::evaluation::{facet_sum, tensor_force_moment};
 use sail_core::shapes::{four_quadrant, four_quadrant_mesh};
 use sail_core::{Optics, Sail, Validity, Vec3, AU_M};
 use std::hint::black_box;

@@ -14,8 +14,8 @@
 //! (eq 35, no λ) is reported too.
 
 use crate::error::{Result, SailError};
+use crate::math::{skew, Mat3, Vec3};
 use crate::tensors::SailTensors;
-use crate::{skew, Mat3, Vec3};
 use faer::Mat;
 
 /// Singular values below this fraction of the largest are treated as zero.

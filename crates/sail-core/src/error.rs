@@ -88,15 +88,3 @@ impl SailError {
         }
     }
 }
-
-/// Checks that `value` is finite, naming `name` in the error.
-///
-/// # Errors
-/// [`SailError::InvalidArgument`] when `value` is NaN or infinite.
-pub fn finite(name: &str, value: f64) -> Result<f64> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(SailError::invalid(name, "a finite number", value))
-    }
-}

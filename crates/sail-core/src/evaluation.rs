@@ -1,14 +1,16 @@
-//! Eqs 10 and 17 written once, generic over the scalar: `f64` for production and forward-mode
-//! dual numbers (`num_dual::Dual64`) for exact derivatives through the same code. The tensors
-//! stay `f64`; the Sun direction, the optical coefficients and the pressure may carry
-//! derivatives.
+//! The two routes from a surface to its force and moment, side by side:
+//!
+//! - the **tensor route**, eqs 10 and 17 written once, generic over the scalar ([`f64`] for
+//!   production, forward-mode dual numbers `num_dual::Dual64` for exact derivatives through the
+//!   same code; the tensors stay `f64`): [`force_moment`] and [`tensor_force_moment`];
+//! - the **facet-sum route**, eqs 1–2 and 13 summed facet by facet ([`facet_sum`]): exact for
+//!   any lighting, and the reference the tensor route is tested against.
 
+use crate::math::{Scalar, Vec3};
+use crate::optics::Optics;
+use crate::sail::ForceMoment;
+use crate::surface::{FacetSet, LIT_TOLERANCE};
 use crate::tensors::SailTensors;
-use num_dual::DualNum;
-
-/// Scalar types the model can be evaluated in: `f64`, `Dual64`, …
-pub trait Scalar: DualNum<Primitive = f64> + Copy {}
-impl<T: DualNum<Primitive = f64> + Copy> Scalar for T {}
 
 /// The optical coefficients (a2, a3, 2ρs) from (ρ, s, B_f, B_b, ε_f, ε_b) (eqs 1–2).
 pub fn coefficients<T: Scalar>(rho: T, s: T, b_f: T, b_b: T, e_f: T, e_b: T) -> (T, T, T) {
@@ -58,4 +60,44 @@ pub fn force_moment<T: Scalar>(
         m[i] = a2 * k2r - c3 * k3rr - a3 * uxr[i];
     }
     (f, m)
+}
+
+/// Eqs 10 and 17 for unit pressure: F = a2 J2·r − 2ρs J3:rr − a3 (J1·r) r,
+/// M = a2 K2·r − 2ρs K3:rr − a3 (r·L) × r.
+///
+/// Eq 8 as printed has `+ a3(r̂·n̂) n̂·n̂·r̂`; the correct per-element force is
+/// −(a1 − a3)(n̂·r̂)² n̂ + a2 (n̂·r̂) n̂ − a3 (n̂·r̂) r̂, which is what eqs 9–10 integrate.
+pub fn tensor_force_moment(t: &SailTensors, o: &Optics, r: &Vec3) -> ForceMoment {
+    let (f, m) = force_moment(t, o.a2(), o.a3(), o.two_rho_s(), [r.x, r.y, r.z]);
+    ForceMoment {
+        force: Vec3::from(f),
+        moment: Vec3::from(m),
+    }
+}
+
+/// The facet-by-facet sum of eqs 1–2 (and 13 for the moment about `about`) for unit pressure.
+/// Each facet is lit on the side facing the Sun: a facet with n̂·r̂ > 0 uses −n̂ and the flipped
+/// optics. Independent of the tensors: it is the reference the tensor model is tested against.
+pub fn facet_sum(f: &FacetSet, o: &Optics, r: &Vec3, about: &Vec3) -> ForceMoment {
+    let flipped = o.flipped();
+    let mut force = Vec3::zeros();
+    let mut moment = Vec3::zeros();
+    for ((n0, a), c) in f.normals.iter().zip(&f.areas).zip(&f.centroids) {
+        let (n, opt) = if n0.dot(r) > LIT_TOLERANCE {
+            (-n0, &flipped)
+        } else {
+            (*n0, o)
+        };
+        let cos_a = -n.dot(r); // eq 5
+        if cos_a <= 0.0 {
+            continue;
+        }
+        // eq 7: sin α t̂ = −n̂ × (n̂ × r̂)
+        let sin_t = -n.cross(&n.cross(r));
+        let df =
+            -(opt.a1() * cos_a * cos_a + opt.a2() * cos_a) * a * n + opt.a3() * cos_a * a * sin_t;
+        force += df;
+        moment += (c - about).cross(&df);
+    }
+    ForceMoment { force, moment }
 }

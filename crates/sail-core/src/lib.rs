@@ -25,6 +25,31 @@
 //!   from the front (and nothing self-shadows, which the model ignores). [`Sail::evaluate`]
 //!   checks it and either errors or falls back to the exact facet sum ([`Validity`]).
 //!
+//! ## Modules, bottom to top
+//! Each module uses only those above it in this list (the layers), never one below.
+//!
+//! | layer | module | what it holds |
+//! |---|---|---|
+//! | leaf | [`math`] | `Vec3`, `Mat3`, [`Tensor3`], skew, overflow-safe norms, rotations, the `Scalar` trait |
+//! | leaf | [`error`] | [`SailError`], the one error type |
+//! | leaf | [`check`] | argument validation: finite, positive, in range, unit, rotation, μ |
+//! | leaf | [`angles`] | Sun direction from the sun-line and cone angles (eq 73), gnomonic coordinates |
+//! | sail | [`optics`] | optical parameters (ρ, s, B_f, B_b, ε_f, ε_b) and the coefficients a1–a3 |
+//! | sail | [`pressure`] | solar radiation pressure against distance: point source, finite disk (eq 3) |
+//! | sail | [`surface`] | what tensors remember of their surface: facets, normal sets, regions |
+//! | sail | [`tensors`] | J1, J2, J3, K2, K3, L and their rotation, translation and sum |
+//! | sail | [`shapes`] | tensors from meshes, parametric surfaces, flat plates, the square and circular sails |
+//! | sail | [`evaluation`] | force and moment by the tensor route and by the facet sum, side by side |
+//! | sail | [`sail`] | [`Sail`]: parts with optics, a pressure model and the validity policy |
+//! | sail | [`centres`] | generalized centres of pressure and the 9-constant moment (§II) |
+//! | sail | [`partials`] | analytic partial derivatives of force and moment (§III) |
+//! | orbit | [`orbit`] | two-body state, Keplerian and equinoctial elements, frames, Gauss' equations |
+//! | environment | [`leo`] | paper 001's flat plate, free-molecular flow, SRP, analytic optima, atmospheres, Sun, shadow, J2 |
+//! | guidance | [`guidance`] | locally optimal attitudes: maximum force, maximum F·d, maximum energy |
+//! | steering | [`steering`] | the steering-law traits and every law, heliocentric and LEO |
+//! | propagation | [`propagation`] | DOP853 with dense output and events, force-model sums: generic, no sail and no Earth |
+//! | mission | [`mission`] | the force models of a sail under a law, Sun ephemerides, heliocentric and LEO runs |
+//!
 //! ```
 //! use sail_core::{shapes, Optics, Sail, Vec3, AU_M};
 //! let t = shapes::flat_plate(100.0)?;                 // 100 m², normal +z
@@ -37,74 +62,37 @@
 
 #![warn(missing_docs)]
 
+pub mod angles;
 pub mod centres;
-pub mod circular;
+pub mod check;
 pub mod error;
 pub mod evaluation;
-pub mod geometry;
 pub mod guidance;
 pub mod leo;
-pub mod mesh;
+pub mod math;
+pub mod mission;
 pub mod optics;
-pub mod parametric;
+pub mod orbit;
 pub mod partials;
 pub mod pressure;
 pub mod propagation;
 pub mod sail;
 pub mod shapes;
 pub mod steering;
-pub mod tensor3;
+pub mod surface;
 pub mod tensors;
 
 pub use centres::CentresOfPressure;
 pub use error::{Result, SailError};
-pub use geometry::{FacetSet, NormalSet, Region};
-pub use mesh::TriangleMesh;
+pub use math::{Mat3, Tensor3, Vec3};
 pub use optics::Optics;
 pub use pressure::{SolarPressure, AU_M, P_1AU_N_M2, R_SUN_M};
 pub use sail::{ForceMoment, Sail, SailPart, Validity};
-pub use tensor3::Tensor3;
+pub use shapes::TriangleMesh;
+pub use surface::{FacetSet, NormalSet, Region};
 pub use tensors::SailTensors;
 
 /// The README's Rust example, run as a doctest.
 #[cfg(doctest)]
 #[doc = include_str!("../../../README.md")]
 pub struct ReadmeDoctests;
-
-/// 3-vector of f64 (nalgebra).
-pub type Vec3 = nalgebra::Vector3<f64>;
-/// 3×3 matrix of f64 (nalgebra).
-pub type Mat3 = nalgebra::Matrix3<f64>;
-
-/// The skew matrix ṽ of Appendix A (eq 116): ṽ·w = v × w.
-pub fn skew(v: &Vec3) -> Mat3 {
-    Mat3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
-}
-
-/// `v` normalised, or an error naming `name` if it is zero or not finite.
-///
-/// # Errors
-/// [`SailError::InvalidArgument`] for a zero, NaN or infinite vector.
-pub fn unit(name: &str, v: &Vec3) -> Result<Vec3> {
-    let m = v.amax();
-    if v.iter().all(|c| c.is_finite()) && m > 0.0 {
-        // scaled by the largest component first: the squares neither under- nor overflow
-        let w = v / m;
-        Ok(w / w.norm())
-    } else {
-        Err(SailError::invalid(
-            name,
-            "a finite, non-zero 3-vector",
-            [v.x, v.y, v.z],
-        ))
-    }
-}
-
-/// Euclidean norm without under- or overflow of the squares (scaled by the largest component).
-pub fn norm_scaled(v: &Vec3) -> f64 {
-    let m = v.amax();
-    if m == 0.0 || !m.is_finite() {
-        return m;
-    }
-    m * (v / m).norm()
-}

@@ -17,33 +17,16 @@
 //!   of c2 and c3).
 
 use crate::error::{Result, SailError};
+use crate::math::{skew, Mat3, Vec3};
 use crate::optics::Optics;
 use crate::sail::{Sail, Validity};
 use crate::tensors::SailTensors;
-use crate::{skew, Mat3, Vec3};
 use nalgebra::SMatrix;
 
 /// 3×6 Jacobian of a vector with respect to (ρ, s, B_f, B_b, ε_f, ε_b).
 pub type OpticsJacobian = SMatrix<f64, 3, 6>;
 
-/// Unit Sun direction from the sun-line angle α and cone angle δ (eq 73).
-pub fn sun_direction(alpha: f64, delta: f64) -> Vec3 {
-    Vec3::new(
-        -delta.cos() * alpha.sin(),
-        -delta.sin() * alpha.sin(),
-        -alpha.cos(),
-    )
-}
-
-/// (∂r̂/∂α, ∂r̂/∂δ) (eqs 78–79).
-pub fn sun_direction_partials(alpha: f64, delta: f64) -> (Vec3, Vec3) {
-    let (sa, ca) = alpha.sin_cos();
-    let (sd, cd) = delta.sin_cos();
-    (
-        Vec3::new(-cd * ca, -sd * ca, sa),
-        Vec3::new(sd * sa, -cd * sa, 0.0),
-    )
-}
+pub use crate::angles::{sun_direction, sun_direction_partials};
 
 /// Unprojected ∂F/∂r̂ and ∂M/∂r̂ of one part for unit pressure (r̂ treated as a free vector).
 fn direction_jacobians_raw(t: &SailTensors, o: &Optics, r: &Vec3) -> (Mat3, Mat3) {
@@ -321,8 +304,8 @@ impl Sail {
         distance_m: f64,
         validity: Validity,
     ) -> Result<[Vec3; 4]> {
-        crate::error::finite("alpha", alpha)?;
-        crate::error::finite("delta", delta)?;
+        crate::check::finite("alpha", alpha)?;
+        crate::check::finite("delta", delta)?;
         let r = sun_direction(alpha, delta);
         let j = self.direction_jacobians(&r, distance_m, validity)?;
         let (da, dd) = sun_direction_partials(alpha, delta);
@@ -406,7 +389,7 @@ impl Sail {
 
     /// Unit r̂, checked for validity unless `Unchecked`.
     fn checked_direction(&self, r_hat: &Vec3, validity: Validity) -> Result<Vec3> {
-        let r = crate::unit("r_hat", r_hat)?;
+        let r = crate::check::unit("r_hat", r_hat)?;
         if validity != Validity::Unchecked {
             self.ensure_lit(&r)?;
         }

@@ -139,7 +139,7 @@ fn check_r(r: f64) -> Result<()> {
 impl SolarPressure {
     /// P(r) in any scalar type (for dual-number derivatives); `r_m` must already be valid
     /// (finite, above the solar radius) — use [`SolarPressure::pressure`] for checked input.
-    pub fn pressure_generic<T: crate::evaluation::Scalar>(&self, r_m: T) -> T {
+    pub fn pressure_generic<T: crate::math::Scalar>(&self, r_m: T) -> T {
         match *self {
             SolarPressure::PointSource { p_1au_n_m2 } => (r_m / AU_M).powi(-2) * p_1au_n_m2,
             SolarPressure::FiniteDisk { p_1au_n_m2 } => {

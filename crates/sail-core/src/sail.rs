@@ -2,12 +2,13 @@
 //! Force (eq 10), moment (eq 17), moment about any point (eq 24), centre-of-pressure line
 //! (eq 26), the validity check and the exact facet-sum fallback.
 
+use crate::check;
 use crate::error::{Result, SailError};
-use crate::geometry::{FacetSet, LIT_TOLERANCE};
+use crate::evaluation::{facet_sum, tensor_force_moment};
+use crate::math::Vec3;
 use crate::optics::Optics;
 use crate::pressure::SolarPressure;
 use crate::tensors::SailTensors;
-use crate::Vec3;
 
 /// Tensors with the optics of the film they describe (one optics group).
 #[derive(Debug, Clone, PartialEq)]
@@ -116,7 +117,7 @@ impl Sail {
         distance_m: f64,
         validity: Validity,
     ) -> Result<ForceMoment> {
-        let r = crate::unit("r_hat", r_hat)?;
+        let r = check::unit("r_hat", r_hat)?;
         let p = self.pressure.pressure(distance_m)?;
         if validity == Validity::Error {
             self.ensure_lit(&r)?;
@@ -207,7 +208,7 @@ impl Sail {
     pub fn ensure_lit(&self, r_hat: &Vec3) -> Result<()> {
         let back = self.back_lit_count(r_hat)?;
         if back > 0 {
-            let r = crate::unit("r_hat", r_hat)?;
+            let r = check::unit("r_hat", r_hat)?;
             return Err(SailError::NotLit {
                 r_hat: [r.x, r.y, r.z],
                 back_lit: back,
@@ -243,13 +244,7 @@ impl Sail {
         point: &Vec3,
         validity: Validity,
     ) -> Result<Vec3> {
-        if !point.iter().all(|v| v.is_finite()) {
-            return Err(SailError::invalid(
-                "point",
-                "a finite point",
-                [point.x, point.y, point.z],
-            ));
-        }
+        check::finite_vec("point", point)?;
         let fm = self.evaluate(r_hat, distance_m, validity)?;
         Ok(fm.moment - (point - self.reference_point()).cross(&fm.force))
     }
@@ -308,44 +303,4 @@ impl Sail {
             pressure: self.pressure,
         })
     }
-}
-
-/// Eqs 10 and 17 for unit pressure: F = a2 J2·r − 2ρs J3:rr − a3 (J1·r) r,
-/// M = a2 K2·r − 2ρs K3:rr − a3 (r·L) × r.
-///
-/// Eq 8 as printed has `+ a3(r̂·n̂) n̂·n̂·r̂`; the correct per-element force is
-/// −(a1 − a3)(n̂·r̂)² n̂ + a2 (n̂·r̂) n̂ − a3 (n̂·r̂) r̂, which is what eqs 9–10 integrate.
-pub fn tensor_force_moment(t: &SailTensors, o: &Optics, r: &Vec3) -> ForceMoment {
-    let (f, m) = crate::evaluation::force_moment(t, o.a2(), o.a3(), o.two_rho_s(), [r.x, r.y, r.z]);
-    ForceMoment {
-        force: Vec3::from(f),
-        moment: Vec3::from(m),
-    }
-}
-
-/// The facet-by-facet sum of eqs 1–2 (and 13 for the moment about `about`) for unit pressure.
-/// Each facet is lit on the side facing the Sun: a facet with n̂·r̂ > 0 uses −n̂ and the flipped
-/// optics. Independent of the tensors: it is the reference the tensor model is tested against.
-pub fn facet_sum(f: &FacetSet, o: &Optics, r: &Vec3, about: &Vec3) -> ForceMoment {
-    let flipped = o.flipped();
-    let mut force = Vec3::zeros();
-    let mut moment = Vec3::zeros();
-    for ((n0, a), c) in f.normals.iter().zip(&f.areas).zip(&f.centroids) {
-        let (n, opt) = if n0.dot(r) > LIT_TOLERANCE {
-            (-n0, &flipped)
-        } else {
-            (*n0, o)
-        };
-        let cos_a = -n.dot(r); // eq 5
-        if cos_a <= 0.0 {
-            continue;
-        }
-        // eq 7: sin α t̂ = −n̂ × (n̂ × r̂)
-        let sin_t = -n.cross(&n.cross(r));
-        let df =
-            -(opt.a1() * cos_a * cos_a + opt.a2() * cos_a) * a * n + opt.a3() * cos_a * a * sin_t;
-        force += df;
-        moment += (c - about).cross(&df);
-    }
-    ForceMoment { force, moment }
 }

@@ -1,6 +1,12 @@
-//! Steering laws: how a sail is pointed, as a rotation from its body frame to the inertial
-//! frame, given the state. The propagation module asks a [`SteeringLaw`] at every step; the
-//! guidance module supplies the locally optimal ones.
+//! Steering laws: how a sail is pointed, given the state. Every law lives here, built on the
+//! attitudes of [`crate::guidance`] and the optima of [`crate::leo::optima`]; the force models
+//! of [`crate::mission`] ask a law at every evaluation.
+//!
+//! - [`SteeringLaw`] (a tensor sail: the rotation from its body frame to the inertial frame,
+//!   from a [`LawContext`]): [`FixedSunAngle`], [`FlatSailMaxEnergy`] (eq 107), [`MaxEnergy`]
+//!   (eqs 102–104, planar or over all attitudes).
+//! - [`PlateSteering`] (paper 001's flat plate: its normal in t,n,h, from a [`LeoContext`]):
+//!   [`FixedNormal`], [`InclinationOptimum`].
 //!
 //! Local orbit frame (heliocentric laws): r̂ radial (from the central body to the sail), ĥ the
 //! orbit normal (r × v), θ̂ = ĥ × r̂ transverse. A planar law with sun-line angle α (eq 73,
@@ -8,8 +14,13 @@
 //! body components to (radial, out-of-plane, transverse) = (F_r, F_{r×θ}, F_θ), with the
 //! body y axis along −ĥ.
 
+use crate::check;
 use crate::error::{Result, SailError};
-use crate::{Mat3, Vec3};
+use crate::guidance::{max_dot_attitude, max_energy_alpha_in, PlanarRange};
+use crate::leo::optima::{self, Extremum};
+use crate::math::{Mat3, Vec3};
+use crate::orbit::{OrbitState, Rth, Tnh};
+use crate::sail::Sail;
 
 /// What a steering law sees at one instant (inertial frame, SI units).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -32,18 +43,10 @@ impl LawContext {
     /// The local orbit frame (r̂, θ̂, ĥ).
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `state` if r and v are zero or parallel.
+    /// [`SailError::InvalidArgument`] naming `r, v` if they are zero, not finite or parallel.
     pub fn orbit_frame(&self) -> Result<(Vec3, Vec3, Vec3)> {
-        let r = crate::unit("state.r", &self.r_m)?;
-        let h = self.r_m.cross(&self.v_m_s);
-        let h = crate::unit("state (r × v)", &h).map_err(|_| {
-            SailError::invalid(
-                "state",
-                "position and velocity not parallel",
-                [h.x, h.y, h.z],
-            )
-        })?;
-        Ok((r, h.cross(&r), h))
+        let f = Rth::from_state(&OrbitState::new(self.r_m, self.v_m_s))?;
+        Ok((f.r, f.theta, f.h))
     }
 }
 
@@ -102,14 +105,8 @@ impl FlatSailMaxEnergy {
     /// `e_sin_f` unless finite.
     pub fn sun_angle(one_plus_e_cos_f: f64, e_sin_f: f64) -> Result<f64> {
         let (c, s) = (one_plus_e_cos_f, e_sin_f);
-        if !(c.is_finite() && c > 0.0) {
-            return Err(SailError::invalid(
-                "one_plus_e_cos_f",
-                "a finite number > 0 (p / r)",
-                c,
-            ));
-        }
-        crate::error::finite("e_sin_f", s)?;
+        check::positive("one_plus_e_cos_f", c, "(p / r)")?;
+        check::finite("e_sin_f", s)?;
         // 2c T² + 3s T − c = 0: real roots of opposite sign (product −1/2), computed without
         // cancellation.
         let q = -0.5 * (3.0 * s + (9.0 * s * s + 8.0 * c * c).sqrt().copysign(s));
@@ -125,14 +122,7 @@ impl FlatSailMaxEnergy {
     /// [`SailError::InvalidArgument`] naming `mu_m3_s2` unless finite and > 0, or `state` for
     /// r = 0 or r ∥ v.
     pub fn sun_angle_at(ctx: &LawContext) -> Result<f64> {
-        let mu = ctx.mu_m3_s2;
-        if !(mu.is_finite() && mu > 0.0) {
-            return Err(SailError::invalid(
-                "mu_m3_s2",
-                "a finite gravitational parameter > 0",
-                mu,
-            ));
-        }
+        let mu = check::mu(ctx.mu_m3_s2)?;
         let r = ctx.r_m.norm();
         let h = ctx.r_m.cross(&ctx.v_m_s).norm();
         if !(r > 0.0 && h > 0.0 && r.is_finite() && h.is_finite()) {
@@ -154,5 +144,247 @@ impl SteeringLaw for FlatSailMaxEnergy {
     }
     fn name(&self) -> &str {
         "flat_sail_max_energy"
+    }
+}
+
+/// The generalized-model maximum-energy law (eqs 102–104): at each instant the attitude that
+/// maximizes da/dt, i.e. F·v̂. Planar: δ = 0 with the body y axis along −ĥ and α from
+/// [`crate::guidance::max_energy_alpha_planar`]; three-dimensional: [`max_dot_attitude`] with d = v̂.
+#[derive(Debug, Clone)]
+pub struct MaxEnergy {
+    sail: Sail,
+    attitudes: Attitudes,
+    range: PlanarRange,
+}
+
+/// Which attitudes a law chooses among.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Attitudes {
+    /// In the orbit plane: δ = 0 with the body y axis along −ĥ (the paper's study).
+    Planar,
+    /// Every attitude: the Sun direction in the body frame and the roll about the Sun line.
+    All,
+}
+
+impl MaxEnergy {
+    /// The law for `sail` over `attitudes`.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `sail` if it is not valid facing the Sun.
+    pub fn new(sail: Sail, attitudes: Attitudes) -> Result<Self> {
+        let range = PlanarRange::of(&sail)?;
+        Ok(MaxEnergy {
+            sail,
+            attitudes,
+            range,
+        })
+    }
+}
+
+impl SteeringLaw for MaxEnergy {
+    fn body_to_inertial(&self, ctx: &LawContext) -> Result<Mat3> {
+        let (r, th, h) = ctx.orbit_frame()?;
+        let v = ctx.v_m_s;
+        if self.attitudes == Attitudes::Planar {
+            // v = (μ/h)(e sin f r̂ + (1 + e cos f) θ̂): the weights are v's components
+            let alpha = max_energy_alpha_in(&self.sail, &self.range, v.dot(&r), v.dot(&th))?;
+            Ok(planar_body_to_inertial(&r, &th, &h, alpha))
+        } else {
+            Ok(
+                max_dot_attitude(&self.sail, &v, &ctx.sun_to_sail, ctx.sun_distance_m)?
+                    .body_to_frame,
+            )
+        }
+    }
+    fn name(&self) -> &str {
+        if self.attitudes == Attitudes::Planar {
+            "max_energy"
+        } else {
+            "max_energy_3d"
+        }
+    }
+}
+
+/// What a [`PlateSteering`] law sees at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LeoContext {
+    /// Time since the start of the run, s.
+    pub t_s: f64,
+    /// Inertial position, m.
+    pub r_m: Vec3,
+    /// Inertial velocity, m/s.
+    pub v_m_s: Vec3,
+    /// Unit vector from the spacecraft to the Sun, t,n,h components (r̂_s⊙ of the paper).
+    pub sun_tnh: Vec3,
+    /// Air density, kg/m³.
+    pub density_kg_m3: f64,
+    /// Speed relative to the atmosphere, m/s (|v| without co-rotation).
+    pub relative_speed_m_s: f64,
+    /// Visible fraction of the solar disk (1 without an Earth shadow).
+    pub sunlit_fraction: f64,
+}
+
+impl LeoContext {
+    /// The t,n,h frame of the state.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `r, v` if they are zero or parallel.
+    pub fn tnh(&self) -> Result<Tnh> {
+        Tnh::from_state(&OrbitState::new(self.r_m, self.v_m_s))
+    }
+
+    /// The sign of cos θ (θ the argument of latitude), +1 or −1, i.e. of di/dt per unit a_h
+    /// (eq 15). The node line is ẑ × ĥ; for an equatorial orbit (|ẑ × ĥ| ≤ [`crate::orbit::DEGENERATE`]) θ is measured
+    /// from the inertial x axis, as [`crate::orbit::Keplerian`] sets Ω = 0. cos θ = 0 gives +1.
+    ///
+    /// # Errors
+    /// As [`LeoContext::tnh`].
+    pub fn cos_latitude_sign(&self) -> Result<f64> {
+        let h = self.tnh()?.h;
+        let node = Vec3::z().cross(&h);
+        let node = if node.norm() > crate::orbit::DEGENERATE {
+            node
+        } else {
+            Vec3::x()
+        };
+        Ok(if self.r_m.dot(&node) >= 0.0 {
+            1.0
+        } else {
+            -1.0
+        })
+    }
+}
+
+/// A rule giving the plate normal in t,n,h (either side of the plate; normalised by the
+/// force model).
+pub trait PlateSteering: Send + Sync {
+    /// The plate normal, t,n,h components.
+    ///
+    /// # Errors
+    /// Whatever the law cannot handle at this state (named in the error).
+    fn normal_tnh(&self, ctx: &LeoContext) -> Result<Vec3>;
+
+    /// A short name for reports.
+    fn name(&self) -> &str;
+}
+
+/// A normal fixed in t,n,h (t̂: face-on to the flow; n̂ or ĥ: edge-on, no drag).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FixedNormal {
+    normal: Vec3,
+}
+
+impl FixedNormal {
+    /// The law with normal `normal_tnh` (normalised here).
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `normal_tnh` if zero or not finite.
+    pub fn new(normal_tnh: Vec3) -> Result<Self> {
+        Ok(FixedNormal {
+            normal: check::unit("normal_tnh", &normal_tnh)?,
+        })
+    }
+
+    /// The unit normal.
+    pub fn normal(&self) -> Vec3 {
+        self.normal
+    }
+}
+
+impl PlateSteering for FixedNormal {
+    /// The fixed normal.
+    ///
+    /// # Errors
+    /// None.
+    fn normal_tnh(&self, _ctx: &LeoContext) -> Result<Vec3> {
+        Ok(self.normal)
+    }
+
+    fn name(&self) -> &str {
+        "fixed_normal"
+    }
+}
+
+/// Which SRP optimum of [`crate::leo::optima`] an [`InclinationOptimum`] uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OptimumKind {
+    /// [`optima::srp_only_optimum`] (drag ignored in the choice).
+    SrpOnly,
+    /// [`optima::no_drag_solution`] (normal ⊥ t̂: no aerodynamic force).
+    NoDrag,
+}
+
+/// Whether a law raises or lowers the inclination.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum InclinationGoal {
+    /// di/dt ≥ 0.
+    Raise,
+    /// di/dt ≤ 0.
+    Lower,
+}
+
+/// The locally optimal SRP attitude for the inclination: maximises di/dt (or −di/dt) =
+/// (r cos θ / h) a_h (eq 15) by asking [`crate::leo::optima`] for the maximum of a_h where
+/// cos θ has the sign of the goal and its minimum elsewhere (so the sign of a_h flips twice
+/// per orbit, at θ = ±π/2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct InclinationOptimum {
+    kind: OptimumKind,
+    goal: InclinationGoal,
+}
+
+impl InclinationOptimum {
+    /// The law of `kind` with `goal`.
+    pub fn new(kind: OptimumKind, goal: InclinationGoal) -> Self {
+        InclinationOptimum { kind, goal }
+    }
+
+    /// [`OptimumKind::SrpOnly`].
+    pub fn srp_only(goal: InclinationGoal) -> Self {
+        Self::new(OptimumKind::SrpOnly, goal)
+    }
+
+    /// [`OptimumKind::NoDrag`].
+    pub fn no_drag(goal: InclinationGoal) -> Self {
+        Self::new(OptimumKind::NoDrag, goal)
+    }
+
+    /// Raise or lower.
+    pub fn goal(&self) -> InclinationGoal {
+        self.goal
+    }
+
+    /// The optimum used.
+    pub fn kind(&self) -> OptimumKind {
+        self.kind
+    }
+}
+
+impl PlateSteering for InclinationOptimum {
+    /// The optimum normal for the extremum of a_h that moves i towards the goal here.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `r, v` (no orbit plane) or `sun` (not a unit
+    /// vector) from [`crate::leo::optima`].
+    fn normal_tnh(&self, ctx: &LeoContext) -> Result<Vec3> {
+        let raise_here = ctx.cos_latitude_sign()? > 0.0;
+        let extremum = if raise_here == (self.goal == InclinationGoal::Raise) {
+            Extremum::Max
+        } else {
+            Extremum::Min
+        };
+        match self.kind {
+            OptimumKind::SrpOnly => optima::srp_only_optimum(&ctx.sun_tnh, extremum),
+            OptimumKind::NoDrag => optima::no_drag_solution(&ctx.sun_tnh, extremum),
+        }
+    }
+
+    fn name(&self) -> &str {
+        match (self.kind, self.goal) {
+            (OptimumKind::SrpOnly, InclinationGoal::Raise) => "srp_only_optimum (raise i)",
+            (OptimumKind::SrpOnly, InclinationGoal::Lower) => "srp_only_optimum (lower i)",
+            (OptimumKind::NoDrag, InclinationGoal::Raise) => "no_drag_solution (raise i)",
+            (OptimumKind::NoDrag, InclinationGoal::Lower) => "no_drag_solution (lower i)",
+        }
     }
 }

@@ -2,10 +2,10 @@
 //! (paper 000, eqs 11–17 and Appendix A), and the operations on them: rotation, change of
 //! reference point (eqs 27–29, corrected), translation of the surface, addition of parts.
 
+use crate::check;
 use crate::error::{Result, SailError};
-use crate::geometry::{FacetSet, NormalSet, Region};
-use crate::tensor3::Tensor3;
-use crate::{skew, Mat3, Vec3};
+use crate::math::{skew, Mat3, Tensor3, Vec3};
+use crate::surface::{FacetSet, Region};
 
 /// The surface-normal distribution integrals of a sail, with the moment tensors taken about
 /// [`SailTensors::reference_point`] (body frame). See the crate docs for index conventions.
@@ -196,7 +196,7 @@ impl SailTensors {
     /// # Errors
     /// [`SailError::InvalidArgument`] if `r_hat` is zero or not finite.
     pub fn back_lit_count(&self, r_hat: &Vec3) -> Result<usize> {
-        let r = crate::unit("r_hat", r_hat)?;
+        let r = check::unit("r_hat", r_hat)?;
         Ok(self
             .regions
             .iter()
@@ -220,13 +220,7 @@ impl SailTensors {
     /// # Errors
     /// [`SailError::InvalidArgument`] if `point` is not finite.
     pub fn about(&self, point: &Vec3) -> Result<Self> {
-        if !point.iter().all(|v| v.is_finite()) {
-            return Err(SailError::invalid(
-                "point",
-                "a finite point",
-                [point.x, point.y, point.z],
-            ));
-        }
+        check::finite_vec("point", point)?;
         let d = point - self.reference_point;
         let sd = skew(&d);
         Ok(SailTensors {
@@ -244,13 +238,7 @@ impl SailTensors {
     /// # Errors
     /// [`SailError::InvalidArgument`] if `offset` is not finite.
     pub fn translated(&self, offset: &Vec3) -> Result<Self> {
-        if !offset.iter().all(|v| v.is_finite()) {
-            return Err(SailError::invalid(
-                "offset",
-                "a finite vector",
-                [offset.x, offset.y, offset.z],
-            ));
-        }
+        check::finite_vec("offset", offset)?;
         let mut t = self.about(&(self.reference_point - offset))?;
         t.reference_point = self.reference_point;
         t.regions = self.regions.iter().map(|r| r.translated(offset)).collect();
@@ -264,17 +252,7 @@ impl SailTensors {
     /// # Errors
     /// [`SailError::InvalidArgument`] if `q` is not orthogonal with determinant +1 (to 1e-9).
     pub fn rotated(&self, q: &Mat3) -> Result<Self> {
-        let ortho = (q * q.transpose() - Mat3::identity()).abs().max();
-        if !(q.iter().all(|v| v.is_finite())
-            && ortho < 1e-9
-            && (q.determinant() - 1.0).abs() < 1e-9)
-        {
-            return Err(SailError::invalid(
-                "rotation",
-                "a proper rotation matrix (qᵀq = I, det q = +1)",
-                q,
-            ));
-        }
+        check::rotation("rotation", q)?;
         Ok(SailTensors {
             j1: q * self.j1,
             j2: q * self.j2 * q.transpose(),
@@ -306,13 +284,5 @@ impl SailTensors {
             reference_point: self.reference_point,
             regions,
         })
-    }
-}
-
-/// The normal set of a paraboloid-like surface whose normals are exactly a cone.
-pub(crate) fn cone_region(axis: Vec3, half_angle: f64, facets: Option<FacetSet>) -> Region {
-    Region {
-        normals: NormalSet::Cone { axis, half_angle },
-        facets: facets.map(std::sync::Arc::new),
     }
 }

@@ -2,8 +2,8 @@
 //! billowed circular sail (closed forms against quadrature, with the printed errors), and the
 //! four-quadrant sail and its single quadrant to the printed five digits.
 
-use sail_core::circular::circular_billowed;
-use sail_core::parametric::Quadrature;
+use sail_core::shapes::circular::circular_billowed;
+use sail_core::shapes::parametric::Quadrature;
 use sail_core::shapes::{circular_billowed_quadrature, flat_rectangle, four_quadrant, quadrant};
 use sail_core::{Mat3, SailTensors, Tensor3, Vec3};
 use std::f64::consts::PI;
@@ -342,7 +342,7 @@ fn four_quadrant_reproduces_eqs_145_154() {
 #[test]
 fn quadrant_converges_in_quadrature_nodes() {
     // The default rule against a much finer one: the 5-digit agreement above is not luck.
-    let fine = sail_core::parametric::integrate(
+    let fine = sail_core::shapes::parametric::integrate(
         &sail_core::shapes::Quadrant {
             side_m: 100.0,
             billow: 0.04,

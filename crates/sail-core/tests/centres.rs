@@ -1,7 +1,7 @@
 //! Generalized centres of pressure (paper 000 §II.C, eqs 63–72), as corrected, and the
 //! reduced 9-constant moment (eq 33) against the full tensors.
 
-use sail_core::circular::circular_billowed;
+use sail_core::shapes::circular::circular_billowed;
 use sail_core::shapes::{flat_rectangle, four_quadrant, quadrant};
 use sail_core::{Optics, Sail, SailTensors, Validity, Vec3, AU_M};
 

@@ -1,7 +1,7 @@
 //! The force model itself (paper 000, eqs 1–10): the tensor force against McInnes' flat-plate
 //! formulas, the printed eq 8 shown wrong, and the count of independent J3 entries.
 
-use sail_core::sail::{facet_sum, tensor_force_moment};
+use sail_core::evaluation::{facet_sum, tensor_force_moment};
 use sail_core::shapes::{flat_plate, four_quadrant, quadrant};
 use sail_core::{Optics, Sail, Vec3, AU_M, P_1AU_N_M2};
 
@@ -97,7 +97,7 @@ fn j3_has_ten_independent_entries_not_nine() {
     assert_eq!(unique.len(), 10);
     // the quadrant's y-mirror symmetry zeroes the entries with an odd count of index 2 (y);
     // rotating it by an angle that is not a multiple of 90° breaks that and all ten differ
-    let rot = sail_core::shapes::rot_z(0.3);
+    let rot = sail_core::math::rot_z(0.3);
     let rq = q.rotated(&rot).unwrap();
     let mut vals: Vec<f64> = Vec::new();
     for i in 0..3 {

@@ -3,12 +3,11 @@
 
 use sail_core::guidance::{
     energy_law_cubic, gnomonic_direction, max_dot_attitude, max_energy_alpha_planar,
-    max_force_attitude, max_force_attitude_planar, max_force_stationary_planar, MaxEnergy,
-    StationaryKind,
+    max_force_attitude, max_force_attitude_planar, max_force_stationary_planar, StationaryKind,
 };
 use sail_core::partials::sun_direction;
 use sail_core::shapes::{flat_plate, four_quadrant, quadrant};
-use sail_core::steering::{LawContext, SteeringLaw};
+use sail_core::steering::{Attitudes, LawContext, MaxEnergy, SteeringLaw};
 use sail_core::{Optics, Sail, Validity, Vec3, AU_M};
 
 fn study_optics() -> Optics {
@@ -169,7 +168,7 @@ fn four_quadrant_maximum_force_is_eq_109() {
 fn max_force_3d_matches_a_grid_for_an_asymmetric_sail() {
     let q = quadrant(100.0, 0.04)
         .unwrap()
-        .rotated(&sail_core::shapes::rot_z(0.4))
+        .rotated(&sail_core::math::rot_z(0.4))
         .unwrap();
     let sail = Sail::new(q, study_optics()).unwrap();
     let (alpha, delta) = max_force_attitude(&sail).unwrap();
@@ -295,7 +294,7 @@ fn max_dot_attitude_beats_a_grid_over_all_attitudes() {
 #[test]
 fn max_energy_law_points_the_sail_as_planned() {
     let sail = Sail::new(four_quadrant(100.0, 0.04).unwrap(), study_optics()).unwrap();
-    let law = MaxEnergy::new(sail.clone(), true).unwrap();
+    let law = MaxEnergy::new(sail.clone(), Attitudes::Planar).unwrap();
     let mu = 1.32712440018e20;
     let r = Vec3::new(AU_M, 0.0, 0.0);
     let v = Vec3::new(0.0, (mu / AU_M).sqrt(), 0.0);
@@ -316,7 +315,7 @@ fn max_energy_law_points_the_sail_as_planned() {
     // the inertial force has a positive along-track component
     let f = rot * sail.evaluate(&rb, AU_M, Validity::Error).unwrap().force;
     assert!(f.y > 0.0);
-    let law3 = MaxEnergy::new(sail.clone(), false).unwrap();
+    let law3 = MaxEnergy::new(sail.clone(), Attitudes::All).unwrap();
     let rot3 = law3.body_to_inertial(&ctx).unwrap();
     let f3 = rot3
         * sail

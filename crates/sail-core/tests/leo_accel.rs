@@ -2,9 +2,9 @@
 //! tensor-sail aerodynamics against the facet-by-facet sum.
 
 use sail_core::leo::aero::{FreeMolecular, TensorAero};
-use sail_core::leo::frames::unit_from_angles;
 use sail_core::leo::srp::{area_to_mass_from_a0, characteristic_acceleration, flat_plate_srp};
 use sail_core::leo::FlatPlate;
+use sail_core::orbit::frames::unit_from_angles;
 use sail_core::{shapes, SailError, Validity, Vec3};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -203,7 +203,7 @@ fn rotation_taking_z_to(n: &Vec3) -> sail_core::Mat3 {
         };
     }
     let k = axis / s;
-    let kx = sail_core::skew(&k);
+    let kx = sail_core::math::skew(&k);
     sail_core::Mat3::identity() + s * kx + (1.0 - c) * kx * kx
 }
 

@@ -18,7 +18,7 @@ fn the_paper_700_km_dynamic_pressure() {
     let v = (MU_EARTH_PAPER / (R_EARTH_PAPER_M + 700e3)).sqrt();
     let am = area_to_mass_from_a0(2e-4, ETA_PAPER, P_1AU_N_M2).unwrap();
     let q = 0.5 * rho * v * v * am;
-    // issue 4: 2.6254e-2 mm/s² with A/m = 25.7998 (half a unit of the last digit)
+    // the model's value: 2.6254e-2 mm/s² with A/m = 25.7998 (half a unit of the last digit)
     assert!((q * 1e3 - 2.6254e-2).abs() < 0.5e-6, "{}", q * 1e3);
     // the paper's 2.63e-2 mm/s² is this value rounded to three digits; with its truncated
     // A/m = 25.79 the value would be 2.6244e-2, which rounds to 2.62e-2 instead

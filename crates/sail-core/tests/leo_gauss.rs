@@ -1,13 +1,15 @@
 //! Gauss' variational equations against finite differences of the elements along short arcs
 //! integrated numerically (a fixed-step RK4 kept here, in the test).
 
-use sail_core::leo::elements::{Equinoctial, Keplerian};
-use sail_core::leo::frames::{Rth, Tnh};
-use sail_core::leo::gauss::{
-    equinoctial_rates, keplerian_rates_rth, keplerian_rates_tnh, perigee_radius_rate, tnh_to_rth,
-};
 use sail_core::leo::j2::{j2_acceleration, j2_node_rate, J2_EARTH};
 use sail_core::leo::{MU_EARTH, R_EARTH_M};
+use sail_core::orbit::elements::{Equinoctial, Keplerian};
+use sail_core::orbit::frames::{Rth, Tnh};
+use sail_core::orbit::gauss::{
+    equinoctial_rates, keplerian_rates_rth, keplerian_rates_tnh, perigee_radius_rate,
+    rth_from_tnh_on,
+};
+use sail_core::orbit::OrbitState;
 use sail_core::Vec3;
 use std::f64::consts::{PI, TAU};
 
@@ -21,11 +23,11 @@ enum Frame {
 
 /// Two-body plus a perturbation fixed in the local frame (a constant vector in r,θ,h or t,n,h).
 fn deriv(y: &[f64; 6], acc: &Vec3, frame: Frame) -> [f64; 6] {
-    let r = Vec3::new(y[0], y[1], y[2]);
-    let v = Vec3::new(y[3], y[4], y[5]);
+    let s = state(y);
+    let (r, v) = (s.r_m, s.v_m_s);
     let p = match frame {
-        Frame::Rth => Rth::from_state(&r, &v).unwrap().vector_to_inertial(acc),
-        Frame::Tnh => Tnh::from_state(&r, &v).unwrap().vector_to_inertial(acc),
+        Frame::Rth => Rth::from_state(&s).unwrap().vector_to_inertial(acc),
+        Frame::Tnh => Tnh::from_state(&s).unwrap().vector_to_inertial(acc),
     };
     let a = -MU / r.norm().powi(3) * r + p;
     [v.x, v.y, v.z, a.x, a.y, a.z]
@@ -52,8 +54,8 @@ fn rk4(y0: [f64; 6], acc: &Vec3, frame: Frame, dt: f64, steps: usize) -> [f64; 6
     y
 }
 
-fn state(y: &[f64; 6]) -> (Vec3, Vec3) {
-    (Vec3::new(y[0], y[1], y[2]), Vec3::new(y[3], y[4], y[5]))
+fn state(y: &[f64; 6]) -> OrbitState {
+    OrbitState::from_slice(y).unwrap()
 }
 
 fn unwrap(d: f64) -> f64 {
@@ -65,7 +67,7 @@ fn unwrap(d: f64) -> f64 {
 const H: f64 = 2.0;
 const STEPS: usize = 80;
 
-type States = [(Vec3, Vec3); 4];
+type States = [OrbitState; 4];
 
 /// States at +H, −H, +H/2, −H/2.
 fn arc(y0: [f64; 6], acc: &Vec3, frame: Frame) -> States {
@@ -78,7 +80,7 @@ fn arc(y0: [f64; 6], acc: &Vec3, frame: Frame) -> States {
 }
 
 /// Richardson-extrapolated derivative of `g` (differences passed through `wrap`).
-fn fd<T>(s: &States, elems: impl Fn(&(Vec3, Vec3)) -> T, g: impl Fn(&T) -> f64, wrap: bool) -> f64 {
+fn fd<T>(s: &States, elems: impl Fn(&OrbitState) -> T, g: impl Fn(&T) -> f64, wrap: bool) -> f64 {
     let e: Vec<T> = s.iter().map(elems).collect();
     let w = |d: f64| if wrap { unwrap(d) } else { d };
     let d1 = w(g(&e[0]) - g(&e[1])) / (2.0 * H);
@@ -94,10 +96,11 @@ fn check(got: f64, fd: f64, scale: f64, what: &str) {
 }
 
 fn keplerian_case(el: Keplerian, acc: Vec3, frame: Frame) {
-    let (r0, v0) = el.to_state(MU).unwrap();
-    let y0 = [r0.x, r0.y, r0.z, v0.x, v0.y, v0.z];
+    let s0 = el.to_state(MU).unwrap();
+    let v0 = s0.v_m_s;
+    let y0 = s0.to_array();
     let arcs = arc(y0, &acc, frame);
-    let kep = |x: &(Vec3, Vec3)| Keplerian::from_state(&x.0, &x.1, MU).unwrap();
+    let kep = |x: &OrbitState| Keplerian::from_state(x, MU).unwrap();
     let d = |g: &dyn Fn(&Keplerian) -> f64, wrap: bool| fd(&arcs, kep, g, wrap);
     let rates = match frame {
         Frame::Rth => keplerian_rates_rth(&el, MU, &acc).unwrap(),
@@ -108,46 +111,51 @@ fn keplerian_case(el: Keplerian, acc: Vec3, frame: Frame) {
     // scales: the size of each perturbative rate, |a|/v (and a·|a|/v for a)
     check(
         rates.a,
-        d(&|k| k.a, false),
-        2.0 * el.a.powi(2) * v * amag / MU,
+        d(&|k| k.a_m, false),
+        2.0 * el.a_m.powi(2) * v * amag / MU,
         "a",
     );
     check(rates.e, d(&|k| k.e, false), 2.0 * amag / v, "e");
-    check(rates.i, d(&|k| k.i, false), amag / v, "i");
-    check(rates.raan.unwrap(), d(&|k| k.raan, true), amag / v, "raan");
+    check(rates.i, d(&|k| k.i_rad, false), amag / v, "i");
+    check(
+        rates.raan.unwrap(),
+        d(&|k| k.raan_rad, true),
+        amag / v,
+        "raan",
+    );
     check(
         rates.argp.unwrap(),
-        d(&|k| k.argp, true),
+        d(&|k| k.argp_rad, true),
         amag / (v * el.e),
         "argp",
     );
     check(
         rates.true_anomaly.unwrap(),
-        d(&|k| k.true_anomaly, true),
+        d(&|k| k.true_anomaly_rad, true),
         amag / (v * el.e),
         "f",
     );
     check(
         rates.mean_anomaly.unwrap(),
-        d(&|k| k.mean_anomaly(), true),
+        d(&|k| k.mean_anomaly_rad(), true),
         amag / (v * el.e),
         "M",
     );
     check(
         rates.argument_of_latitude.unwrap(),
-        d(&|k| k.argument_of_latitude(), true),
+        d(&|k| k.argument_of_latitude_rad(), true),
         amag / v,
         "theta",
     );
-    let rp = |k: &Keplerian| k.a * (1.0 - k.e);
+    let rp = |k: &Keplerian| k.a_m * (1.0 - k.e);
     let acc_rth = match frame {
         Frame::Rth => acc,
-        Frame::Tnh => tnh_to_rth(&el, &acc),
+        Frame::Tnh => rth_from_tnh_on(&el, &acc),
     };
     check(
         perigee_radius_rate(&el, MU, &acc_rth).unwrap(),
         d(&rp, false),
-        4.0 * el.a.powi(2) * v * amag / MU,
+        4.0 * el.a_m.powi(2) * v * amag / MU,
         "a(1 - e)",
     );
 }
@@ -184,15 +192,16 @@ fn keplerian_rates_tnh_match_finite_differences() {
 fn eq15_and_eq17_component_forms() {
     for (e, f) in [(0.0, 0.7), (0.1, 2.0), (0.5, 5.5)] {
         let el = Keplerian::new(7.0e6, e, 0.6, 0.2, 0.9, f).unwrap();
-        let (r, v) = el.to_state(MU).unwrap();
+        let s = el.to_state(MU).unwrap();
+        let (r, v) = (s.r_m, s.v_m_s);
         let acc = Vec3::new(2e-4, -1e-4, 3e-4);
         let rates = keplerian_rates_tnh(&el, MU, &acc).unwrap();
         // eq 17: da/dt = 2a²v a_t / μ
-        let eq17 = 2.0 * el.a * el.a * v.norm() * acc.x / MU;
+        let eq17 = 2.0 * el.a_m * el.a_m * v.norm() * acc.x / MU;
         assert!((rates.a - eq17).abs() < 1e-12 * eq17.abs());
         // eq 15: di/dt = r cos θ a_h / h
         let h = r.cross(&v).norm();
-        let eq15 = r.norm() * el.argument_of_latitude().cos() * acc.z / h;
+        let eq15 = r.norm() * el.argument_of_latitude_rad().cos() * acc.z / h;
         assert!((rates.i - eq15).abs() < 1e-12 * eq15.abs());
     }
     // circular / equatorial: the undefined rates are None, not NaN
@@ -210,20 +219,21 @@ fn equinoctial_rates_match_finite_differences_at_e_and_i_zero() {
         Keplerian::new(7.3e6, 0.05, 1.1, 2.0, 0.3, 5.0).unwrap(),
     ] {
         let eq = el.to_equinoctial().unwrap();
-        let (r0, v0) = eq.to_state(MU).unwrap();
-        let y0 = [r0.x, r0.y, r0.z, v0.x, v0.y, v0.z];
+        let s0 = eq.to_state(MU).unwrap();
+        let v0 = s0.v_m_s;
+        let y0 = s0.to_array();
         for acc in [Vec3::new(5e-4, -8e-4, 6e-4), Vec3::new(0.0, 0.0, 1e-3)] {
             let arcs = arc(y0, &acc, Frame::Rth);
-            let eqf = |x: &(Vec3, Vec3)| Equinoctial::from_state(&x.0, &x.1, MU).unwrap();
+            let eqf = |x: &OrbitState| Equinoctial::from_state(x, MU).unwrap();
             let d = |g: &dyn Fn(&Equinoctial) -> f64, wrap: bool| fd(&arcs, eqf, g, wrap);
             let rates = equinoctial_rates(&eq, MU, &acc).unwrap();
             let s = acc.norm() / v0.norm();
-            check(rates.p, d(&|e| e.p, false), 2.0 * eq.p * s, "p");
+            check(rates.p, d(&|e| e.p_m, false), 2.0 * eq.p_m * s, "p");
             check(rates.f, d(&|e| e.f, false), s, "f");
             check(rates.g, d(&|e| e.g, false), s, "g");
             check(rates.h, d(&|e| e.h, false), s, "h");
             check(rates.k, d(&|e| e.k, false), s, "k");
-            check(rates.l, d(&|e| e.l, true), s, "L");
+            check(rates.l, d(&|e| e.l_rad, true), s, "L");
         }
     }
 }
@@ -260,19 +270,19 @@ fn orbit_averaged_gauss_node_rate_from_j2_is_the_secular_rate() {
         }
         let f = 2.0 * (((1.0 + el0.e) / (1.0 - el0.e)).sqrt() * (ea / 2.0).tan()).atan();
         let el = Keplerian {
-            true_anomaly: f.rem_euclid(TAU),
+            true_anomaly_rad: f.rem_euclid(TAU),
             ..el0
         };
-        let (r, v) = el.to_state(MU).unwrap();
-        let acc = Rth::from_state(&r, &v)
+        let s = el.to_state(MU).unwrap();
+        let acc = Rth::from_state(&s)
             .unwrap()
-            .vector_from_inertial(&j2_acceleration(&r, MU, R_EARTH_M, J2_EARTH).unwrap());
+            .vector_from_inertial(&j2_acceleration(&s.r_m, MU, R_EARTH_M, J2_EARTH).unwrap());
         let rates = keplerian_rates_rth(&el, MU, &acc).unwrap();
         sum_node += rates.raan.unwrap();
         sum_a += rates.a;
     }
     let avg = sum_node / n_pts as f64;
-    let secular = j2_node_rate(el0.a, el0.e, el0.i, MU, R_EARTH_M, J2_EARTH).unwrap();
+    let secular = j2_node_rate(el0.a_m, el0.e, el0.i_rad, MU, R_EARTH_M, J2_EARTH).unwrap();
     assert!(
         (avg - secular).abs() < 1e-9 * secular.abs(),
         "{avg} {secular}"

@@ -2,12 +2,13 @@
 //! printed formulas that are wrong.
 
 use sail_core::leo::aero::FreeMolecular;
-use sail_core::leo::frames::{angles_from_unit, unit_from_angles};
+use sail_core::leo::optima::Extremum::{self, Max, Min};
 use sail_core::leo::optima::{
     aero_only_cos_beta, aero_only_optimum, no_drag_solution, srp_only_optimum,
 };
 use sail_core::leo::srp::flat_plate_srp;
 use sail_core::leo::FlatPlate;
+use sail_core::orbit::frames::{angles_from_unit, unit_from_angles};
 use sail_core::{SailError, Vec3};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -72,16 +73,16 @@ fn suns() -> Vec<Vec3> {
 #[test]
 fn srp_only_optimum_is_the_grid_maximum_and_minimum() {
     for s in suns() {
-        for sign in [1, -1] {
+        for sign in [Max, Min] {
             let n = srp_only_optimum(&s, sign).unwrap();
             assert!((n.norm() - 1.0).abs() < 1e-14);
             assert!(s.dot(&n) >= 0.0, "sun-facing (eq 11)");
-            let sg = f64::from(sign);
+            let sg = sign.sign();
             let got = sg * srp_h(&n, &s);
             let (best, _) = grid_max(|m| sg * srp_h(m, &s));
             // the analytic value is never beaten, and the refined grid gets within 1e-9 a0
-            assert!(got >= best - 1e-12, "{s:?} {sign}: {got} < grid {best}");
-            assert!(got - best < 1e-9, "{s:?} {sign}: {got} vs grid {best}");
+            assert!(got >= best - 1e-12, "{s:?} {sign:?}: {got} < grid {best}");
+            assert!(got - best < 1e-9, "{s:?} {sign:?}: {got} vs grid {best}");
             // "−" root maximum (a_h > 0, β_N < 0), "+" root minimum (a_h < 0, β_N > 0)
             assert!(sg * n.z < 0.0 && got > 0.0);
         }
@@ -93,14 +94,14 @@ fn srp_only_optimum_equals_printed_eq24() {
     for s in suns() {
         let (asun, bsun) = angles_from_unit(&s).unwrap();
         let t = bsun.tan();
-        for (sign, root) in [(1, -1.0), (-1, 1.0)] {
+        for (sign, root) in [(Max, -1.0), (Min, 1.0)] {
             let beta = ((3.0 * t + root * (9.0 * t * t + 8.0).sqrt()) / 4.0).atan();
             let printed = unit_from_angles(asun, beta).unwrap(); // α_N = α⊙ (eq 24)
             assert!((srp_only_optimum(&s, sign).unwrap() - printed).norm() < 1e-12);
         }
         // eq 23 is a stationary point of eq 19 in β_N for any fixed α_N (eq 22), and α_N = α⊙
         // a stationary point in α_N (eq 21b): central differences of a_h vanish there
-        let n = srp_only_optimum(&s, 1).unwrap();
+        let n = srp_only_optimum(&s, Max).unwrap();
         let (an, bn) = angles_from_unit(&n).unwrap();
         let h = 1e-6;
         let eq19 = |a: f64, b: f64| {
@@ -121,33 +122,38 @@ fn srp_only_optimum_equals_printed_eq24() {
 fn srp_only_limits_at_sun_on_the_orbit_normal_eq25_corrected() {
     // Sun on +ĥ: max a_h = 0 (edge-on, β_N = 0), min a_h = −a0 at β_N = π/2.
     let up = Vec3::z();
-    let nmax = srp_only_optimum(&up, 1).unwrap();
+    let nmax = srp_only_optimum(&up, Max).unwrap();
     assert!(nmax.z.abs() < 1e-15 && srp_h(&nmax, &up).abs() < 1e-15);
     assert!(
         (nmax - Vec3::y()).norm() < 1e-15,
         "the documented choice n̂ (no drag)"
     );
-    let nmin = srp_only_optimum(&up, -1).unwrap();
+    let nmin = srp_only_optimum(&up, Min).unwrap();
     assert!((nmin - Vec3::z()).norm() < 1e-15 && (srp_h(&nmin, &up) + 1.0).abs() < 1e-15);
     // Sun on −ĥ: max a_h = a0 at β_N = −π/2, min a_h = 0 at β_N = 0.
     let down = -Vec3::z();
-    let nmax = srp_only_optimum(&down, 1).unwrap();
+    let nmax = srp_only_optimum(&down, Max).unwrap();
     assert!((nmax + Vec3::z()).norm() < 1e-15 && (srp_h(&nmax, &down) - 1.0).abs() < 1e-15);
-    let nmin = srp_only_optimum(&down, -1).unwrap();
+    let nmin = srp_only_optimum(&down, Min).unwrap();
     assert!(nmin.z.abs() < 1e-15 && srp_h(&nmin, &down).abs() < 1e-15);
     // and the limits are continuous: β⊙ → ±π/2 from inside (eqs 42–45)
     for (b, sign, expect_beta) in [
-        (FRAC_PI_2 - 1e-7, 1, 0.0),
-        (FRAC_PI_2 - 1e-7, -1, FRAC_PI_2),
-        (-FRAC_PI_2 + 1e-7, 1, -FRAC_PI_2),
-        (-FRAC_PI_2 + 1e-7, -1, 0.0),
+        (FRAC_PI_2 - 1e-7, Max, 0.0),
+        (FRAC_PI_2 - 1e-7, Min, FRAC_PI_2),
+        (-FRAC_PI_2 + 1e-7, Max, -FRAC_PI_2),
+        (-FRAC_PI_2 + 1e-7, Min, 0.0),
     ] {
         let n = srp_only_optimum(&unit_from_angles(0.3, b).unwrap(), sign).unwrap();
         assert!((angles_from_unit(&n).unwrap().1 - expect_beta).abs() < 1e-6);
     }
     // grid check of the same four values
-    for (s, sign, val) in [(up, 1, 0.0), (up, -1, 1.0), (down, 1, 1.0), (down, -1, 0.0)] {
-        let sg = f64::from(sign);
+    for (s, sign, val) in [
+        (up, Max, 0.0),
+        (up, Min, 1.0),
+        (down, Max, 1.0),
+        (down, Min, 0.0),
+    ] {
+        let sg = sign.sign();
         let (best, _) = grid_max(|m| sg * srp_h(m, &s));
         assert!((best - val).abs() < 1e-9);
     }
@@ -161,7 +167,7 @@ fn srp_only_optimum_has_positive_a_t_only_with_the_sun_behind() {
         let a = k as f64 * 5f64.to_radians() + 0.001;
         for b in [-1.0, -0.2, 0.0, 0.5, 1.3] {
             let s = unit_from_angles(a, b).unwrap();
-            for sign in [1, -1] {
+            for sign in [Max, Min] {
                 let n = srp_only_optimum(&s, sign).unwrap();
                 let at = flat_plate_srp(1.0, &n, &s).unwrap().x;
                 assert_eq!(at >= 0.0, a.cos() <= 0.0, "α⊙ = {a}, β⊙ = {b}");
@@ -180,7 +186,7 @@ fn aero_h(n: &Vec3, g: &FreeMolecular) -> f64 {
 
 #[test]
 fn aero_only_optimum_is_the_grid_maximum_and_the_paper_angle() {
-    let (a, b) = aero_only_optimum(&GAS, 1).unwrap();
+    let (a, b) = aero_only_optimum(&GAS, Max).unwrap();
     assert_eq!(a, 0.0);
     // |β_N| = 36.03° (given to 0.01°: ±0.005°); β_N < 0 is the maximum at α_N = 0
     assert!((b.to_degrees() + 36.03).abs() < 0.005, "{}", b.to_degrees());
@@ -190,7 +196,7 @@ fn aero_only_optimum_is_the_grid_maximum_and_the_paper_angle() {
     let (best, _) = grid_max(|m| aero_h(m, &GAS));
     assert!(aero_h(&n, &GAS) >= best - 1e-12 && aero_h(&n, &GAS) - best < 1e-9);
     // the minimum, and α_N = π with −β_N is the same plate (same acceleration)
-    let (_, bm) = aero_only_optimum(&GAS, -1).unwrap();
+    let (_, bm) = aero_only_optimum(&GAS, Min).unwrap();
     assert!((bm + b).abs() < 1e-15);
     let flipped = unit_from_angles(PI, -b).unwrap();
     assert!(
@@ -220,7 +226,7 @@ fn eq52_needs_the_two_argument_arctangent() {
     ] {
         let g = FreeMolecular::new(sn, st, vb).unwrap();
         let (e1, e2) = (g.eps1(), g.eps2());
-        let (a, b) = aero_only_optimum(&g, 1).unwrap();
+        let (a, b) = aero_only_optimum(&g, Max).unwrap();
         let n = unit_from_angles(a, b).unwrap();
         let (best, _) = grid_max(|m| aero_h(m, &g));
         assert!(
@@ -241,13 +247,18 @@ fn eq52_needs_the_two_argument_arctangent() {
     }
     let none = FreeMolecular::new(1.0, 1.0, 0.0).unwrap();
     assert!(matches!(
-        aero_only_optimum(&none, 1),
+        aero_only_optimum(&none, Max),
         Err(SailError::InvalidArgument { ref name, .. }) if name == "vb_over_v"
     ));
-    assert!(matches!(
-        aero_only_optimum(&GAS, 0),
-        Err(SailError::InvalidArgument { ref name, .. }) if name == "sign"
-    ));
+    // the extremum is an enum now; a sign given as an integer is checked where it is converted
+    assert_eq!(Extremum::from_sign("sign", 1).unwrap(), Max);
+    assert_eq!(Extremum::from_sign("sign", -1).unwrap(), Min);
+    for bad in [0, 2] {
+        assert!(matches!(
+            Extremum::from_sign("sign", bad),
+            Err(SailError::InvalidArgument { ref name, .. }) if name == "sign"
+        ));
+    }
 }
 
 #[test]
@@ -276,8 +287,8 @@ fn no_drag_solution_is_the_best_normal_perpendicular_to_t() {
         .chain([Vec3::x(), Vec3::new(1.0, 0.0, 1.0).normalize(), Vec3::z()])
     {
         let (asun, bsun) = angles_from_unit(&s).unwrap();
-        for sign in [1, -1] {
-            let sg = f64::from(sign);
+        for sign in [Max, Min] {
+            let sg = sign.sign();
             let n = no_drag_solution(&s, sign).unwrap();
             assert!(
                 n.x.abs() < 1e-15 && (n.norm() - 1.0).abs() < 1e-15,
@@ -340,8 +351,8 @@ fn with_the_sun_ahead_the_constrained_optimum_is_the_nds() {
     for rho in [3.614e-14, 3.614e-13] {
         for (a, b) in [(0.3, 0.2), (-1.2, -0.5), (1.0, 0.4), (0.0, -1.0)] {
             let s = unit_from_angles(a, b).unwrap();
-            for sign in [1, -1] {
-                let sg = f64::from(sign);
+            for sign in [Max, Min] {
+                let sg = sign.sign();
                 let nds = no_drag_solution(&s, sign).unwrap();
                 let nds_val = sg * plate.acceleration(&nds, &s, rho, 7504.3).unwrap().z;
                 let step = 1f64.to_radians();
@@ -403,8 +414,8 @@ fn sun_above_the_plane_favours_the_downward_push() {
     for b in [0.3, PI / 6.0, 1.2] {
         for sgn in [1.0, -1.0] {
             let s = unit_from_angles(0.8, sgn * b).unwrap();
-            let up = srp_h(&srp_only_optimum(&s, 1).unwrap(), &s);
-            let down = -srp_h(&srp_only_optimum(&s, -1).unwrap(), &s);
+            let up = srp_h(&srp_only_optimum(&s, Max).unwrap(), &s);
+            let down = -srp_h(&srp_only_optimum(&s, Min).unwrap(), &s);
             assert!((up < down) == (sgn > 0.0), "{b} {sgn}: {up} {down}");
         }
     }

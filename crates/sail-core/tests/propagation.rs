@@ -2,10 +2,11 @@
 //! momentum, position, dense output, convergence order), events, a constant-thrust case, the
 //! radial-sail reduced-gravity case, the flat-sail energy law, heliocentric runs and errors.
 
+use sail_core::mission::{heliocentric_run, HeliocentricConfig, SailForce, DAY_S, MU_SUN_M3_S2};
+use sail_core::orbit::{Keplerian, OrbitState};
 use sail_core::propagation::{
-    apoapsis, circular_orbit, heliocentric_run, integrate, periapsis, radius_crossing, Crossing,
-    Dynamics, Elements, Event, ForceModel, HeliocentricConfig, IntegratorOptions, OrbitState,
-    Output, PointMassGravity, SailForce, Stop, DAY_S, MU_SUN_M3_S2,
+    apoapsis, integrate, periapsis, radius_crossing, Crossing, Dynamics, Event, ForceModel,
+    IntegratorOptions, OdeSystem, Output, PointMassGravity, Solution, Stop,
 };
 use sail_core::steering::{
     planar_body_to_inertial, FixedSunAngle, FlatSailMaxEnergy, LawContext, SteeringLaw,
@@ -410,7 +411,7 @@ impl ForceModel for Tangential {
 #[test]
 fn tangential_thrust_raises_a_at_the_gauss_rate() {
     let (mu, a0, at) = (MU_EARTH, 7.0e6, 1.0e-5);
-    let s0 = circular_orbit(mu, a0).unwrap();
+    let s0 = OrbitState::circular(mu, a0).unwrap();
     let dynamics = Dynamics::new()
         .with(PointMassGravity::new(mu).unwrap())
         .with(Tangential { accel_m_s2: at });
@@ -436,7 +437,8 @@ fn tangential_thrust_raises_a_at_the_gauss_rate() {
         &Output::sampled(times),
     )
     .unwrap();
-    let el = Elements::from_state(&state_of(&sol.y), mu).unwrap();
+    let end = state_of(&sol.y);
+    let el = Keplerian::from_state(&end, mu).unwrap();
     // Gauss for a circular orbit: da/dt = 2a²v·a_T/μ. Over the arc a and v change by
     // Δa/a ≈ 1.6e-6 and e grows to ~2·a_T·Δt/v ≈ 1.6e-6, so the linear prediction holds to a
     // few 1e-6 relative; 2e-5 allows that and fails on any wrong factor or sign.
@@ -457,7 +459,7 @@ fn tangential_thrust_raises_a_at_the_gauss_rate() {
         simpson += if j % 2 == 1 { 4.0 * p } else { 2.0 * p };
     }
     simpson *= hs / 3.0;
-    let de = el.energy_j_kg - energy(&s0, mu);
+    let de = end.specific_energy(mu) - energy(&s0, mu);
     assert!(((de - simpson) / simpson).abs() < 1e-8, "{de} vs {simpson}");
 }
 
@@ -481,7 +483,7 @@ fn sun_facing_ideal_sail_is_reduced_gravity_and_the_orbit_stays_conic() {
         .with(force);
     // Circular speed for the full μ at 1 AU is above the circular speed for μ_eff: the start is
     // the periapsis of a conic with e = μ/μ_eff − 1 = β/(1 − β).
-    let s0 = circular_orbit(MU_SUN_M3_S2, AU_M).unwrap();
+    let s0 = OrbitState::circular(MU_SUN_M3_S2, AU_M).unwrap();
     let e_eff = beta / (1.0 - beta);
     let a_eff = AU_M / (1.0 - e_eff);
     let k = Kepler {
@@ -511,7 +513,7 @@ fn sun_facing_ideal_sail_is_reduced_gravity_and_the_orbit_stays_conic() {
         // Conserved with μ_eff (not with μ: the energy with μ changes by ~β μ/r along the way).
         let de = (energy(&s, mu_eff) - k.energy()) / k.energy();
         assert!(de.abs() < 1e-9, "t = {}: {de:e}", p.t);
-        let el = Elements::from_state(&s, mu_eff).unwrap();
+        let el = Keplerian::from_state(&s, mu_eff).unwrap();
         assert!((el.e - e_eff).abs() < 1e-9);
         assert!((el.a_m - a_eff).abs() < 1e-9 * a_eff);
         // The analytic conic of μ_eff, over 1.5 of its orbits.
@@ -606,7 +608,8 @@ fn flat_sail_law_through_the_force_model_gives_eq_106_and_the_best_energy_rate()
     let law = Arc::new(FlatSailMaxEnergy);
     let force = SailForce::new(sail.clone(), law.clone(), mass, mu).unwrap();
     for f in [0.0, 1.0, 2.5, 4.0, 5.5] {
-        let el = Elements::from_conic(mu, 1.2 * AU_M, 0.4, 0.3, 0.7, 1.1, f).unwrap();
+        let (p, e) = (1.2 * AU_M, 0.4);
+        let el = Keplerian::new(p / (1.0 - e * e), e, 0.3, 0.7, 1.1, f).unwrap();
         let s = el.to_state(mu).unwrap();
         let ctx = context(&s, mu);
         let alpha = FlatSailMaxEnergy::sun_angle_at(&ctx).unwrap();
@@ -731,7 +734,7 @@ fn heliocentric_year_with_the_flat_sail_law_raises_the_energy_monotonically() {
 fn heliocentric_run_from_any_state_and_sampling() {
     let sail = ideal_flat_sail(1.0e4);
     let mut cfg = HeliocentricConfig::new(1000.0, 10.0 * DAY_S);
-    cfg.initial = Some(circular_orbit(MU_SUN_M3_S2, 0.7 * AU_M).unwrap());
+    cfg.initial = Some(OrbitState::circular(MU_SUN_M3_S2, 0.7 * AU_M).unwrap());
     cfg.sample_step_s = 3.0 * DAY_S;
     let run = heliocentric_run(&sail, Arc::new(FixedSunAngle { alpha: 0.6 }), &cfg).unwrap();
     let t: Vec<f64> = run.samples.iter().map(|s| s.t_s / DAY_S).collect();
@@ -818,13 +821,16 @@ fn bad_arguments_are_named() {
         invalid_name(SailForce::new(sail.clone(), law(), 0.0, MU_SUN_M3_S2)),
         "mass_kg"
     );
-    assert_eq!(invalid_name(circular_orbit(MU_EARTH, -1.0)), "radius_m");
     assert_eq!(
-        invalid_name(Elements::from_state(
+        invalid_name(OrbitState::circular(MU_EARTH, -1.0)),
+        "radius_m"
+    );
+    assert_eq!(
+        invalid_name(Keplerian::from_state(
             &OrbitState::new(Vec3::new(1e7, 0.0, 0.0), Vec3::new(1e3, 0.0, 0.0)),
             MU_EARTH
         )),
-        "state"
+        "r, v"
     );
     // A zero state at the start of a run: the gravity model names the position.
     let name = invalid_name(go(1.0, &[0.0; 6], &o, &out));
@@ -865,6 +871,20 @@ impl ForceModel for NanModel {
 
 /// A law whose matrix is not a rotation.
 struct Squashed;
+
+/// A law whose matrix is the identity but for one NaN entry.
+struct OneNan;
+
+impl SteeringLaw for OneNan {
+    fn body_to_inertial(&self, _ctx: &LawContext) -> sail_core::Result<Mat3> {
+        let mut m = Mat3::identity();
+        m[(0, 0)] = f64::NAN;
+        Ok(m)
+    }
+    fn name(&self) -> &str {
+        "one_nan"
+    }
+}
 
 impl SteeringLaw for Squashed {
     fn body_to_inertial(&self, _ctx: &LawContext) -> sail_core::Result<Mat3> {
@@ -920,6 +940,12 @@ fn a_law_or_model_failing_mid_run_ends_it_with_an_error_that_says_when() {
         matches!(&err, SailError::Numerical { what } if what.contains("not a rotation")),
         "{err:?}"
     );
+    // a single non-finite entry is not a rotation either
+    let err = heliocentric_run(&sail, Arc::new(OneNan), &cfg).unwrap_err();
+    assert!(
+        matches!(&err, SailError::Numerical { what } if what.contains("one_nan")),
+        "{err:?}"
+    );
     // A model that returns NaN is named.
     let k = Kepler::new(MU_EARTH, 1.0e7, 0.1);
     let d = k.dynamics().with(NanModel);
@@ -963,7 +989,7 @@ fn elements_round_trip_and_match_the_analytic_orbit() {
     for j in 0..12 {
         let t = k.period() * j as f64 / 12.0 + 1.0;
         let s = k.state(t);
-        let el = Elements::from_state(&s, MU_EARTH).unwrap();
+        let el = Keplerian::from_state(&s, MU_EARTH).unwrap();
         assert!((el.a_m - k.a).abs() < 1e-6);
         assert!((el.e - k.e).abs() < 1e-12);
         assert!((el.i_rad - 0.5).abs() < 1e-12);
@@ -974,17 +1000,378 @@ fn elements_round_trip_and_match_the_analytic_orbit() {
         assert!((back.v_m_s - s.v_m_s).norm() < 1e-9);
     }
     // Degenerate conventions: circular equatorial → Ω = ω = 0, f measured from +x.
-    let c = circular_orbit(MU_EARTH, 7e6).unwrap();
-    let el = Elements::from_state(&c, MU_EARTH).unwrap();
+    let c = OrbitState::circular(MU_EARTH, 7e6).unwrap();
+    let el = Keplerian::from_state(&c, MU_EARTH).unwrap();
     assert_eq!((el.raan_rad, el.argp_rad), (0.0, 0.0));
     assert!(el.true_anomaly_rad.abs() < 1e-15 && el.e < 1e-15 && el.i_rad == 0.0);
     // Hyperbola: a < 0.
-    let h = Elements::from_conic(MU_EARTH, 1e7, 1.5, 0.1, 0.2, 0.3, 0.4).unwrap();
+    let hyp_a = 1e7 / (1.0 - 1.5 * 1.5);
+    let h = Keplerian::new(hyp_a, 1.5, 0.1, 0.2, 0.3, 0.4).unwrap();
     assert!(h.a_m < 0.0);
-    let back = Elements::from_state(&h.to_state(MU_EARTH).unwrap(), MU_EARTH).unwrap();
+    let back = Keplerian::from_state(&h.to_state(MU_EARTH).unwrap(), MU_EARTH).unwrap();
     assert!((back.e - 1.5).abs() < 1e-12 && (back.true_anomaly_rad - 0.4).abs() < 1e-12);
     assert_eq!(
-        invalid_name(Elements::from_conic(MU_EARTH, 1e7, 1.5, 0.0, 0.0, 0.0, 3.0)),
+        invalid_name(Keplerian::new(hyp_a, 1.5, 0.0, 0.0, 0.0, 3.0)),
         "true_anomaly_rad"
     );
+}
+
+// ------------------------------------------------------------------ bit-for-bit reference
+
+/// FNV-1a over 64-bit words: a fingerprint of every number a run returns.
+struct Fingerprint(u64);
+
+impl Fingerprint {
+    fn new() -> Self {
+        Fingerprint(0xcbf2_9ce4_8422_2325)
+    }
+
+    fn word(&mut self, w: u64) {
+        for b in w.to_le_bytes() {
+            self.0 ^= u64::from(b);
+            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+
+    fn num(&mut self, x: f64) {
+        self.word(x.to_bits());
+    }
+
+    fn nums(&mut self, xs: &[f64]) {
+        self.word(xs.len() as u64);
+        xs.iter().for_each(|x| self.num(*x));
+    }
+
+    /// Final state, stop, events, samples, steps, dense output (sampled inside every step)
+    /// and stats.
+    fn solution(sol: &Solution) -> u64 {
+        let mut f = Fingerprint::new();
+        f.num(sol.t);
+        f.nums(&sol.y);
+        f.word(match sol.stop {
+            Stop::Completed => u64::MAX,
+            Stop::Event(i) => i as u64,
+        });
+        f.word(sol.events.len() as u64);
+        for h in &sol.events {
+            f.word(h.event as u64);
+            f.num(h.t);
+            f.nums(&h.y);
+            f.word(u64::from(h.crossing == Crossing::Rising));
+        }
+        for points in [&sol.samples, &sol.steps] {
+            f.word(points.len() as u64);
+            for p in points.iter() {
+                f.num(p.t);
+                f.nums(&p.y);
+            }
+        }
+        if let Some(d) = &sol.dense {
+            f.word(d.steps.len() as u64);
+            for s in &d.steps {
+                f.num(s.t0);
+                f.num(s.h);
+                f.num(s.t1());
+                for frac in [0.0, 0.3, 0.7, 1.0] {
+                    f.nums(&s.eval(s.t0 + frac * (s.t1() - s.t0)));
+                }
+            }
+        }
+        let st = sol.stats;
+        for c in [st.accepted, st.rejected, st.failed, st.evaluations] {
+            f.word(c as u64);
+        }
+        f.0
+    }
+}
+
+/// A system whose right-hand side fails on every `every`-th evaluation (alternately with an
+/// error and with a NaN), or at every time after `wall`.
+struct Flaky {
+    inner: Dynamics,
+    every: usize,
+    wall: f64,
+    calls: std::cell::Cell<usize>,
+}
+
+impl Flaky {
+    fn new(inner: Dynamics, every: usize, wall: f64) -> Self {
+        Flaky {
+            inner,
+            every,
+            wall,
+            calls: std::cell::Cell::new(0),
+        }
+    }
+}
+
+impl OdeSystem for Flaky {
+    fn dim(&self) -> usize {
+        self.inner.dim()
+    }
+
+    fn rhs(&self, t: f64, y: &[f64], dydt: &mut [f64]) -> sail_core::Result<()> {
+        let n = self.calls.get() + 1;
+        self.calls.set(n);
+        if t > self.wall {
+            return Err(SailError::invalid("flaky", "a time before the wall", t));
+        }
+        self.inner.rhs(t, y, dydt)?;
+        if n.is_multiple_of(self.every) {
+            if (n / self.every).is_multiple_of(2) {
+                return Err(SailError::Numerical {
+                    what: "flaky failure".into(),
+                });
+            }
+            dydt[0] = f64::NAN;
+        }
+        Ok(())
+    }
+}
+
+/// dy/dt = y², y(0) = 1: blows up at t = 1.
+struct BlowUp;
+
+impl OdeSystem for BlowUp {
+    fn dim(&self) -> usize {
+        1
+    }
+
+    fn rhs(&self, _t: f64, y: &[f64], dydt: &mut [f64]) -> sail_core::Result<()> {
+        dydt[0] = y[0] * y[0];
+        Ok(())
+    }
+}
+
+fn report(name: &str, sol: &Solution) -> (u64, String) {
+    let fp = Fingerprint::solution(sol);
+    let pinned = format!(
+        "t = {:?}, y0 = {:?}, stats = {:?}, events = {}, samples = {}, steps = {}",
+        sol.t,
+        sol.y[0],
+        sol.stats,
+        sol.events.len(),
+        sol.samples.len(),
+        sol.steps.len()
+    );
+    println!("{name}: {fp:#018x} {pinned}");
+    (fp, pinned)
+}
+
+#[test]
+fn integrator_runs_are_reproduced_bit_for_bit() {
+    let k = Kepler::new(MU_EARTH, 1.0e7, 0.3);
+    let p = k.period();
+    let y0 = k.state(0.0).to_array();
+    // Samples every P/12 inside [a, b] (one of them twice) and at both ends.
+    let all = |a: f64, b: f64| {
+        let mut times: Vec<f64> = (0..=60)
+            .map(|j| j as f64 * p / 12.0)
+            .filter(|t| *t > a && *t < b)
+            .collect();
+        times.insert(0, a);
+        times.insert(2, times[1]);
+        times.push(b);
+        Output {
+            sample_times: times,
+            keep_steps: true,
+            keep_dense: true,
+        }
+    };
+    let mut got: Vec<(u64, String)> = Vec::new();
+
+    // Non-terminal apsis events, samples, steps and dense output over 3.25 orbits.
+    let events = [apoapsis(), periapsis(), Event::new("both", apoapsis_g)];
+    let sol = integrate(
+        &k.dynamics(),
+        0.0,
+        &y0,
+        3.25 * p,
+        &k.options(1e-12),
+        &events,
+        &all(0.0, 3.25 * p),
+    );
+    got.push(report("events", &sol.unwrap()));
+
+    // A terminal event (r = a on the way out, in the second orbit).
+    let ev = [
+        periapsis(),
+        radius_crossing("r = a", k.a)
+            .direction(Crossing::Rising)
+            .terminal(),
+    ];
+    let sol = integrate(
+        &k.dynamics(),
+        0.5 * p,
+        &k.state(0.5 * p).to_array(),
+        3.0 * p,
+        &k.options(1e-11),
+        &ev,
+        &all(0.5 * p, 3.0 * p),
+    );
+    got.push(report("terminal", &sol.unwrap()));
+
+    // No dense output needed, a given first step and a largest step.
+    let mut opts = k.options(1e-9).with_max_step(0.05 * p);
+    opts.initial_step = Some(3.0);
+    let sol = integrate(
+        &k.dynamics(),
+        0.0,
+        &y0,
+        2.0 * p,
+        &opts,
+        &[],
+        &Output::default(),
+    );
+    got.push(report("plain", &sol.unwrap()));
+
+    // A right-hand side failing now and then, in the main and in the dense stages.
+    let flaky = Flaky::new(k.dynamics(), 101, f64::INFINITY);
+    let sol = integrate(
+        &flaky,
+        0.0,
+        &y0,
+        1.5 * p,
+        &k.options(1e-10),
+        &events,
+        &all(0.0, 1.5 * p),
+    );
+    got.push(report("flaky", &sol.unwrap()));
+    let flaky = Flaky::new(k.dynamics(), 37, f64::INFINITY);
+    let sol = integrate(
+        &flaky,
+        0.0,
+        &y0,
+        0.5 * p,
+        &k.options(1e-10),
+        &[],
+        &Output::default(),
+    );
+    got.push(report("flaky_plain", &sol.unwrap()));
+
+    // The study's sail under the flat-sail energy law for 60 days.
+    let cfg = HeliocentricConfig::new(80.0, 60.0 * DAY_S);
+    let run = heliocentric_run(&study_sail(), Arc::new(FlatSailMaxEnergy), &cfg).unwrap();
+    let mut f = Fingerprint::new();
+    for q in &run.samples {
+        f.nums(&[q.t_s, q.a_m, q.e, q.energy_j_kg]);
+        f.nums(q.r_m.as_slice());
+        f.nums(q.v_m_s.as_slice());
+    }
+    let summary = format!("{:?}", run.summary);
+    println!("heliocentric: {:#018x} {summary}", f.0);
+    got.push((f.0, summary));
+
+    let mut errors: Vec<String> = Vec::new();
+    // A wall in time: the failure persists and ends the run with its time.
+    let wall = Flaky::new(k.dynamics(), usize::MAX, 0.4 * p);
+    errors.push(format!(
+        "{:?}",
+        integrate(&wall, 0.0, &y0, p, &k.options(1e-10), &events, &all(0.0, p)).unwrap_err()
+    ));
+    let wall = Flaky::new(k.dynamics(), usize::MAX, 0.4 * p);
+    errors.push(format!(
+        "{:?}",
+        integrate(
+            &wall,
+            0.0,
+            &y0,
+            p,
+            &k.options(1e-10),
+            &[],
+            &Output::default()
+        )
+        .unwrap_err()
+    ));
+    // Failing at the initial state.
+    let wall = Flaky::new(k.dynamics(), usize::MAX, -1.0);
+    errors.push(format!(
+        "{:?}",
+        integrate(&wall, 0.0, &y0, p, &k.options(1e-10), &[], &all(0.0, p)).unwrap_err()
+    ));
+    // Too many steps.
+    let mut few = k.options(1e-12);
+    few.max_steps = 25;
+    errors.push(format!(
+        "{:?}",
+        integrate(&k.dynamics(), 0.0, &y0, p, &few, &[], &all(0.0, p)).unwrap_err()
+    ));
+    // A blow-up.
+    errors.push(format!(
+        "{:?}",
+        integrate(
+            &BlowUp,
+            0.0,
+            &[1.0],
+            2.0,
+            &IntegratorOptions::default(),
+            &[],
+            &Output::sampled(vec![0.5, 2.0])
+        )
+        .unwrap_err()
+    ));
+    // A NaN event function after some steps.
+    let ev = [Event::new(
+        "late",
+        move |t, _| if t > 0.3 * p { f64::NAN } else { 1.0 },
+    )];
+    errors.push(format!(
+        "{:?}",
+        integrate(
+            &k.dynamics(),
+            0.0,
+            &y0,
+            p,
+            &k.options(1e-10),
+            &ev,
+            &all(0.0, p)
+        )
+        .unwrap_err()
+    ));
+    for e in &errors {
+        println!("error: {e}");
+    }
+
+    let expected: [(u64, &str); 6] = [
+        (
+            0xc68a_234c_48dd_6d56, // events
+            r#"t = 32344.045664096364, y0 = 3549029.4442292494, stats = Stats { accepted: 172, rejected: 6, failed: 0, evaluations: 2654 }, events = 14, samples = 41, steps = 173"#,
+        ),
+        (
+            0x08a9_45d1_5e8b_0067, // terminal
+            r#"t = 11964.843894479298, y0 = 933845.5513729701, stats = Stats { accepted: 34, rejected: 7, failed: 0, evaluations: 596 }, events = 2, samples = 10, steps = 35"#,
+        ),
+        (
+            0x68c1_a6ac_736d_49a0, // plain
+            r#"t = 19904.028100982378, y0 = -6274275.86558007, stats = Stats { accepted: 52, rejected: 6, failed: 0, evaluations: 697 }, events = 0, samples = 0, steps = 0"#,
+        ),
+        (
+            0x61af_60c4_02ad_3cc2, // flaky
+            r#"t = 14928.021075736782, y0 = 11652226.453743339, stats = Stats { accepted: 65, rejected: 6, failed: 11, evaluations: 1156 }, events = 6, samples = 20, steps = 66"#,
+        ),
+        (
+            0x3a1f_978f_6081_f5d3, // flaky_plain
+            r#"t = 4976.007025245594, y0 = 11652226.458839374, stats = Stats { accepted: 38, rejected: 0, failed: 12, evaluations: 480 }, events = 0, samples = 0, steps = 0"#,
+        ),
+        (
+            // heliocentric: the orbit frame (r̂, θ̂, ĥ) is normalised by `orbit::Rth`, whose
+            // rounding differs from the former per-law normalisation in the last bits; the
+            // step sequence and counters are the same.
+            0xb600_5412_f1b8_a384,
+            r#"Summary { law: "flat_sail_max_energy", final_t_s: 5184000.0, final_a_au: 1.1617009406764816, final_e: 0.16423515800566732, final_energy_km2_s2: -381.8228239500925, initial_energy_km2_s2: -443.56393375457316, final_r_au: 1.070622270962135, stats: Stats { accepted: 13, rejected: 0, failed: 0, evaluations: 197 } }"#,
+        ),
+    ];
+    let expected_errors: [&str; 6] = [
+        r#"InvalidArgument { name: "flaky (at t = 3.980805620196476e3)", expected: "a time before the wall", got: "3980.805620196476" }"#,
+        r#"InvalidArgument { name: "flaky (at t = 3.980805620196476e3)", expected: "a time before the wall", got: "3980.805620196476" }"#,
+        r#"InvalidArgument { name: "flaky (at t = 0e0, the initial state)", expected: "a time before the wall", got: "0.0" }"#,
+        r#"Numerical { what: "DOP853: more than max_steps = 25 step attempts at t = 3.2266708063563024e3" }"#,
+        r#"Numerical { what: "DOP853: step size underflow (h = 2.0119932635088774e-15) at t = 1.0000000000124938e0" }"#,
+        r#"Numerical { what: "event `late`: g(t, y) is NaN at t = 3.0288338663364448e3" }"#,
+    ];
+    assert_eq!(got.len(), expected.len());
+    for (g, e) in got.iter().zip(expected.iter()) {
+        assert_eq!((g.0, g.1.as_str()), *e);
+    }
+    assert_eq!(errors, expected_errors);
 }

@@ -1,21 +1,22 @@
-//! The LEO force models of `propagation::leo` in integrated runs, checked against the secular
+//! The LEO force models of `mission::leo` in integrated runs, checked against the secular
 //! J2 node rate and against Gauss' equations evaluated independently of the integrator.
 
-use sail_core::leo::elements::Keplerian;
 use sail_core::leo::j2::{j2_node_rate, J2_EARTH};
+use sail_core::leo::optima::Extremum;
 use sail_core::leo::sun::{julian_date, low_precision_sun};
 use sail_core::leo::{
     FlatPlate, FreeMolecular, MU_EARTH, MU_EARTH_PAPER, OMEGA_EARTH_RAD_S, R_EARTH_M,
     R_EARTH_PAPER_M,
 };
-use sail_core::propagation::leo::{
-    AtmosphereModel, FixedNormal, FlatPlateLeo, InclinationOptimum, J2Gravity, LowPrecisionSun,
-    NoAtmosphere, Shadow,
+use sail_core::mission::{
+    AtmosphereModel, FlatPlateLeo, J2Gravity, LowPrecisionSun, NoAtmosphere, Shadow, SunEphemeris,
 };
+use sail_core::orbit::elements::Keplerian;
+use sail_core::orbit::OrbitState;
 use sail_core::propagation::{
-    integrate, Dynamics, ForceModel, IntegratorOptions, OrbitState, Output, PointMassGravity,
-    Solution, SunEphemeris,
+    integrate, Dynamics, ForceModel, IntegratorOptions, Output, PointMassGravity, Solution,
 };
+use sail_core::steering::{FixedNormal, InclinationGoal, InclinationOptimum};
 use sail_core::{SailError, Vec3};
 use std::f64::consts::TAU;
 use std::sync::Arc;
@@ -26,15 +27,15 @@ fn state_of(y: &[f64]) -> OrbitState {
 
 fn elements(y: &[f64], mu: f64) -> Keplerian {
     let s = state_of(y);
-    Keplerian::from_state(&s.r_m, &s.v_m_s, mu).unwrap()
+    Keplerian::from_state(&s, mu).unwrap()
 }
 
 fn circular(mu: f64, a: f64, i: f64, raan: f64) -> [f64; 6] {
-    let (r, v) = Keplerian::new(a, 0.0, i, raan, 0.0, 0.0)
+    Keplerian::new(a, 0.0, i, raan, 0.0, 0.0)
         .unwrap()
         .to_state(mu)
-        .unwrap();
-    OrbitState::new(r, v).to_array()
+        .unwrap()
+        .to_array()
 }
 
 /// Runs `dynamics` from `y0` for `t_end` s with `n + 1` evenly spaced samples (0 and t_end
@@ -93,14 +94,14 @@ fn j2_node_regression_matches_the_secular_rate() {
     let mut prev: Option<f64> = None;
     for p in &sol.samples {
         let el = elements(&p.y, MU_EARTH);
-        let mut w = el.raan;
+        let mut w = el.raan_rad;
         if let Some(q) = prev {
             w += TAU * ((q - w) / TAU).round();
         }
         prev = Some(w);
         raan.push((p.t, w));
-        a_sum += el.a;
-        i_sum += el.i;
+        a_sum += el.a_m;
+        i_sum += el.i_rad;
     }
     let m = raan.len() as f64;
     // The mean elements are the averages of the osculating ones over whole orbits: the J2
@@ -150,8 +151,8 @@ fn drag_run(normal_tnh: Vec3, orbits: f64) -> (f64, f64, FlatPlateLeo, [f64; 6])
         .with(plate.clone());
     let t_end = orbits * period(MU_EARTH_PAPER, a);
     let sol = run(&dynamics, &y0, t_end, 10);
-    let a0 = elements(&sol.samples[0].y, MU_EARTH_PAPER).a;
-    let a1 = elements(&sol.samples[10].y, MU_EARTH_PAPER).a;
+    let a0 = elements(&sol.samples[0].y, MU_EARTH_PAPER).a_m;
+    let a1 = elements(&sol.samples[10].y, MU_EARTH_PAPER).a_m;
     (a1 - a0, t_end, plate, y0)
 }
 
@@ -205,10 +206,13 @@ fn srp_optimum_changes_the_inclination_as_gauss_says() {
     let a = R_EARTH_PAPER_M + 700e3;
     let y0 = circular(mu, a, 98f64.to_radians(), 30f64.to_radians());
     let n = 4000;
-    for goal in [1, -1] {
+    for (goal, sign) in [
+        (InclinationGoal::Raise, 1.0),
+        (InclinationGoal::Lower, -1.0),
+    ] {
         let plate = FlatPlateLeo::new(
             paper_plate(2e-4, 25.7998),
-            Arc::new(InclinationOptimum::srp_only(goal).unwrap()),
+            Arc::new(InclinationOptimum::srp_only(goal)),
         )
         .unwrap()
         .with_atmosphere(Arc::new(NoAtmosphere));
@@ -227,26 +231,29 @@ fn srp_optimum_changes_the_inclination_as_gauss_says() {
                 let el = elements(&p.y, mu);
                 let ah = plate.evaluate(p.t, &s).unwrap().total_tnh().z;
                 let h = s.r_m.cross(&s.v_m_s).norm();
-                (p.t, s.r_m.norm() * el.argument_of_latitude().cos() * ah / h)
+                (
+                    p.t,
+                    s.r_m.norm() * el.argument_of_latitude_rad().cos() * ah / h,
+                )
             })
             .collect();
         // The law maximises goal·di/dt pointwise, and the maximum is ≥ 0 (edge-on gives 0).
         let floor = 1e-12 * rates.iter().map(|r| r.1.abs()).fold(0.0, f64::max);
-        assert!(rates.iter().all(|r| f64::from(goal) * r.1 >= -floor));
+        assert!(rates.iter().all(|r| sign * r.1 >= -floor));
         let integral: f64 = rates
             .windows(2)
             .map(|w| 0.5 * (w[1].0 - w[0].0) * (w[0].1 + w[1].1))
             .sum();
-        let di = elements(&sol.samples[n].y, mu).i - elements(&sol.samples[0].y, mu).i;
+        let di = elements(&sol.samples[n].y, mu).i_rad - elements(&sol.samples[0].y, mu).i_rad;
         // the sign the law asks for, and a change well above the integration noise (~1e-10)
-        assert!(f64::from(goal) * di > 1e-5, "goal {goal}: Δi = {di:e}");
+        assert!(sign * di > 1e-5, "goal {goal:?}: Δi = {di:e}");
         let rel = (di - integral).abs() / di.abs();
         // 1e-3: eq 15 is exact for osculating i, so only the trapezoid rule errs: ≈ 270
         // samples per orbit give (Δθ)²/12 ≈ 5e-5 of the (single-signed) integrand, and the
         // kinks of a_h at cos θ = 0 sit where the integrand vanishes.
         assert!(
             rel < 1e-3,
-            "goal {goal}: Δi {di:e}, ∫ {integral:e}, rel {rel:e}"
+            "goal {goal:?}: Δi {di:e}, ∫ {integral:e}, rel {rel:e}"
         );
     }
 }
@@ -313,10 +320,13 @@ fn bad_input_gives_typed_errors_naming_the_argument() {
         name_of(FixedNormal::new(Vec3::zeros()).unwrap_err()),
         "normal_tnh"
     );
-    assert_eq!(
-        name_of(InclinationOptimum::srp_only(0).unwrap_err()),
-        "goal"
-    );
+    // the goal is an enum (no bad value); a sign given as an integer is checked on conversion
+    for bad in [0, 2] {
+        assert_eq!(
+            name_of(Extremum::from_sign("goal", bad).unwrap_err()),
+            "goal"
+        );
+    }
     assert_eq!(name_of(LowPrecisionSun::new(f64::NAN).unwrap_err()), "jd");
 
     // States the model cannot handle: r ∥ v (no t,n,h frame), deep inside the Earth (no

@@ -27,7 +27,7 @@ use std::f64::consts::TAU;
 use nalgebra::{Quaternion, UnitQuaternion};
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
-use sail_core::sail::{facet_sum, tensor_force_moment};
+use sail_core::evaluation::{facet_sum, tensor_force_moment};
 use sail_core::{
     ForceMoment, Mat3, Optics, Sail, SailError, SailPart, SailTensors, SolarPressure, TriangleMesh,
     Validity, Vec3, AU_M, P_1AU_N_M2,

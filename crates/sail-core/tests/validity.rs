@@ -4,8 +4,8 @@
 
 use std::f64::consts::FRAC_PI_2;
 
-use sail_core::circular::circular_billowed;
-use sail_core::sail::tensor_force_moment;
+use sail_core::evaluation::tensor_force_moment;
+use sail_core::shapes::circular::circular_billowed;
 use sail_core::{
     shapes, ForceMoment, Mat3, NormalSet, Optics, Region, Sail, SailError, SailPart, SailTensors,
     SolarPressure, Tensor3, TriangleMesh, Validity, Vec3, AU_M, P_1AU_N_M2, R_SUN_M,
@@ -251,7 +251,7 @@ fn empty_sail_and_bad_points_are_errors() {
 fn rotation_must_be_proper() {
     let t = shapes::flat_plate(10.0).unwrap();
     let reflection = Mat3::from_diagonal(&Vec3::new(-1.0, 1.0, 1.0));
-    let rot = shapes::rot_z(0.3);
+    let rot = sail_core::math::rot_z(0.3);
     let bad = [
         reflection,
         -Mat3::identity(),      // inversion, det −1

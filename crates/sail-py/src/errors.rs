@@ -1,33 +1,17 @@
 //! Python exceptions and the mapping from `SailError`.
+//!
+//! The classes are defined in `solarsail._errors` (each has two or three bases: the common
+//! `SolarsailError` and the fitting built-ins, e.g. `MeshFileError` is also a `ValueError` and
+//! an `OSError`) and imported here.
 
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use sail_core::SailError;
 
-pyo3::create_exception!(
-    _native,
-    InvalidInputError,
-    PyValueError,
-    "An argument is outside its accepted range; the message names it and the range."
-);
-pyo3::create_exception!(
-    _native,
-    ModelValidityError,
-    PyValueError,
-    "The tensor model is not valid for this Sun direction (a facet is back-lit), or the requested facet-sum fallback is unavailable."
-);
-pyo3::create_exception!(
-    _native,
-    MeshFileError,
-    PyValueError,
-    "A mesh file could not be read or parsed."
-);
-pyo3::create_exception!(
-    _native,
-    NumericalError,
-    PyRuntimeError,
-    "A numerical routine failed."
-);
+pyo3::import_exception!(solarsail._errors, SolarsailError);
+pyo3::import_exception!(solarsail._errors, InvalidInputError);
+pyo3::import_exception!(solarsail._errors, ModelValidityError);
+pyo3::import_exception!(solarsail._errors, MeshFileError);
+pyo3::import_exception!(solarsail._errors, NumericalError);
 
 /// Converts a core error into the matching Python exception.
 pub fn to_py(e: SailError) -> PyErr {

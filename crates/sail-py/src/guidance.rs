@@ -3,6 +3,7 @@
 use crate::convert::{mat_out, vec_out, vector};
 use crate::errors::{invalid, IntoPy};
 use crate::optics::Optics;
+use crate::results::record;
 use crate::sail::Sail;
 use crate::tensors::SailTensors;
 use pyo3::prelude::*;
@@ -26,15 +27,15 @@ fn max_force_attitude(py: Python<'_>, sail: &Sail, planar: bool) -> PyResult<(f6
 }
 
 /// Every stationary point of |F| in the valid range: planar attitudes (delta in {0, pi}) or
-/// all Sun directions; a list of dicts with alpha, delta [rad], value (|F| at 1 AU, N) and
-/// kind ("maximum", "minimum" or "saddle").
+/// all Sun directions; a list of StationaryPoint with alpha, delta [rad], value (|F| at 1 AU,
+/// N) and kind ("maximum", "minimum" or "saddle").
 #[pyfunction]
 #[pyo3(signature = (sail, planar = true))]
 fn max_force_stationary_points<'py>(
     py: Python<'py>,
     sail: &Sail,
     planar: bool,
-) -> PyResult<Vec<Bound<'py, PyDict>>> {
+) -> PyResult<Vec<Bound<'py, PyAny>>> {
     let s = &sail.inner;
     let pts = py
         .detach(|| {
@@ -59,13 +60,13 @@ fn max_force_stationary_points<'py>(
                     g::StationaryKind::Saddle => "saddle",
                 },
             )?;
-            Ok(d)
+            record(py, "StationaryPoint", &d)
         })
         .collect()
 }
 
-/// The attitude maximizing F.d: dict with r_hat_body (3,), body_to_frame (3, 3) and value_n,
-/// for d and sun_to_sail in any common frame.
+/// The attitude maximizing F.d: MaxDotAttitude with r_hat_body (3,), body_to_frame (3, 3) and
+/// value_n, for d and sun_to_sail in any common frame.
 #[pyfunction]
 #[pyo3(signature = (sail, d, sun_to_sail, distance_m = sail_core::AU_M))]
 fn max_dot_attitude<'py>(
@@ -74,7 +75,7 @@ fn max_dot_attitude<'py>(
     d: &Bound<'py, PyAny>,
     sun_to_sail: &Bound<'py, PyAny>,
     distance_m: f64,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let (dv, sv) = (vector(d, "d")?, vector(sun_to_sail, "sun_to_sail")?);
     let s = &sail.inner;
     let a = py
@@ -84,7 +85,7 @@ fn max_dot_attitude<'py>(
     out.set_item("r_hat_body", vec_out(py, &a.r_hat_body))?;
     out.set_item("body_to_frame", mat_out(py, &a.body_to_frame))?;
     out.set_item("value_n", a.value_n)?;
-    Ok(out)
+    record(py, "MaxDotAttitude", &out)
 }
 
 /// The planar sun-line angle [rad] maximizing e sin f F_r + (1 + e cos f) F_theta (eqs 102-104)
@@ -109,16 +110,16 @@ fn energy_law_cubic(tensors: &SailTensors) -> PyResult<(Vec<f64>, Vec<f64>)> {
     Ok((p.to_vec(), q.to_vec()))
 }
 
-/// The linear dependences of eqs 96-101: dict of c_b_back, c_eps_front, c_eps_back with
-/// dF/dB_b = c_b_back dF/dB_f etc.
+/// The linear dependences of eqs 96-101: OpticsDependences c_b_back, c_eps_front, c_eps_back
+/// with dF/dB_b = c_b_back dF/dB_f etc.
 #[pyfunction]
-fn optics_dependences<'py>(py: Python<'py>, optics: &Optics) -> PyResult<Bound<'py, PyDict>> {
+fn optics_dependences<'py>(py: Python<'py>, optics: &Optics) -> PyResult<Bound<'py, PyAny>> {
     let c = sail_core::partials::optics_dependences(&optics.inner).py()?;
     let d = PyDict::new(py);
     d.set_item("c_b_back", c.c_b_back)?;
     d.set_item("c_eps_front", c.c_eps_front)?;
     d.set_item("c_eps_back", c.c_eps_back)?;
-    Ok(d)
+    record(py, "OpticsDependences", &d)
 }
 
 /// Numerical rank of a (3, 6) optics Jacobian (at most 2: F depends on a2 and rho*s only).

@@ -7,6 +7,7 @@ mod guidance;
 mod leo;
 mod optics;
 mod propagation;
+mod results;
 mod sail;
 mod tensors;
 
@@ -23,6 +24,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     guidance::register(m)?;
     propagation::register(m)?;
     leo::register(m)?;
+    m.add("SolarsailError", py.get_type::<errors::SolarsailError>())?;
     m.add(
         "InvalidInputError",
         py.get_type::<errors::InvalidInputError>(),

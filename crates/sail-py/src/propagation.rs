@@ -8,8 +8,8 @@ use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use sail_core as core;
-use sail_core::propagation::{self as prop, DAY_S, MU_SUN_M3_S2};
-use sail_core::steering::{FixedSunAngle, FlatSailMaxEnergy, SteeringLaw};
+use sail_core::mission::{self as prop, DAY_S, MU_SUN_M3_S2};
+use sail_core::steering::{Attitudes, FixedSunAngle, FlatSailMaxEnergy, MaxEnergy, SteeringLaw};
 use sail_core::Vec3;
 use std::sync::Arc;
 
@@ -27,8 +27,8 @@ fn steering_law(
         }
     }
     Ok(match law {
-        "max_energy" => Arc::new(core::guidance::MaxEnergy::new(sail.clone(), true).py()?),
-        "max_energy_3d" => Arc::new(core::guidance::MaxEnergy::new(sail.clone(), false).py()?),
+        "max_energy" => Arc::new(MaxEnergy::new(sail.clone(), Attitudes::Planar).py()?),
+        "max_energy_3d" => Arc::new(MaxEnergy::new(sail.clone(), Attitudes::All).py()?),
         "flat_sail" => Arc::new(FlatSailMaxEnergy),
         "fixed" => match alpha {
             Some(a) if a.is_finite() => Arc::new(FixedSunAngle { alpha: a }),
@@ -116,10 +116,10 @@ impl HeliocentricRun {
         self.inner.summary.law.clone()
     }
 
-    /// final_a_au, final_e, final_energy_km2_s2, initial_energy_km2_s2, final_r_au, final_t_s,
-    /// law, mass_kg, days, steps_accepted, steps_rejected, rhs_evaluations.
+    /// RunSummary: final_a_au, final_e, final_energy_km2_s2, initial_energy_km2_s2, final_r_au,
+    /// final_t_s, law, mass_kg, days, steps_accepted, steps_rejected, rhs_evaluations.
     #[getter]
-    fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+    fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let s = &self.inner.summary;
         let d = PyDict::new(py);
         d.set_item("final_a_au", s.final_a_au)?;
@@ -134,7 +134,7 @@ impl HeliocentricRun {
         d.set_item("steps_accepted", s.stats.accepted)?;
         d.set_item("steps_rejected", s.stats.rejected)?;
         d.set_item("rhs_evaluations", s.stats.evaluations)?;
-        Ok(d)
+        crate::results::record(py, "RunSummary", &d)
     }
 
     fn __len__(&self) -> usize {
@@ -216,7 +216,7 @@ fn heliocentric_run(
                     format!("{:?}", [v.x, v.y, v.z]),
                 ));
             }
-            Some(prop::OrbitState::new(r, v))
+            Some(core::orbit::OrbitState::new(r, v))
         }
         (Some(_), None) => return Err(invalid("v0_m_s", "a (3,) velocity with r0_m", "None")),
         (None, Some(_)) => return Err(invalid("r0_m", "a (3,) position with v0_m_s", "None")),

@@ -326,8 +326,8 @@ impl Sail {
         Ok((vecs_out(py, &f, single), vecs_out(py, &m, single)))
     }
 
-    /// Tensor-coefficient partials of part `part` (eqs 81-83): a dict of arrays d_j1 (3, 3),
-    /// d_j2 (3, 3, 3), d_j3 (3, 3, 3, 3), d_j2_unique (3, 6), d_j3_unique (3, 10), d_k2,
+    /// Tensor-coefficient partials of part `part` (eqs 81-83): a TensorPartials of arrays d_j1
+    /// (3, 3), d_j2 (3, 3, 3), d_j3 (3, 3, 3, 3), d_j2_unique (3, 6), d_j3_unique (3, 10), d_k2,
     /// d_k3, d_k3_unique (3, 18), d_l; first axis the force/moment component.
     #[pyo3(signature = (r_hat, distance_m, part = 0, validity = "error"))]
     fn tensor_partials<'py>(
@@ -337,7 +337,7 @@ impl Sail {
         distance_m: f64,
         part: usize,
         validity: &str,
-    ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    ) -> PyResult<Bound<'py, PyAny>> {
         let tp = self
             .inner
             .tensor_partials(
@@ -389,7 +389,7 @@ impl Sail {
             )?,
         )?;
         d.set_item("d_l", array_out(py, &[3, 3, 3], flat3(&tp.d_l))?)?;
-        Ok(d)
+        crate::results::record(py, "TensorPartials", &d)
     }
 
     /// (dM/dR_K2, dM/dR_K3, dM/dR_L) of part `part`'s reduced moment (eq 33), each (3, 3).

@@ -157,7 +157,7 @@ impl SailTensors {
     #[staticmethod]
     fn circular_billowed(radius: f64, alpha_max: f64) -> PyResult<Self> {
         Ok(wrap(
-            core::circular::circular_billowed(radius, alpha_max).py()?,
+            core::shapes::circular_billowed(radius, alpha_max).py()?,
         ))
     }
 
@@ -170,7 +170,7 @@ impl SailTensors {
         nodes_r: usize,
         nodes_theta: usize,
     ) -> PyResult<Self> {
-        let q = core::parametric::Quadrature {
+        let q = core::shapes::Quadrature {
             nodes_u: nodes_r,
             nodes_v: nodes_theta,
             edge_samples: 65,

@@ -18,7 +18,7 @@
 //! sail frame, so the rule is the light rule of the crate with r̂ = −t̂ (s = +1) or r̂ = +t̂
 //! (s = −1). Like the light model, this ignores self-shadowing of the flow.
 
-use super::{finite_vec, in_range};
+use crate::check::{self, finite_vec, in_range};
 use crate::error::{Result, SailError};
 use crate::sail::{ForceMoment, Validity};
 use crate::tensors::SailTensors;
@@ -145,7 +145,7 @@ impl TensorAero {
     /// # Errors
     /// [`SailError::InvalidArgument`] naming `velocity` if `dir` is zero or not finite.
     pub fn flow_side(t: &SailTensors, dir: &Vec3) -> Result<std::result::Result<f64, usize>> {
-        let d = crate::unit("velocity", dir)?;
+        let d = check::unit("velocity", dir)?;
         if t.regions().is_empty() {
             return Ok(Ok(if t.j1.dot(&d) >= 0.0 { 1.0 } else { -1.0 }));
         }

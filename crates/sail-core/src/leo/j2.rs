@@ -1,6 +1,6 @@
 //! The Earth's oblateness (J2) perturbation, off by default (the paper uses a point mass).
 
-use super::finite_vec;
+use crate::check::{self, finite_vec};
 use crate::error::{Result, SailError};
 use crate::Vec3;
 
@@ -16,9 +16,9 @@ pub const J2_EARTH: f64 = 1.082_626_68e-3;
 /// `j2` (not finite).
 pub fn j2_acceleration(r: &Vec3, mu: f64, radius_m: f64, j2: f64) -> Result<Vec3> {
     finite_vec("r", r)?;
-    super::positive("mu", mu)?;
-    super::positive("radius_m", radius_m)?;
-    crate::error::finite("j2", j2)?;
+    check::positive("mu", mu, "")?;
+    check::positive("radius_m", radius_m, "")?;
+    check::finite("j2", j2)?;
     let rn = r.norm();
     if rn.is_nan() || rn <= 0.0 {
         return Err(SailError::invalid("r", "a non-zero position", rn));
@@ -39,11 +39,11 @@ pub fn j2_acceleration(r: &Vec3, mu: f64, radius_m: f64, j2: f64) -> Result<Vec3
 /// [`SailError::InvalidArgument`] naming `a`, `mu`, `radius_m` (not > 0), `e` (outside [0, 1)) or
 /// `i`, `j2` (not finite).
 pub fn j2_node_rate(a: f64, e: f64, i: f64, mu: f64, radius_m: f64, j2: f64) -> Result<f64> {
-    super::positive("a", a)?;
-    super::positive("mu", mu)?;
-    super::positive("radius_m", radius_m)?;
-    crate::error::finite("i", i)?;
-    crate::error::finite("j2", j2)?;
+    check::positive("a", a, "")?;
+    check::positive("mu", mu, "")?;
+    check::positive("radius_m", radius_m, "")?;
+    check::finite("i", i)?;
+    check::finite("j2", j2)?;
     if !(e.is_finite() && (0.0..1.0).contains(&e)) {
         return Err(SailError::invalid("e", "a number in [0, 1)", e));
     }

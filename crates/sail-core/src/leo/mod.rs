@@ -5,15 +5,15 @@
 //! ## Conventions of this module
 //! - **Units** are SI (m, s, kg, rad) like the rest of the crate; the paper's km and mm/s² are
 //!   converted at the boundary (its μ = 3.9860e5 km³/s² is [`MU_EARTH_PAPER`] in m³/s²).
-//! - **t̂, n̂, ĥ** (the paper's spacecraft frame, [`frames::Tnh`]): t̂ along the velocity, ĥ along
-//!   r × v, n̂ = ĥ × t̂ (in the orbit plane, on the Earth's side).
-//! - **r̂, θ̂, ĥ** (radial frame, [`frames::Rth`]): r̂ from the Earth to the spacecraft,
+//! - **t̂, n̂, ĥ** (the paper's spacecraft frame, [`crate::orbit::Tnh`]): t̂ along the velocity,
+//!   ĥ along r × v, n̂ = ĥ × t̂ (in the orbit plane, on the Earth's side).
+//! - **r̂, θ̂, ĥ** (radial frame, [`crate::orbit::Rth`]): r̂ from the Earth to the spacecraft,
 //!   θ̂ = ĥ × r̂.
 //! - **ECI**: any Earth-centred inertial frame; the Sun models return the equator and equinox
 //!   of date ([`sun`]).
 //! - **N̂** is the plate normal and **r̂_s⊙** the unit vector *from the spacecraft to the Sun*
 //!   (note: the opposite of the crate's sun-to-sail `r_hat`), both given by right ascension α
-//!   and declination β in t,n,h (eq 3, [`frames::unit_from_angles`]).
+//!   and declination β in t,n,h (eq 3, [`crate::orbit::frames::unit_from_angles`]).
 //! - **Tensor sails**: [`aero::TensorAero`] gives the free-molecular force and moment of any
 //!   [`crate::SailTensors`]; their SRP is the crate's [`crate::Sail`] with the body-frame
 //!   sun-to-sail `r_hat` = −r̂_s⊙.
@@ -35,7 +35,8 @@
 //!   A/m = a0/(2ηP) = 25.7998 m²/kg; the printed A/m = 25.79 would give 2.6244e-2.
 //!
 //! ```
-//! use sail_core::leo::{frames, optima, ExponentialAtmosphere, FlatPlate, FreeMolecular};
+//! use sail_core::leo::{optima, ExponentialAtmosphere, FlatPlate, FreeMolecular};
+//! use sail_core::orbit::frames;
 //! use sail_core::leo::{MU_EARTH_PAPER, R_EARTH_PAPER_M};
 //! // the paper's sail at 700 km: ½ρv²A/m = 2.6254e-2 mm/s²
 //! let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default())?;
@@ -43,20 +44,17 @@
 //! let v = (MU_EARTH_PAPER / (R_EARTH_PAPER_M + 700e3)).sqrt();
 //! assert!((0.5 * rho * v * v * plate.area_to_mass * 1e3 - 2.6254e-2).abs() < 5e-7);
 //! // the lift-only optimum: α_N = 0, β_N = −36.03° (angle of attack 53.97°)
-//! let (alpha, beta) = optima::aero_only_optimum(&plate.gas, 1)?;
+//! let (alpha, beta) = optima::aero_only_optimum(&plate.gas, optima::Extremum::Max)?;
 //! assert!(alpha == 0.0 && (beta.to_degrees() + 36.03).abs() < 0.005);
 //! // the SRP-only optimum for the Sun of Figs 3–4 (α⊙ = π/4, β⊙ = π/6) pushes +ĥ
 //! let sun = frames::unit_from_angles(std::f64::consts::FRAC_PI_4, std::f64::consts::FRAC_PI_6)?;
-//! let n = optima::srp_only_optimum(&sun, 1)?;
+//! let n = optima::srp_only_optimum(&sun, optima::Extremum::Max)?;
 //! assert!(plate.srp_acceleration(&n, &sun)?.z > 0.0);
 //! # Ok::<(), sail_core::SailError>(())
 //! ```
 
 pub mod aero;
 pub mod atmosphere;
-pub mod elements;
-pub mod frames;
-pub mod gauss;
 pub mod j2;
 pub mod msis;
 pub mod optima;
@@ -67,8 +65,6 @@ pub mod sun;
 
 pub use aero::{FreeMolecular, TensorAero};
 pub use atmosphere::ExponentialAtmosphere;
-pub use elements::{Equinoctial, Keplerian};
-pub use frames::{Rth, Tnh};
 pub use plate::FlatPlate;
 
 /// The paper's gravitational parameter of the Earth, 3.9860e5 km³/s², in m³/s².
@@ -83,50 +79,3 @@ pub const R_EARTH_M: f64 = 6378.137e3;
 pub const OMEGA_EARTH_RAD_S: f64 = 7.292_115e-5;
 /// The paper's sail efficiency η (eq 13).
 pub const ETA_PAPER: f64 = 0.85;
-
-use crate::error::{Result, SailError};
-use crate::Vec3;
-
-/// Checks that `v` has finite components, naming `name`.
-pub(crate) fn finite_vec(name: &str, v: &Vec3) -> Result<Vec3> {
-    if v.iter().all(|c| c.is_finite()) {
-        Ok(*v)
-    } else {
-        Err(SailError::invalid(
-            name,
-            "a finite 3-vector",
-            [v.x, v.y, v.z],
-        ))
-    }
-}
-
-/// Checks `lo ≤ value ≤ hi` (and finite), naming `name`.
-pub(crate) fn in_range(name: &str, value: f64, lo: f64, hi: f64) -> Result<f64> {
-    if value.is_finite() && value >= lo && value <= hi {
-        Ok(value)
-    } else {
-        Err(SailError::invalid(
-            name,
-            format!("a finite number in [{lo}, {hi}]"),
-            value,
-        ))
-    }
-}
-
-/// Checks `value > 0` (and finite), naming `name`.
-pub(crate) fn positive(name: &str, value: f64) -> Result<f64> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(SailError::invalid(name, "a finite number > 0", value))
-    }
-}
-
-/// Checks a ±1 sign, naming `name`.
-pub(crate) fn sign(name: &str, value: i32) -> Result<f64> {
-    match value {
-        1 => Ok(1.0),
-        -1 => Ok(-1.0),
-        _ => Err(SailError::invalid(name, "+1 or -1", value)),
-    }
-}

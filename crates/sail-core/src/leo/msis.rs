@@ -2,7 +2,7 @@
 //! reproduces the reference C code bit for bit on its published cases. Driven by F10.7 and Ap;
 //! the local solar time is derived from universal time and longitude.
 
-use super::in_range;
+use crate::check::{self, in_range};
 use crate::error::{Result, SailError};
 use nrlmsise00::{Input, MagneticActivity, Model};
 
@@ -95,9 +95,9 @@ impl Nrlmsise00 {
         in_range("altitude_m", input.altitude_m, 0.0, MSIS_MAX_ALTITUDE_M)?;
         let half = std::f64::consts::FRAC_PI_2;
         in_range("latitude_rad", input.latitude_rad, -half, half)?;
-        crate::error::finite("longitude_rad", input.longitude_rad)?;
-        super::positive("f107_average", input.f107_average)?;
-        super::positive("f107_previous_day", input.f107_previous_day)?;
+        check::finite("longitude_rad", input.longitude_rad)?;
+        check::positive("f107_average", input.f107_average, "")?;
+        check::positive("f107_previous_day", input.f107_previous_day, "")?;
         let magnetic = match input.ap {
             Ap::Daily(a) => {
                 in_range("ap", a, 0.0, f64::MAX)?;

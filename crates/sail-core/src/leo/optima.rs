@@ -1,11 +1,52 @@
 //! Locally optimal attitudes for the inclination change (paper 001 §III–IV): the plate normal
-//! maximising `sign`·a_h under SRP only (eqs 19–28), under the atmosphere only (eqs 29–34,
+//! maximising `extremum`·a_h under SRP only (eqs 19–28), under the atmosphere only (eqs 29–34,
 //! 46–52), and the no-drag solution (NDS, §IV). All normals are unit vectors in t,n,h with
 //! the sun-facing convention r̂_s⊙·N̂ ≥ 0 (eq 11) where the Sun matters.
 
 use super::aero::FreeMolecular;
+use crate::check;
 use crate::error::{Result, SailError};
 use crate::Vec3;
+
+/// Which extremum of a_h an optimum seeks: the largest (`Max`, a_h > 0, raising the
+/// inclination where cos θ > 0) or the smallest (`Min`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Extremum {
+    /// Maximise a_h.
+    Max,
+    /// Minimise a_h.
+    Min,
+}
+
+impl Extremum {
+    /// +1 for [`Extremum::Max`], −1 for [`Extremum::Min`].
+    pub fn sign(self) -> f64 {
+        match self {
+            Extremum::Max => 1.0,
+            Extremum::Min => -1.0,
+        }
+    }
+
+    /// The extremum whose sign is `sign` (+1 or −1), for callers that pass a sign.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `name` unless `sign` is ±1.
+    pub fn from_sign(name: &str, sign: i64) -> Result<Self> {
+        match sign {
+            1 => Ok(Extremum::Max),
+            -1 => Ok(Extremum::Min),
+            _ => Err(SailError::invalid(name, "+1 or -1", sign)),
+        }
+    }
+
+    /// The other extremum.
+    pub fn opposite(self) -> Self {
+        match self {
+            Extremum::Max => Extremum::Min,
+            Extremum::Min => Extremum::Max,
+        }
+    }
+}
 
 /// The optimum of −sign·N_h (s·N)² over unit N in the plane spanned by the unit in-plane
 /// direction `u` (⊥ ĥ) and ĥ, for a Sun whose component along `u` is `c` ≥ 0 and along ĥ is `s`.
@@ -31,9 +72,9 @@ fn plane_optimum(u: &Vec3, c: f64, s: f64, sign: f64) -> Vec3 {
     n / n.norm()
 }
 
-/// The unit normal (t,n,h) maximising `sign`·a_h of the SRP acceleration (eq 19) for the unit
+/// The unit normal (t,n,h) maximising `extremum`·a_h of the SRP acceleration (eq 19) for the unit
 /// spacecraft-to-Sun vector `sun` (t,n,h): α_N = α⊙ and tan β_N = (3 tan β⊙ ∓ √(9 tan²β⊙ + 8))/4
-/// (eq 24; "−" is the maximum, a_h > 0, for `sign` = +1; "+" the minimum for `sign` = −1).
+/// (eq 24; "−" is the maximum, a_h > 0, for [`Extremum::Max`]; "+" the minimum for [`Extremum::Min`]).
 ///
 /// Limits (eq 25 is garbled in print; these are the grid-checked values): for β⊙ = +π/2 the
 /// maximum is a_h = 0 at β_N = 0 and the minimum a_h = −a0 at β_N = π/2; for β⊙ = −π/2 the
@@ -45,10 +86,10 @@ fn plane_optimum(u: &Vec3, c: f64, s: f64, sign: f64) -> Vec3 {
 /// as §IV prints. Eq 21b also omits α_N = α⊙ + π, the same plate flipped.
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming `sun` (zero, not finite) or `sign` (not ±1).
-pub fn srp_only_optimum(sun: &Vec3, sign: i32) -> Result<Vec3> {
-    let sg = super::sign("sign", sign)?;
-    let s = crate::unit("sun", sun)?;
+/// [`SailError::InvalidArgument`] naming `sun` (zero, not finite).
+pub fn srp_only_optimum(sun: &Vec3, extremum: Extremum) -> Result<Vec3> {
+    let sg = extremum.sign();
+    let s = check::unit("sun", sun)?;
     let c = s.x.hypot(s.y);
     let u = if c > 0.0 {
         Vec3::new(s.x / c, s.y / c, 0.0)
@@ -59,21 +100,21 @@ pub fn srp_only_optimum(sun: &Vec3, sign: i32) -> Result<Vec3> {
 }
 
 /// The no-drag solution (§IV): the unit normal ⊥ t̂ (α_N = π/2 or 3π/2, so a_aero = 0 and
-/// a_t = 0, always feasible) maximising `sign`·a_h of the SRP acceleration: eq 23 with
+/// a_t = 0, always feasible) maximising `extremum`·a_h of the SRP acceleration: eq 23 with
 /// cos(α⊙ − α_N) = ±sin α⊙, i.e. the SRP-only optimum in the n–h plane, where the Sun's
 /// in-plane component is its n component. When that component and the optimum are both zero
 /// (the Sun in the t–h plane with no useful SRP), N̂ = n̂ is returned.
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming `sun` (zero, not finite) or `sign` (not ±1).
-pub fn no_drag_solution(sun: &Vec3, sign: i32) -> Result<Vec3> {
-    let sg = super::sign("sign", sign)?;
-    let s = crate::unit("sun", sun)?;
+/// [`SailError::InvalidArgument`] naming `sun` (zero, not finite).
+pub fn no_drag_solution(sun: &Vec3, extremum: Extremum) -> Result<Vec3> {
+    let sg = extremum.sign();
+    let s = check::unit("sun", sun)?;
     let u = if s.y >= 0.0 { Vec3::y() } else { -Vec3::y() };
     Ok(plane_optimum(&u, s.y.abs(), s.z, sg))
 }
 
-/// The attitude (α_N, β_N) (rad) maximising `sign`·a_h of the aerodynamic acceleration alone
+/// The attitude (α_N, β_N) (rad) maximising `extremum`·a_h of the aerodynamic acceleration alone
 /// (eq 29): α_N = 0 (eq 30a; α_N = π with −β_N is the same plate) and cos β_N from eq 51,
 /// the root in (0, 1) of 3ε2 x³ + 2ε1 x² − 2ε2 x − ε1 = 0 (eq 47b at α_N = 0), with β_N < 0
 /// for the maximum. With the paper's σ_n = σ_t = 0.8, v_b/v = 0.05, |β_N| = 36.03°: the
@@ -85,10 +126,10 @@ pub fn no_drag_solution(sun: &Vec3, sign: i32) -> Result<Vec3> {
 /// accommodation) the root is x = 1/√2.
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming a gas parameter out of range, `sign` (not ±1), or
+/// [`SailError::InvalidArgument`] naming a gas parameter out of range, or
 /// `vb_over_v` when ε1 = ε2 = 0 (no lift at any attitude, so no optimum).
-pub fn aero_only_optimum(gas: &FreeMolecular, sign: i32) -> Result<(f64, f64)> {
-    let sg = super::sign("sign", sign)?;
+pub fn aero_only_optimum(gas: &FreeMolecular, extremum: Extremum) -> Result<(f64, f64)> {
+    let sg = extremum.sign();
     let gas = FreeMolecular::new(gas.sigma_n, gas.sigma_t, gas.vb_over_v)?;
     let (e1, e2) = (gas.eps1(), gas.eps2());
     let x = aero_only_cos_beta(e1, e2).ok_or_else(|| {

@@ -2,7 +2,7 @@
 //! (eqs 4–10), accelerations in t,n,h.
 
 use super::aero::FreeMolecular;
-use super::{finite_vec, positive};
+use crate::check::{self, finite_vec};
 use crate::error::{Result, SailError};
 use crate::Vec3;
 
@@ -34,7 +34,7 @@ impl FlatPlate {
                 a0,
             ));
         }
-        positive("area_to_mass", area_to_mass)?;
+        check::positive("area_to_mass", area_to_mass, "")?;
         let gas = FreeMolecular::new(gas.sigma_n, gas.sigma_t, gas.vb_over_v)?;
         Ok(FlatPlate {
             a0,
@@ -66,7 +66,7 @@ impl FlatPlate {
         }
         if speed == 0.0 {
             check_density(density)?;
-            crate::unit("normal", normal)?;
+            check::unit("normal", normal)?;
             return Ok(Vec3::zeros());
         }
         self.aero_acceleration_relative(normal, density, &Vec3::new(speed, 0.0, 0.0))
@@ -86,7 +86,7 @@ impl FlatPlate {
         velocity: &Vec3,
     ) -> Result<Vec3> {
         check_density(density)?;
-        let n = crate::unit("normal", normal)?;
+        let n = check::unit("normal", normal)?;
         finite_vec("velocity", velocity)?;
         let v = velocity.norm();
         if v == 0.0 {

@@ -1,7 +1,7 @@
 //! Earth shadow: the fraction of the solar disk visible from the spacecraft (1 in sunlight,
 //! 0 in umbra), multiplying the SRP acceleration. Off by default (the paper has no eclipses).
 
-use super::finite_vec;
+use crate::check::{self, finite_vec};
 use crate::error::{Result, SailError};
 use crate::Vec3;
 
@@ -14,8 +14,8 @@ use crate::Vec3;
 /// `body_radius_m` (not > 0).
 pub fn cylindrical(r: &Vec3, sun_direction: &Vec3, body_radius_m: f64) -> Result<f64> {
     finite_vec("r", r)?;
-    let s = crate::unit("sun_direction", sun_direction)?;
-    super::positive("body_radius_m", body_radius_m)?;
+    let s = check::unit("sun_direction", sun_direction)?;
+    check::positive("body_radius_m", body_radius_m, "")?;
     let along = r.dot(&s);
     let perp = (r - along * s).norm();
     Ok(if along < 0.0 && perp < body_radius_m {
@@ -42,8 +42,8 @@ pub fn conical(
 ) -> Result<f64> {
     finite_vec("r", r)?;
     finite_vec("sun_position", sun_position)?;
-    super::positive("body_radius_m", body_radius_m)?;
-    super::positive("sun_radius_m", sun_radius_m)?;
+    check::positive("body_radius_m", body_radius_m, "")?;
+    check::positive("sun_radius_m", sun_radius_m, "")?;
     let rn = r.norm();
     if rn.is_nan() || rn <= body_radius_m {
         return Err(SailError::invalid(

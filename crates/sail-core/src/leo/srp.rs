@@ -1,5 +1,6 @@
 //! Solar radiation pressure of a flat plate in Earth orbit (paper 001 eqs 11–14).
 
+use crate::check;
 use crate::error::{Result, SailError};
 use crate::Vec3;
 
@@ -23,8 +24,8 @@ pub fn flat_plate_srp(a0: f64, normal: &Vec3, sun: &Vec3) -> Result<Vec3> {
             a0,
         ));
     }
-    let n = crate::unit("normal", normal)?;
-    let s = crate::unit("sun", sun)?;
+    let n = check::unit("normal", normal)?;
+    let s = check::unit("sun", sun)?;
     let c = s.dot(&n);
     Ok(-a0 * c * c.abs() * n)
 }
@@ -35,9 +36,9 @@ pub fn flat_plate_srp(a0: f64, normal: &Vec3, sun: &Vec3) -> Result<Vec3> {
 /// # Errors
 /// [`SailError::InvalidArgument`] naming an argument that is not finite and > 0 (or `eta` > 1).
 pub fn characteristic_acceleration(eta: f64, p_n_m2: f64, area_to_mass: f64) -> Result<f64> {
-    super::in_range("eta", eta, f64::MIN_POSITIVE, 1.0)?;
-    super::positive("p_n_m2", p_n_m2)?;
-    super::positive("area_to_mass", area_to_mass)?;
+    check::in_range("eta", eta, f64::MIN_POSITIVE, 1.0)?;
+    check::positive("p_n_m2", p_n_m2, "")?;
+    check::positive("area_to_mass", area_to_mass, "")?;
     Ok(2.0 * eta * p_n_m2 * area_to_mass)
 }
 
@@ -46,8 +47,8 @@ pub fn characteristic_acceleration(eta: f64, p_n_m2: f64, area_to_mass: f64) -> 
 /// # Errors
 /// [`SailError::InvalidArgument`] naming an argument that is not finite and > 0 (or `eta` > 1).
 pub fn area_to_mass_from_a0(a0: f64, eta: f64, p_n_m2: f64) -> Result<f64> {
-    super::positive("a0", a0)?;
-    super::in_range("eta", eta, f64::MIN_POSITIVE, 1.0)?;
-    super::positive("p_n_m2", p_n_m2)?;
+    check::positive("a0", a0, "")?;
+    check::in_range("eta", eta, f64::MIN_POSITIVE, 1.0)?;
+    check::positive("p_n_m2", p_n_m2, "")?;
     Ok(a0 / (2.0 * eta * p_n_m2))
 }

@@ -2,7 +2,8 @@
 //! solar ephemeris (the Astronomical Almanac's formula, about 0.01° for 1950–2050).
 //! Both return the geocentric direction in the Earth's equator and equinox of date.
 
-use crate::error::{finite, Result, SailError};
+use crate::check::{self, finite};
+use crate::error::{Result, SailError};
 use crate::Vec3;
 use std::f64::consts::TAU;
 
@@ -32,8 +33,8 @@ pub fn ecliptic_to_equatorial(lambda: f64, eps: f64) -> Vec3 {
 pub fn paper_sun_direction(t_s: f64, lambda0: f64, period_s: f64, obliquity: f64) -> Result<Vec3> {
     finite("t_s", t_s)?;
     finite("lambda0", lambda0)?;
-    super::positive("period_s", period_s)?;
-    super::in_range("obliquity", obliquity, 0.0, std::f64::consts::FRAC_PI_2)?;
+    check::positive("period_s", period_s, "")?;
+    check::in_range("obliquity", obliquity, 0.0, std::f64::consts::FRAC_PI_2)?;
     let lam = lambda0 + TAU * (t_s / period_s).rem_euclid(1.0);
     Ok(ecliptic_to_equatorial(lam, obliquity))
 }

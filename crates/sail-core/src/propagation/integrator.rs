@@ -302,10 +302,30 @@ pub(crate) fn with_context(e: SailError, what: &str) -> SailError {
     }
 }
 
+/// Scratch space of a step: the 16 stage derivatives, the new solution and a stage state.
 struct Work {
     k: Vec<Vec<f64>>,
     y1: Vec<f64>,
     ystage: Vec<f64>,
+}
+
+impl Work {
+    fn new(n: usize) -> Self {
+        Work {
+            k: vec![vec![0.0; n]; 16],
+            y1: vec![0.0; n],
+            ystage: vec![0.0; n],
+        }
+    }
+}
+
+/// The time and error of a right-hand side that failed at a trial stage.
+type StageFailure = (f64, SailError);
+
+/// An accepted step: err^(1/8) of its error test and its dense output (when needed).
+struct Accepted {
+    fac11: f64,
+    dense: Option<DenseStep>,
 }
 
 /// Integrates `system` from (t0, y0) to `t_end` (> t0) with DOP853.
@@ -324,7 +344,40 @@ pub fn integrate<S: OdeSystem + ?Sized>(
     events: &[Event],
     output: &Output,
 ) -> Result<Solution> {
-    let n = system.dim();
+    check_arguments(system.dim(), t0, y0, t_end, options, &output.sample_times)?;
+    let mut run = Run::start(system, t0, y0, t_end, options, events, output)?;
+    loop {
+        run.check_progress()?;
+        let last = run.clamp_to_end();
+        let Some(Accepted { fac11, dense }) = run.attempt() else {
+            continue;
+        };
+        let t_new = if last { t_end } else { run.t + run.h };
+        if let Some(d) = &dense {
+            let stop_at = run.locate_events(d, t_new)?;
+            let t_stop = stop_at.map_or(f64::INFINITY, |s| s.0);
+            run.emit_samples(d, t_new, t_stop.min(t_new));
+            if let Some((te, ev)) = stop_at {
+                return Ok(run.stop_at_event(d, te, ev));
+            }
+        }
+        run.accept(dense, t_new);
+        if last {
+            return Ok(run.finish());
+        }
+        run.next_step_size(fac11);
+    }
+}
+
+/// Checks the arguments of [`integrate`] for a system of dimension `n`.
+fn check_arguments(
+    n: usize,
+    t0: f64,
+    y0: &[f64],
+    t_end: f64,
+    options: &IntegratorOptions,
+    times: &[f64],
+) -> Result<()> {
     options.validate(n)?;
     if !t0.is_finite() {
         return Err(SailError::invalid("t0", "a finite time", t0));
@@ -343,7 +396,6 @@ pub fn integrate<S: OdeSystem + ?Sized>(
             y0,
         ));
     }
-    let times = &output.sample_times;
     if !times
         .iter()
         .all(|t| t.is_finite() && *t >= t0 && *t <= t_end)
@@ -355,218 +407,306 @@ pub fn integrate<S: OdeSystem + ?Sized>(
             format!("{} times", times.len()),
         ));
     }
+    Ok(())
+}
 
-    let mut w = Work {
-        k: vec![vec![0.0; n]; 16],
-        y1: vec![0.0; n],
-        ystage: vec![0.0; n],
-    };
-    let mut stats = Stats::default();
-    let mut t = t0;
-    let mut y = y0.to_vec();
-    eval(system, t, &y, &mut w.k[0], &mut stats)
-        .map_err(|e| with_context(e, &format!("at t = {t:e}, the initial state")))?;
+/// The state of a run of [`integrate`] between step attempts.
+struct Run<'a, S: ?Sized> {
+    system: &'a S,
+    options: &'a IntegratorOptions,
+    events: &'a [Event],
+    output: &'a Output,
+    t_end: f64,
+    h_max: f64,
+    /// Whether accepted steps need their dense output (kept, sampled or searched for events).
+    need_dense: bool,
+    w: Work,
+    /// Current time and state; f(t, y) is in `w.k[0]`.
+    t: f64,
+    y: Vec<f64>,
+    /// Length of the next step attempt.
+    h: f64,
+    /// Whether the last attempt was rejected (the next step may then not grow).
+    rejected_last: bool,
+    /// The last failure of the right-hand side since the last accepted step.
+    failure: Option<StageFailure>,
+    attempts: usize,
+    /// The event functions at (t, y).
+    g_prev: Vec<f64>,
+    /// Index of the first sample time not yet emitted.
+    next_sample: usize,
+    /// What the run has produced so far.
+    sol: Solution,
+}
 
-    let need_dense = output.keep_dense || !events.is_empty() || !times.is_empty();
-    let mut sol = Solution {
-        t,
-        y: Vec::new(),
-        stop: Stop::Completed,
-        events: Vec::new(),
-        samples: Vec::with_capacity(times.len()),
-        steps: Vec::new(),
-        dense: output.keep_dense.then(DenseOutput::default),
-        stats,
-    };
-    if output.keep_steps {
-        sol.steps.push(Point { t, y: y.clone() });
+impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
+    /// Evaluates f at the initial state, emits the start (step point, samples at t0) and
+    /// chooses the first step.
+    fn start(
+        system: &'a S,
+        t0: f64,
+        y0: &[f64],
+        t_end: f64,
+        options: &'a IntegratorOptions,
+        events: &'a [Event],
+        output: &'a Output,
+    ) -> Result<Self> {
+        let times = &output.sample_times;
+        let mut w = Work::new(y0.len());
+        let mut stats = Stats::default();
+        eval(system, t0, y0, &mut w.k[0], &mut stats)
+            .map_err(|e| with_context(e, &format!("at t = {t0:e}, the initial state")))?;
+        let mut sol = Solution {
+            t: t0,
+            y: Vec::new(),
+            stop: Stop::Completed,
+            events: Vec::new(),
+            samples: Vec::with_capacity(times.len()),
+            steps: Vec::new(),
+            dense: output.keep_dense.then(DenseOutput::default),
+            stats,
+        };
+        if output.keep_steps {
+            sol.steps.push(Point {
+                t: t0,
+                y: y0.to_vec(),
+            });
+        }
+        let mut next_sample = 0;
+        while next_sample < times.len() && times[next_sample] <= t0 {
+            sol.samples.push(Point {
+                t: times[next_sample],
+                y: y0.to_vec(),
+            });
+            next_sample += 1;
+        }
+        let g_prev = events
+            .iter()
+            .map(|e| e.value(t0, y0))
+            .collect::<Result<Vec<f64>>>()?;
+        let span = t_end - t0;
+        let h_max = options.max_step.unwrap_or(span).min(span);
+        let h = match options.initial_step {
+            Some(h) => h.min(h_max),
+            None => initial_step(system, t0, y0, h_max, options, &mut w, &mut sol.stats)?,
+        };
+        Ok(Run {
+            system,
+            options,
+            events,
+            output,
+            t_end,
+            h_max,
+            need_dense: output.keep_dense || !events.is_empty() || !times.is_empty(),
+            w,
+            t: t0,
+            y: y0.to_vec(),
+            h,
+            rejected_last: false,
+            failure: None,
+            attempts: 0,
+            g_prev,
+            next_sample,
+            sol,
+        })
     }
-    let mut next_sample = 0;
-    while next_sample < times.len() && times[next_sample] <= t0 {
-        sol.samples.push(Point {
-            t: times[next_sample],
-            y: y.clone(),
-        });
-        next_sample += 1;
-    }
-    let mut g_prev = events
-        .iter()
-        .map(|e| e.value(t, &y))
-        .collect::<Result<Vec<f64>>>()?;
 
-    let span = t_end - t0;
-    let h_max = options.max_step.unwrap_or(span).min(span);
-    let mut h = match options.initial_step {
-        Some(h) => h.min(h_max),
-        None => initial_step(system, t, &y, h_max, options, &mut w, &mut sol.stats)?,
-    };
-    let mut rejected_last = false;
-    let mut failure: Option<(f64, SailError)> = None;
-    let mut attempts = 0usize;
-
-    loop {
-        attempts += 1;
-        if attempts > options.max_steps {
+    /// Counts an attempt and ends the run when `max_steps` is exceeded or the step is too
+    /// short to advance t (with the last failure of the right-hand side, if any).
+    fn check_progress(&mut self) -> Result<()> {
+        let (t, h) = (self.t, self.h);
+        self.attempts += 1;
+        if self.attempts > self.options.max_steps {
             return Err(SailError::Numerical {
                 what: format!(
                     "DOP853: more than max_steps = {} step attempts at t = {t:e}",
-                    options.max_steps
+                    self.options.max_steps
                 ),
             });
         }
         if 0.1 * h.abs() <= t.abs() * f64::EPSILON || h < f64::MIN_POSITIVE {
-            return Err(match failure {
+            return Err(match self.failure.take() {
                 Some((tf, e)) => with_context(e, &format!("at t = {tf:e}")),
                 None => SailError::Numerical {
                     what: format!("DOP853: step size underflow (h = {h:e}) at t = {t:e}"),
                 },
             });
         }
-        let last = t + 1.01 * h >= t_end || h >= t_end - t;
+        Ok(())
+    }
+
+    /// Stretches the step to end exactly at `t_end` when it (nearly) reaches it; returns
+    /// whether this is the last step.
+    fn clamp_to_end(&mut self) -> bool {
+        let last = self.t + 1.01 * self.h >= self.t_end || self.h >= self.t_end - self.t;
         if last {
-            h = t_end - t;
+            self.h = self.t_end - self.t;
         }
+        last
+    }
 
-        // Stages 1..=11, the solution y1 and f(t + h, y1) (stage 12).
-        let err = match try_step(system, t, &y, h, options, &mut w, &mut sol.stats) {
-            Ok(err) => err,
-            Err((tf, e)) => {
-                failure = Some((tf, e));
-                sol.stats.failed += 1;
-                h *= 0.25;
-                rejected_last = true;
-                continue;
+    /// Attempts a step of length h and returns it if accepted. A failing right-hand side
+    /// rejects the step: it is retried four times shorter.
+    fn attempt(&mut self) -> Option<Accepted> {
+        match self.trial() {
+            Ok(accepted) => accepted,
+            Err(failure) => {
+                self.failure = Some(failure);
+                self.sol.stats.failed += 1;
+                self.h *= 0.25;
+                self.rejected_last = true;
+                None
             }
-        };
+        }
+    }
 
+    /// The stages of a step and its error test (a step that fails the test is shortened
+    /// here), then the dense stages of an accepted one. A failing stage gives its time and
+    /// error.
+    fn trial(&mut self) -> std::result::Result<Option<Accepted>, StageFailure> {
+        let (system, t, h) = (self.system, self.t, self.h);
+        let stats = &mut self.sol.stats;
+        let err = try_step(system, t, &self.y, h, self.options, &mut self.w, stats)?;
         let fac11 = err.powf(0.125);
         if err > 1.0 {
-            sol.stats.rejected += 1;
-            h /= 3.0_f64.min(fac11 / 0.9);
-            rejected_last = true;
-            continue;
+            stats.rejected += 1;
+            self.h /= 3.0_f64.min(fac11 / 0.9);
+            self.rejected_last = true;
+            return Ok(None);
         }
-
-        // Accepted (pending the dense stages).
-        let dense = if need_dense {
-            match dense_step(system, t, &y, h, &mut w, &mut sol.stats) {
-                Ok(d) => Some(d),
-                Err((tf, e)) => {
-                    failure = Some((tf, e));
-                    sol.stats.failed += 1;
-                    h *= 0.25;
-                    rejected_last = true;
-                    continue;
-                }
-            }
+        let dense = if self.need_dense {
+            Some(dense_step(system, t, &self.y, h, &mut self.w, stats)?)
         } else {
             None
         };
-        sol.stats.accepted += 1;
-        let t_new = if last { t_end } else { t + h };
+        stats.accepted += 1;
+        Ok(Some(Accepted { fac11, dense }))
+    }
 
-        // Events inside (t, t_new].
-        let mut stop_at: Option<(f64, usize)> = None;
-        if let Some(d) = &dense {
-            let mut hits: Vec<EventHit> = Vec::new();
-            let mut buf = vec![0.0; n];
-            for (i, ev) in events.iter().enumerate() {
-                let g1 = ev.value(t_new, &w.y1)?;
-                if let Some(crossing) = ev.direction.detect(g_prev[i], g1) {
-                    let tol = 4.0 * f64::EPSILON * t.abs().max(t_new.abs());
-                    let te = brent(
-                        |s| {
-                            d.eval_into(s, &mut buf);
-                            ev.value(s, &buf)
-                        },
-                        t,
-                        t_new,
-                        g_prev[i],
-                        g1,
-                        tol,
-                    )?;
-                    hits.push(EventHit {
-                        event: i,
-                        t: te,
-                        y: if te == t_new {
-                            w.y1.clone()
-                        } else {
-                            d.eval(te)
-                        },
-                        crossing,
-                    });
-                }
-                g_prev[i] = g1;
-            }
-            hits.sort_by(|a, b| a.t.total_cmp(&b.t));
-            if let Some(first) = hits.iter().find(|h| events[h.event].terminal) {
-                stop_at = Some((first.t, first.event));
-            }
-            let t_stop = stop_at.map_or(f64::INFINITY, |s| s.0);
-            sol.events
-                .extend(hits.into_iter().filter(|h| h.t <= t_stop));
-
-            let t_lim = t_stop.min(t_new);
-            while next_sample < times.len() && times[next_sample] <= t_lim {
-                let ts = times[next_sample];
-                let ys = if ts == t_new {
-                    w.y1.clone()
-                } else {
-                    d.eval(ts)
-                };
-                sol.samples.push(Point { t: ts, y: ys });
-                next_sample += 1;
-            }
-        }
-
-        if let (Some((te, ev)), Some(d)) = (stop_at, dense.as_ref()) {
-            let ye = sol
-                .events
-                .iter()
-                .rev()
-                .find(|h| h.event == ev && h.t == te)
-                .map_or_else(|| d.eval(te), |h| h.y.clone());
-            if output.keep_steps {
-                sol.steps.push(Point {
+    /// Records the events that occur inside (t, t_new] of the accepted step `d`, up to the
+    /// first terminal one, and returns that one's time and index.
+    fn locate_events(&mut self, d: &DenseStep, t_new: f64) -> Result<Option<(f64, usize)>> {
+        let (t, events) = (self.t, self.events);
+        let mut hits: Vec<EventHit> = Vec::new();
+        let mut buf = vec![0.0; self.y.len()];
+        for (i, ev) in events.iter().enumerate() {
+            let g1 = ev.value(t_new, &self.w.y1)?;
+            if let Some(crossing) = ev.direction.detect(self.g_prev[i], g1) {
+                let tol = 4.0 * f64::EPSILON * t.abs().max(t_new.abs());
+                let te = brent(
+                    |s| {
+                        d.eval_into(s, &mut buf);
+                        ev.value(s, &buf)
+                    },
+                    t,
+                    t_new,
+                    self.g_prev[i],
+                    g1,
+                    tol,
+                )?;
+                hits.push(EventHit {
+                    event: i,
                     t: te,
-                    y: ye.clone(),
+                    y: if te == t_new {
+                        self.w.y1.clone()
+                    } else {
+                        d.eval(te)
+                    },
+                    crossing,
                 });
             }
-            if let Some(all) = sol.dense.as_mut() {
-                all.steps.push(DenseStep {
-                    t1: te,
-                    ..d.clone()
-                });
-            }
-            sol.t = te;
-            sol.y = ye;
-            sol.stop = Stop::Event(ev);
-            return Ok(sol);
+            self.g_prev[i] = g1;
         }
+        hits.sort_by(|a, b| a.t.total_cmp(&b.t));
+        let stop_at = hits
+            .iter()
+            .find(|h| events[h.event].terminal)
+            .map(|first| (first.t, first.event));
+        let t_stop = stop_at.map_or(f64::INFINITY, |s| s.0);
+        self.sol
+            .events
+            .extend(hits.into_iter().filter(|h| h.t <= t_stop));
+        Ok(stop_at)
+    }
 
-        if let (Some(all), Some(d)) = (sol.dense.as_mut(), dense) {
+    /// Emits the samples at times up to `t_lim` from the accepted step `d` (ending at
+    /// `t_new`).
+    fn emit_samples(&mut self, d: &DenseStep, t_new: f64, t_lim: f64) {
+        let times = &self.output.sample_times;
+        while self.next_sample < times.len() && times[self.next_sample] <= t_lim {
+            let ts = times[self.next_sample];
+            let ys = if ts == t_new {
+                self.w.y1.clone()
+            } else {
+                d.eval(ts)
+            };
+            self.sol.samples.push(Point { t: ts, y: ys });
+            self.next_sample += 1;
+        }
+    }
+
+    /// Ends the run at the terminal event `ev` at `te`, inside the accepted step `d`.
+    fn stop_at_event(mut self, d: &DenseStep, te: f64, ev: usize) -> Solution {
+        let ye = self
+            .sol
+            .events
+            .iter()
+            .rev()
+            .find(|h| h.event == ev && h.t == te)
+            .map_or_else(|| d.eval(te), |h| h.y.clone());
+        if self.output.keep_steps {
+            self.sol.steps.push(Point {
+                t: te,
+                y: ye.clone(),
+            });
+        }
+        if let Some(all) = self.sol.dense.as_mut() {
+            all.steps.push(DenseStep {
+                t1: te,
+                ..d.clone()
+            });
+        }
+        self.sol.t = te;
+        self.sol.y = ye;
+        self.sol.stop = Stop::Event(ev);
+        self.sol
+    }
+
+    /// Moves to the end of the accepted step (at `t_new`): keeps its dense output and end
+    /// point when asked, and makes f(t_new, y1) the first stage of the next step.
+    fn accept(&mut self, dense: Option<DenseStep>, t_new: f64) {
+        if let (Some(all), Some(d)) = (self.sol.dense.as_mut(), dense) {
             all.steps.push(d);
         }
-        t = t_new;
-        std::mem::swap(&mut y, &mut w.y1);
-        w.k.swap(0, 12);
-        if output.keep_steps {
-            sol.steps.push(Point { t, y: y.clone() });
+        self.t = t_new;
+        std::mem::swap(&mut self.y, &mut self.w.y1);
+        self.w.k.swap(0, 12);
+        if self.output.keep_steps {
+            self.sol.steps.push(Point {
+                t: self.t,
+                y: self.y.clone(),
+            });
         }
-        failure = None;
-        if last {
-            sol.t = t;
-            sol.y = y;
-            return Ok(sol);
-        }
+        self.failure = None;
+    }
 
-        // Next step (dop853.f with β = 0: h / max(1/6, min(3, err^(1/8) / 0.9))).
-        let mut h_new = (h / (1.0 / 6.0_f64).max(3.0_f64.min(fac11 / 0.9))).min(h_max);
-        if rejected_last {
+    /// Ends the run at `t_end`.
+    fn finish(mut self) -> Solution {
+        self.sol.t = self.t;
+        self.sol.y = self.y;
+        self.sol
+    }
+
+    /// The next step after an accepted one with err^(1/8) = `fac11` (dop853.f with β = 0:
+    /// h / max(1/6, min(3, err^(1/8) / 0.9)), not longer than h after a rejection).
+    fn next_step_size(&mut self, fac11: f64) {
+        let h = self.h;
+        let mut h_new = (h / (1.0 / 6.0_f64).max(3.0_f64.min(fac11 / 0.9))).min(self.h_max);
+        if self.rejected_last {
             h_new = h_new.min(h);
         }
-        rejected_last = false;
-        h = h_new;
+        self.rejected_last = false;
+        self.h = h_new;
     }
 }
 

@@ -263,7 +263,7 @@ impl Nrlmsise00 {
         scalars_out(py, out.iter().map(|o| o.density).collect(), single)
     }
 
-    /// Everything the model returns, as a dict of numbers or arrays: density,
+    /// Everything the model returns, as an Nrlmsise00Output of numbers or arrays: density,
     /// density_without_anomalous_oxygen [kg/m^3], temperature, exospheric_temperature [K],
     /// number_densities [m^-3] ((8,) or (N, 8): He, O, N2, O2, Ar, H, N, anomalous O).
     #[pyo3(signature = (day_of_year, seconds_ut, altitude_m, latitude_rad, longitude_rad, f107_average, f107_previous_day, ap, local_solar_time_h = None))]
@@ -280,7 +280,7 @@ impl Nrlmsise00 {
         f107_previous_day: f64,
         ap: &Bound<'py, PyAny>,
         local_solar_time_h: Option<f64>,
-    ) -> PyResult<Bound<'py, PyDict>> {
+    ) -> PyResult<Bound<'py, PyAny>> {
         let (out, single) = self.rows(
             day_of_year,
             seconds_ut,
@@ -325,7 +325,7 @@ impl Nrlmsise00 {
         } else {
             d.set_item("number_densities", nd.into_pyarray(py))?;
         }
-        Ok(d)
+        crate::results::record(py, "Nrlmsise00Output", &d)
     }
 
     fn __repr__(&self) -> String {

@@ -1,4 +1,4 @@
-//! LEO dynamics (issue 4): flat plate SRP and free-molecular aerodynamics in t,n,h, tensor-sail
+//! LEO dynamics (paper 001): flat plate SRP and free-molecular aerodynamics in t,n,h, tensor-sail
 //! aerodynamics, analytic optima, frames and elements, Gauss' equations, atmosphere, Sun,
 //! shadow and J2. Conversions only; the computation is in `sail_core::leo`.
 

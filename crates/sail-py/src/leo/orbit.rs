@@ -2,6 +2,42 @@
 
 #[allow(unused_imports)]
 use super::*;
+use sail_core::orbit as o;
+
+/// The state from the Python arguments `r` and `v`.
+fn state(r: &Bound<'_, PyAny>, v: &Bound<'_, PyAny>) -> PyResult<o::OrbitState> {
+    Ok(o::OrbitState::new(vector(r, "r")?, vector(v, "v")?))
+}
+
+/// Core field names of the elements and the Python argument names they arrive as.
+const KEPLERIAN_NAMES: &[(&str, &str)] = &[
+    ("a_m", "a"),
+    ("i_rad", "i"),
+    ("raan_rad", "raan"),
+    ("argp_rad", "argp"),
+    ("true_anomaly_rad", "true_anomaly"),
+    ("mu_m3_s2", "mu"),
+];
+const EQUINOCTIAL_NAMES: &[(&str, &str)] = &[("p_m", "p"), ("l_rad", "l"), ("mu_m3_s2", "mu")];
+
+/// The error with a core argument name replaced by the Python name it came from.
+fn python_names(e: SailError, names: &[(&str, &str)]) -> SailError {
+    match e {
+        SailError::InvalidArgument {
+            name,
+            expected,
+            got,
+        } => SailError::InvalidArgument {
+            name: names
+                .iter()
+                .find(|(core, _)| *core == name)
+                .map_or(name, |(_, py)| py.to_string()),
+            expected,
+            got,
+        },
+        other => other,
+    }
+}
 
 /// (3, 3) matrix with columns t, n, h (inertial components) of the state (r, v).
 #[pyfunction]
@@ -10,7 +46,7 @@ pub(super) fn tnh_frame<'py>(
     r: &Bound<'py, PyAny>,
     v: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let f = l::Tnh::from_state(&vector(r, "r")?, &vector(v, "v")?).py()?;
+    let f = o::Tnh::from_state(&state(r, v)?).py()?;
     Ok(mat_cols(py, [f.t, f.n, f.h]))
 }
 
@@ -21,7 +57,7 @@ pub(super) fn rth_frame<'py>(
     r: &Bound<'py, PyAny>,
     v: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let f = l::Rth::from_state(&vector(r, "r")?, &vector(v, "v")?).py()?;
+    let f = o::Rth::from_state(&state(r, v)?).py()?;
     Ok(mat_cols(py, [f.r, f.theta, f.h]))
 }
 
@@ -33,12 +69,7 @@ pub(super) fn sun_tnh<'py>(
     v: &Bound<'py, PyAny>,
     sun_position: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let s = l::frames::sun_tnh(
-        &vector(r, "r")?,
-        &vector(v, "v")?,
-        &vector(sun_position, "sun_position")?,
-    )
-    .py()?;
+    let s = o::frames::sun_tnh(&state(r, v)?, &vector(sun_position, "sun_position")?).py()?;
     Ok(vec_out(py, &s))
 }
 
@@ -51,24 +82,24 @@ pub(super) fn relative_velocity<'py>(
     v: &Bound<'py, PyAny>,
     omega: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let w = l::frames::relative_velocity(&vector(r, "r")?, &vector(v, "v")?, omega).py()?;
+    let w = o::frames::relative_velocity(&state(r, v)?, omega).py()?;
     Ok(vec_out(py, &w))
 }
 
-pub(super) fn kep_dict<'py>(py: Python<'py>, k: &l::Keplerian) -> PyResult<Bound<'py, PyDict>> {
+pub(super) fn kep_dict<'py>(py: Python<'py>, k: &o::Keplerian) -> PyResult<Bound<'py, PyAny>> {
     let d = PyDict::new(py);
-    d.set_item("a", k.a)?;
+    d.set_item("a", k.a_m)?;
     d.set_item("e", k.e)?;
-    d.set_item("i", k.i)?;
-    d.set_item("raan", k.raan)?;
-    d.set_item("argp", k.argp)?;
-    d.set_item("true_anomaly", k.true_anomaly)?;
-    d.set_item("argument_of_latitude", k.argument_of_latitude())?;
-    d.set_item("mean_anomaly", k.mean_anomaly())?;
-    Ok(d)
+    d.set_item("i", k.i_rad)?;
+    d.set_item("raan", k.raan_rad)?;
+    d.set_item("argp", k.argp_rad)?;
+    d.set_item("true_anomaly", k.true_anomaly_rad)?;
+    d.set_item("argument_of_latitude", k.argument_of_latitude_rad())?;
+    d.set_item("mean_anomaly", k.mean_anomaly_rad())?;
+    crate::results::record(py, "KeplerianElements", &d)
 }
 
-/// Keplerian elements of the state: dict a [m], e, i, raan, argp, true_anomaly,
+/// Keplerian elements of the state: KeplerianElements a [m], e, i, raan, argp, true_anomaly,
 /// argument_of_latitude, mean_anomaly [rad] (argp = 0 if circular, raan = 0 if equatorial).
 #[pyfunction]
 #[pyo3(signature = (r, v, mu = l::MU_EARTH))]
@@ -77,8 +108,8 @@ pub(super) fn keplerian_from_state<'py>(
     r: &Bound<'py, PyAny>,
     v: &Bound<'py, PyAny>,
     mu: f64,
-) -> PyResult<Bound<'py, PyDict>> {
-    let k = l::Keplerian::from_state(&vector(r, "r")?, &vector(v, "v")?, mu).py()?;
+) -> PyResult<Bound<'py, PyAny>> {
+    let k = o::Keplerian::from_state(&state(r, v)?, mu).py()?;
     kep_dict(py, &k)
 }
 
@@ -96,14 +127,14 @@ pub(super) fn state_from_keplerian<'py>(
     true_anomaly: f64,
     mu: f64,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-    let (r, v) = l::Keplerian::new(a, e, i, raan, argp, true_anomaly)
-        .py()?
-        .to_state(mu)
+    let s = o::Keplerian::new(a, e, i, raan, argp, true_anomaly)
+        .and_then(|k| k.to_state(mu))
+        .map_err(|e| python_names(e, KEPLERIAN_NAMES))
         .py()?;
-    Ok((vec_out(py, &r), vec_out(py, &v)))
+    Ok((vec_out(py, &s.r_m), vec_out(py, &s.v_m_s)))
 }
 
-/// Modified equinoctial elements of the state: dict p [m], f, g, h, k, l [rad].
+/// Modified equinoctial elements of the state: EquinoctialElements p [m], f, g, h, k, l [rad].
 #[pyfunction]
 #[pyo3(signature = (r, v, mu = l::MU_EARTH))]
 pub(super) fn equinoctial_from_state<'py>(
@@ -111,20 +142,20 @@ pub(super) fn equinoctial_from_state<'py>(
     r: &Bound<'py, PyAny>,
     v: &Bound<'py, PyAny>,
     mu: f64,
-) -> PyResult<Bound<'py, PyDict>> {
-    let q = l::Equinoctial::from_state(&vector(r, "r")?, &vector(v, "v")?, mu).py()?;
+) -> PyResult<Bound<'py, PyAny>> {
+    let q = o::Equinoctial::from_state(&state(r, v)?, mu).py()?;
     let d = PyDict::new(py);
     for (k, x) in [
-        ("p", q.p),
+        ("p", q.p_m),
         ("f", q.f),
         ("g", q.g),
         ("h", q.h),
         ("k", q.k),
-        ("l", q.l),
+        ("l", q.l_rad),
     ] {
         d.set_item(k, x)?;
     }
-    Ok(d)
+    crate::results::record(py, "EquinoctialElements", &d)
 }
 
 /// State (r, v) of modified equinoctial elements.
@@ -141,21 +172,32 @@ pub(super) fn state_from_equinoctial<'py>(
     l: f64,
     mu: f64,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-    let (r, v) = l::Equinoctial { p, f, g, h, k, l }.to_state(mu).py()?;
-    Ok((vec_out(py, &r), vec_out(py, &v)))
+    let s = o::Equinoctial {
+        p_m: p,
+        f,
+        g,
+        h,
+        k,
+        l_rad: l,
+    }
+    .to_state(mu)
+    .map_err(|e| python_names(e, EQUINOCTIAL_NAMES))
+    .py()?;
+    Ok((vec_out(py, &s.r_m), vec_out(py, &s.v_m_s)))
 }
 
 /// The acceleration in r,theta,h for `frame` "tnh" or "rth" on the state.
-pub(super) fn accel_rth(r: &Vec3, v: &Vec3, acc: &Vec3, frame: &str) -> PyResult<Vec3> {
+pub(super) fn accel_rth(s: &o::OrbitState, acc: &Vec3, frame: &str) -> PyResult<Vec3> {
     match frame {
         "rth" => Ok(*acc),
-        "tnh" => Ok(l::frames::tnh_to_rth(r, v).py()? * acc),
+        "tnh" => Ok(o::frames::tnh_to_rth_matrix(s).py()? * acc),
         _ => Err(invalid("frame", "\"tnh\" or \"rth\"", frame)),
     }
 }
 
-/// Gauss' rates of the Keplerian elements (dict; per second, a in m/s; None where undefined)
-/// for an acceleration (m/s^2) in t,n,h or r,theta,h, plus "perigee_radius" = d(a(1-e))/dt.
+/// Gauss' rates of the Keplerian elements (KeplerianRates; per second, a in m/s; None where
+/// undefined) for an acceleration (m/s^2) in t,n,h or r,theta,h, plus "perigee_radius" =
+/// d(a(1-e))/dt.
 #[pyfunction]
 #[pyo3(signature = (r, v, acceleration, frame = "tnh", mu = l::MU_EARTH))]
 pub(super) fn keplerian_rates<'py>(
@@ -165,11 +207,11 @@ pub(super) fn keplerian_rates<'py>(
     acceleration: &Bound<'py, PyAny>,
     frame: &str,
     mu: f64,
-) -> PyResult<Bound<'py, PyDict>> {
-    let (r, v) = (vector(r, "r")?, vector(v, "v")?);
-    let a = accel_rth(&r, &v, &vector(acceleration, "acceleration")?, frame)?;
-    let k = l::Keplerian::from_state(&r, &v, mu).py()?;
-    let x = l::gauss::keplerian_rates_rth(&k, mu, &a).py()?;
+) -> PyResult<Bound<'py, PyAny>> {
+    let s = state(r, v)?;
+    let a = accel_rth(&s, &vector(acceleration, "acceleration")?, frame)?;
+    let k = o::Keplerian::from_state(&s, mu).py()?;
+    let x = o::gauss::keplerian_rates_rth(&k, mu, &a).py()?;
     let d = PyDict::new(py);
     d.set_item("a", x.a)?;
     d.set_item("e", x.e)?;
@@ -181,12 +223,12 @@ pub(super) fn keplerian_rates<'py>(
     d.set_item("argument_of_latitude", x.argument_of_latitude)?;
     d.set_item(
         "perigee_radius",
-        l::gauss::perigee_radius_rate(&k, mu, &a).py()?,
+        o::gauss::perigee_radius_rate(&k, mu, &a).py()?,
     )?;
-    Ok(d)
+    crate::results::record(py, "KeplerianRates", &d)
 }
 
-/// Gauss' rates of the modified equinoctial elements (dict p, f, g, h, k, l) for an
+/// Gauss' rates of the modified equinoctial elements (EquinoctialRates p, f, g, h, k, l) for an
 /// acceleration in t,n,h or r,theta,h.
 #[pyfunction]
 #[pyo3(signature = (r, v, acceleration, frame = "tnh", mu = l::MU_EARTH))]
@@ -197,11 +239,11 @@ pub(super) fn equinoctial_rates<'py>(
     acceleration: &Bound<'py, PyAny>,
     frame: &str,
     mu: f64,
-) -> PyResult<Bound<'py, PyDict>> {
-    let (r, v) = (vector(r, "r")?, vector(v, "v")?);
-    let a = accel_rth(&r, &v, &vector(acceleration, "acceleration")?, frame)?;
-    let q = l::Equinoctial::from_state(&r, &v, mu).py()?;
-    let x = l::gauss::equinoctial_rates(&q, mu, &a).py()?;
+) -> PyResult<Bound<'py, PyAny>> {
+    let s = state(r, v)?;
+    let a = accel_rth(&s, &vector(acceleration, "acceleration")?, frame)?;
+    let q = o::Equinoctial::from_state(&s, mu).py()?;
+    let x = o::gauss::equinoctial_rates(&q, mu, &a).py()?;
     let d = PyDict::new(py);
     for (k, y) in [
         ("p", x.p),
@@ -213,7 +255,7 @@ pub(super) fn equinoctial_rates<'py>(
     ] {
         d.set_item(k, y)?;
     }
-    Ok(d)
+    crate::results::record(py, "EquinoctialRates", &d)
 }
 
 /// J2 acceleration (m/s^2) at r (3,) or (N, 3), z along the polar axis.

@@ -185,9 +185,10 @@ impl FlatPlate {
 pub(super) fn srp_only_optimum<'py>(
     py: Python<'py>,
     sun_tnh: &Bound<'py, PyAny>,
-    sign: i32,
+    sign: i64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    map_sun(py, sun_tnh, |s| l::optima::srp_only_optimum(s, sign))
+    let ext = l::optima::Extremum::from_sign("sign", sign).py()?;
+    map_sun(py, sun_tnh, |s| l::optima::srp_only_optimum(s, ext))
 }
 
 /// The no-drag solution: unit normal perpendicular to t maximising sign*a_h (section IV).
@@ -196,9 +197,10 @@ pub(super) fn srp_only_optimum<'py>(
 pub(super) fn no_drag_solution<'py>(
     py: Python<'py>,
     sun_tnh: &Bound<'py, PyAny>,
-    sign: i32,
+    sign: i64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    map_sun(py, sun_tnh, |s| l::optima::no_drag_solution(s, sign))
+    let ext = l::optima::Extremum::from_sign("sign", sign).py()?;
+    map_sun(py, sun_tnh, |s| l::optima::no_drag_solution(s, ext))
 }
 
 /// (alpha_n, beta_n) [rad] maximising sign*a_h under the atmosphere alone (eqs 30, 51; chi by atan2).
@@ -208,15 +210,16 @@ pub(super) fn aero_only_optimum(
     sigma_n: f64,
     sigma_t: f64,
     vb_over_v: f64,
-    sign: i32,
+    sign: i64,
 ) -> PyResult<(f64, f64)> {
+    let ext = l::optima::Extremum::from_sign("sign", sign).py()?;
     l::optima::aero_only_optimum(
         &l::FreeMolecular {
             sigma_n,
             sigma_t,
             vb_over_v,
         },
-        sign,
+        ext,
     )
     .py()
 }
@@ -235,7 +238,9 @@ pub(super) fn normal_from_angles<'py>(
     let a = fit(a, s1, n, "alpha")?;
     let b = fit(b, s2, n, "beta")?;
     let out = (0..n)
-        .map(|i| l::frames::unit_from_angles(a[i], b[i]).map_err(|e| row_error(e, i, single)))
+        .map(|i| {
+            core::orbit::frames::unit_from_angles(a[i], b[i]).map_err(|e| row_error(e, i, single))
+        })
         .collect::<core::Result<Vec<_>>>()
         .py()?;
     Ok(vecs_out(py, &out, single))
@@ -251,7 +256,7 @@ pub(super) fn angles_from_normal<'py>(
     let out = vs
         .iter()
         .enumerate()
-        .map(|(i, x)| l::frames::angles_from_unit(x).map_err(|e| row_error(e, i, single)))
+        .map(|(i, x)| core::orbit::frames::angles_from_unit(x).map_err(|e| row_error(e, i, single)))
         .collect::<core::Result<Vec<_>>>()
         .py()?;
     Ok((

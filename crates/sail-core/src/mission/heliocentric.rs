@@ -1,18 +1,18 @@
 //! Heliocentric sail runs: Sun-centred two-body gravity plus the tensor-sail force under a
 //! steering law, integrated with DOP853 and sampled on a regular grid from its dense output.
 
-use super::dynamics::{Dynamics, OrbitState, PointMassGravity, SailForce};
-use super::elements::{circular_orbit, Elements};
-use super::integrator::{integrate, IntegratorOptions, Output, Stats};
+use super::sail_force::SailForce;
+use crate::check;
 use crate::error::{Result, SailError};
+use crate::math::Vec3;
+use crate::orbit::{Keplerian, OrbitState};
 use crate::pressure::AU_M;
+use crate::propagation::{integrate, Dynamics, IntegratorOptions, Output, PointMassGravity, Stats};
 use crate::sail::{Sail, Validity};
 use crate::steering::SteeringLaw;
-use crate::Vec3;
 use std::sync::Arc;
 
-/// Gravitational parameter of the Sun, m³/s² (the value of the study; IAU/DE405
-/// GM_sun = 1.32712440018e20).
+/// Gravitational parameter of the Sun, m³/s² (IAU/DE405 GM_sun = 1.32712440018e20).
 pub const MU_SUN_M3_S2: f64 = 1.327_124_400_18e20;
 
 /// Seconds per day.
@@ -108,14 +108,14 @@ pub struct HeliocentricRun {
 
 fn sample(t_s: f64, y: &[f64], mu: f64) -> Result<Sample> {
     let s = OrbitState::from_slice(y)?;
-    let el = Elements::from_state(&s, mu)?;
+    let el = Keplerian::from_state(&s, mu)?;
     Ok(Sample {
         t_s,
         r_m: s.r_m,
         v_m_s: s.v_m_s,
         a_m: el.a_m,
         e: el.e,
-        energy_j_kg: el.energy_j_kg,
+        energy_j_kg: s.specific_energy(mu),
     })
 }
 
@@ -132,20 +132,8 @@ pub fn heliocentric_run(
     config: &HeliocentricConfig,
 ) -> Result<HeliocentricRun> {
     let c = config;
-    if !(c.duration_s.is_finite() && c.duration_s > 0.0) {
-        return Err(SailError::invalid(
-            "duration_s",
-            "a finite duration > 0 s",
-            c.duration_s,
-        ));
-    }
-    if !(c.sample_step_s.is_finite() && c.sample_step_s > 0.0) {
-        return Err(SailError::invalid(
-            "sample_step_s",
-            "a finite spacing > 0 s",
-            c.sample_step_s,
-        ));
-    }
+    check::positive("duration_s", c.duration_s, "s")?;
+    check::positive("sample_step_s", c.sample_step_s, "s")?;
     let n_samples = (c.duration_s / c.sample_step_s).ceil();
     if n_samples > 1e7 {
         return Err(SailError::invalid(
@@ -163,7 +151,7 @@ pub fn heliocentric_run(
             s.validate("initial")?;
             s
         }
-        None => circular_orbit(c.mu_m3_s2, AU_M)?,
+        None => OrbitState::circular(c.mu_m3_s2, AU_M)?,
     };
     let (r0, v0) = (s0.r_m.norm(), s0.v_m_s.norm());
     let v_scale = if v0 > 0.0 {

@@ -2,21 +2,22 @@
 //! (radial), built from an inertial state, and the right ascension / declination of a unit
 //! vector in t,n,h (eq 3).
 
-use super::finite_vec;
-use crate::error::{Result, SailError};
-use crate::{Mat3, Vec3};
-use std::f64::consts::TAU;
+use super::elements::wrap_angle;
+use super::state::OrbitState;
+use crate::check;
+use crate::error::Result;
+use crate::math::{Mat3, Vec3};
 
 /// The unit vector with right ascension `alpha` (from t̂ towards n̂ in the orbit plane) and
 /// declination `beta` (towards ĥ) in t,n,h: (cos α cos β, sin α cos β, sin β) (eq 3).
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming `alpha` or `beta` if not finite, or `beta` outside
+/// [`crate::SailError::InvalidArgument`] naming `alpha` or `beta` if not finite, or `beta` outside
 /// [−π/2, π/2].
 pub fn unit_from_angles(alpha: f64, beta: f64) -> Result<Vec3> {
-    crate::error::finite("alpha", alpha)?;
+    check::finite("alpha", alpha)?;
     let half = std::f64::consts::FRAC_PI_2;
-    super::in_range("beta", beta, -half, half)?;
+    check::in_range("beta", beta, -half, half)?;
     let (sa, ca) = alpha.sin_cos();
     let (sb, cb) = beta.sin_cos();
     Ok(Vec3::new(ca * cb, sa * cb, sb))
@@ -27,13 +28,11 @@ pub fn unit_from_angles(alpha: f64, beta: f64) -> Result<Vec3> {
 /// returned.
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming `v` if it is zero or not finite.
+/// [`crate::SailError::InvalidArgument`] naming `v` if it is zero or not finite.
 pub fn angles_from_unit(v: &Vec3) -> Result<(f64, f64)> {
-    let u = crate::unit("v", v)?;
+    let u = check::unit("v", v)?;
     let beta = u.z.atan2(u.x.hypot(u.y));
-    let alpha = u.y.atan2(u.x).rem_euclid(TAU);
-    // rem_euclid can return TAU itself for tiny negative input
-    Ok((if alpha >= TAU { 0.0 } else { alpha }, beta))
+    Ok((wrap_angle(u.y.atan2(u.x)), beta))
 }
 
 /// The paper's spacecraft frame t̂ (along v), n̂ = ĥ × t̂ (in the plane, Earth side), ĥ (along
@@ -59,30 +58,15 @@ pub struct Rth {
     pub h: Vec3,
 }
 
-fn orbit_normal(r: &Vec3, v: &Vec3) -> Result<Vec3> {
-    finite_vec("r", r)?;
-    finite_vec("v", v)?;
-    let h = r.cross(v);
-    let scale = r.norm() * v.norm();
-    if scale.is_nan() || scale <= 0.0 || h.norm() <= 1e-12 * scale {
-        return Err(SailError::invalid(
-            "r, v",
-            "a non-zero position and velocity that are not parallel",
-            ([r.x, r.y, r.z], [v.x, v.y, v.z]),
-        ));
-    }
-    Ok(h / h.norm())
-}
-
 impl Tnh {
-    /// The frame of the inertial state (`r`, `v`) (m, m/s; any consistent units).
+    /// The frame of the inertial `state`.
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `r, v` if either is zero or not finite, or they are
-    /// parallel (no orbit plane).
-    pub fn from_state(r: &Vec3, v: &Vec3) -> Result<Self> {
-        let h = orbit_normal(r, v)?;
-        let t = v / v.norm();
+    /// As [`OrbitState::orbit_normal`]: [`crate::SailError::InvalidArgument`] naming `r, v` if
+    /// either is zero or not finite, or they are parallel (no orbit plane).
+    pub fn from_state(state: &OrbitState) -> Result<Self> {
+        let h = state.orbit_normal()?;
+        let t = state.v_m_s / state.v_m_s.norm();
         Ok(Tnh {
             t,
             n: h.cross(&t),
@@ -107,13 +91,13 @@ impl Tnh {
 }
 
 impl Rth {
-    /// The frame of the inertial state (`r`, `v`).
+    /// The frame of the inertial `state`.
     ///
     /// # Errors
     /// As [`Tnh::from_state`].
-    pub fn from_state(r: &Vec3, v: &Vec3) -> Result<Self> {
-        let h = orbit_normal(r, v)?;
-        let rr = r / r.norm();
+    pub fn from_state(state: &OrbitState) -> Result<Self> {
+        let h = state.orbit_normal()?;
+        let rr = state.r_m / state.r_m.norm();
         Ok(Rth {
             r: rr,
             theta: h.cross(&rr),
@@ -137,51 +121,61 @@ impl Rth {
     }
 }
 
-/// The rotation taking t,n,h components to r,θ,h components for the state (`r`, `v`). With the
+/// The rotation taking t,n,h components to r,θ,h components for `state`. With the
 /// flight-path angle γ (sin γ = v_r / v): a_r = a_t sin γ − a_n cos γ,
-/// a_θ = a_t cos γ + a_n sin γ, a_h unchanged.
+/// a_θ = a_t cos γ + a_n sin γ, a_h unchanged ([`tnh_to_rth_by_angle`]).
 ///
 /// # Errors
 /// As [`Tnh::from_state`].
-pub fn tnh_to_rth(r: &Vec3, v: &Vec3) -> Result<Mat3> {
-    let a = Tnh::from_state(r, v)?;
-    let b = Rth::from_state(r, v)?;
+pub fn tnh_to_rth_matrix(state: &OrbitState) -> Result<Mat3> {
+    let a = Tnh::from_state(state)?;
+    let b = Rth::from_state(state)?;
     Ok(b.to_inertial().transpose() * a.to_inertial())
 }
 
-/// t,n,h components of the unit vector from the spacecraft at `r` (with velocity `v`) to the Sun,
+/// r,θ,h components of the t,n,h vector `v_tnh` for the flight-path angle γ given as
+/// (sin γ, cos γ): (v_t sin γ − v_n cos γ, v_t cos γ + v_n sin γ, v_h).
+pub fn tnh_to_rth_by_angle((sin_g, cos_g): (f64, f64), v_tnh: &Vec3) -> Vec3 {
+    Vec3::new(
+        v_tnh.x * sin_g - v_tnh.y * cos_g,
+        v_tnh.x * cos_g + v_tnh.y * sin_g,
+        v_tnh.z,
+    )
+}
+
+/// t,n,h components of the unit vector from the spacecraft of `state` to the Sun,
 /// given the Sun's inertial position `sun_position` relative to the same centre (m). Use
 /// [`sun_tnh_from_direction`] when only the direction of the Sun is known (the paper's
 /// infinitely distant Sun).
 ///
 /// # Errors
-/// As [`Tnh::from_state`]; [`SailError::InvalidArgument`] naming `sun_position` if it is not
+/// As [`Tnh::from_state`]; [`crate::SailError::InvalidArgument`] naming `sun_position` if it is not
 /// finite or coincides with `r`.
-pub fn sun_tnh(r: &Vec3, v: &Vec3, sun_position: &Vec3) -> Result<Vec3> {
-    finite_vec("sun_position", sun_position)?;
-    let d = crate::unit("sun_position", &(sun_position - r))?;
-    Ok(Tnh::from_state(r, v)?.vector_from_inertial(&d))
+pub fn sun_tnh(state: &OrbitState, sun_position: &Vec3) -> Result<Vec3> {
+    check::finite_vec("sun_position", sun_position)?;
+    let d = check::unit("sun_position", &(sun_position - state.r_m))?;
+    Ok(Tnh::from_state(state)?.vector_from_inertial(&d))
 }
 
 /// t,n,h components of the inertial unit direction `sun_direction` (from the Earth, or the
 /// spacecraft: the same for a Sun at infinity).
 ///
 /// # Errors
-/// As [`Tnh::from_state`]; [`SailError::InvalidArgument`] naming `sun_direction` if it is zero
+/// As [`Tnh::from_state`]; [`crate::SailError::InvalidArgument`] naming `sun_direction` if it is zero
 /// or not finite.
-pub fn sun_tnh_from_direction(r: &Vec3, v: &Vec3, sun_direction: &Vec3) -> Result<Vec3> {
-    let d = crate::unit("sun_direction", sun_direction)?;
-    Ok(Tnh::from_state(r, v)?.vector_from_inertial(&d))
+pub fn sun_tnh_from_direction(state: &OrbitState, sun_direction: &Vec3) -> Result<Vec3> {
+    let d = check::unit("sun_direction", sun_direction)?;
+    Ok(Tnh::from_state(state)?.vector_from_inertial(&d))
 }
 
 /// The velocity relative to an atmosphere co-rotating with the Earth at `omega` (rad/s about
 /// the inertial z axis): v − ω ẑ × r, inertial components. The paper uses v itself (`omega` = 0).
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming `r`, `v` or `omega` if not finite.
-pub fn relative_velocity(r: &Vec3, v: &Vec3, omega: f64) -> Result<Vec3> {
-    finite_vec("r", r)?;
-    finite_vec("v", v)?;
-    crate::error::finite("omega", omega)?;
-    Ok(v - Vec3::new(0.0, 0.0, omega).cross(r))
+/// [`crate::SailError::InvalidArgument`] naming `r`, `v` or `omega` if not finite.
+pub fn relative_velocity(state: &OrbitState, omega: f64) -> Result<Vec3> {
+    check::finite_vec("r", &state.r_m)?;
+    check::finite_vec("v", &state.v_m_s)?;
+    check::finite("omega", omega)?;
+    Ok(state.v_m_s - Vec3::new(0.0, 0.0, omega).cross(&state.r_m))
 }

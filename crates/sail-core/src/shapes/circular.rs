@@ -3,13 +3,64 @@
 //! Surface z = −α r²/(2R₀) + αR₀/2 over r ≤ R₀, Sun on +z; α < 0 is concave seen from the
 //! Sun. With k = α/R₀ the sun-facing normal is n̂ = (k x, k y, 1)/√(1 + k²r²).
 
+use super::parametric::{integrate, ParametricSurface, Quadrature};
+use crate::check;
 use crate::error::{Result, SailError};
-use crate::parametric::Quadrature;
-use crate::shapes::circular_billowed_quadrature;
-use crate::tensor3::Tensor3;
-use crate::tensors::{cone_region, SailTensors};
-use crate::{Mat3, Vec3};
+use crate::math::{Mat3, Tensor3, Vec3};
+use crate::surface::cone_region;
+use crate::tensors::SailTensors;
 use std::f64::consts::PI;
+
+/// The billowed circular sail of eq 124, z = −α r²/(2R₀) + αR₀/2, as a parametric surface in
+/// (r, θ). α < 0 is concave seen from the Sun (on +z); the rim is at z = 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CircularBillowed {
+    /// Radius R₀, m.
+    pub radius_m: f64,
+    /// Slope at the rim α_max (dimensionless).
+    pub alpha_max: f64,
+}
+
+impl ParametricSurface for CircularBillowed {
+    fn domain(&self) -> ((f64, f64), (f64, f64)) {
+        ((0.0, self.radius_m), (0.0, std::f64::consts::TAU))
+    }
+    fn point(&self, r: f64, th: f64) -> Vec3 {
+        let (a, r0) = (self.alpha_max, self.radius_m);
+        Vec3::new(
+            r * th.cos(),
+            r * th.sin(),
+            -a * r * r / (2.0 * r0) + a * r0 / 2.0,
+        )
+    }
+    fn tangents(&self, r: f64, th: f64) -> (Vec3, Vec3) {
+        let dz = -self.alpha_max * r / self.radius_m;
+        (
+            Vec3::new(th.cos(), th.sin(), dz),
+            Vec3::new(-r * th.sin(), r * th.cos(), 0.0),
+        )
+    }
+}
+
+/// Tensors of the billowed circular sail by quadrature (the check on the closed forms in
+/// this module).
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `radius` or `alpha_max` when out of range.
+pub fn circular_billowed_quadrature(
+    radius_m: f64,
+    alpha_max: f64,
+    q: Quadrature,
+) -> Result<SailTensors> {
+    check(radius_m, alpha_max)?;
+    integrate(
+        &CircularBillowed {
+            radius_m,
+            alpha_max,
+        },
+        q,
+    )
+}
 
 /// Validates the radius and rim slope.
 ///
@@ -17,13 +68,7 @@ use std::f64::consts::PI;
 /// [`SailError::InvalidArgument`] naming `radius` (finite, > 0) or `alpha_max` (finite,
 /// |α| ≤ 10).
 pub fn check(radius_m: f64, alpha_max: f64) -> Result<()> {
-    if !(radius_m.is_finite() && radius_m > 0.0) {
-        return Err(SailError::invalid(
-            "radius",
-            "a finite radius > 0 m",
-            radius_m,
-        ));
-    }
+    check::positive("radius", radius_m, "m")?;
     if !(alpha_max.is_finite() && alpha_max.abs() <= 10.0) {
         return Err(SailError::invalid(
             "alpha_max",
@@ -113,7 +158,7 @@ fn s_k3(x: f64) -> f64 {
 }
 
 /// Closed-form tensors of the billowed circular sail about the origin (the centre of the rim
-/// plane), corrected against quadrature (tests/shapes.rs):
+/// plane), corrected against quadrature (tests/appendix_b.rs):
 /// - J2_11 = J2_22 = πR₀²(2 + (α² − 2)√(1+α²))/(3α²) (eq 126 prints (−2 + α));
 ///   J2_33 = 2πR₀²(√(1+α²) − 1)/α²;
 /// - J3_113 (and its permutations, and the same with 2) = πR₀²(α² − ln(1+α²))/(2α²),

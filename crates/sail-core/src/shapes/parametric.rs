@@ -1,7 +1,7 @@
 //! Tensors of a smooth parametric surface by tensor-product Gauss–Legendre quadrature.
 
 use crate::error::{Result, SailError};
-use crate::geometry::{FacetSet, NormalSet, Region};
+use crate::surface::{FacetSet, NormalSet, Region};
 use crate::tensors::SailTensors;
 use crate::Vec3;
 use gauss_quad::legendre::GaussLegendre;

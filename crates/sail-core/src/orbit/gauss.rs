@@ -2,14 +2,16 @@
 //! or in t,n,h (paper 001 eqs 15 and 17 and the rest of the set; Battin 1999 §10.5, Walker,
 //! Ireland & Owens 1985 for the equinoctial form).
 
-use super::elements::{Equinoctial, Keplerian, E_CIRCULAR};
-use super::{finite_vec, positive};
-use crate::error::Result;
-use crate::Vec3;
+use super::elements::{Equinoctial, Keplerian};
+use super::frames::tnh_to_rth_by_angle;
+use super::DEGENERATE;
+use crate::check;
+use crate::error::{Result, SailError};
+use crate::math::Vec3;
 
 /// Rates of the classical elements, per second (a in m/s). The rates of ω and f (and of M)
-/// are `None` for a circular orbit (e < [`E_CIRCULAR`]) and that of Ω (and ω) for an equatorial
-/// one (sin i < 1e-14), where these elements are undefined; use [`equinoctial_rates`] there.
+/// are `None` for a circular orbit (e < [`DEGENERATE`]) and that of Ω (and ω) for an equatorial
+/// one (sin i < [`DEGENERATE`]), where these elements are undefined; use [`equinoctial_rates`] there.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KeplerianRates {
     /// da/dt, m/s.
@@ -47,19 +49,10 @@ pub struct EquinoctialRates {
     pub l: f64,
 }
 
-/// The r,θ,h components of an acceleration given in t,n,h, on the orbit `el`: with the
-/// flight-path angle γ, tan γ = e sin f / (1 + e cos f), a_r = a_t sin γ − a_n cos γ,
-/// a_θ = a_t cos γ + a_n sin γ.
-pub fn tnh_to_rth(el: &Keplerian, a_tnh: &Vec3) -> Vec3 {
-    let (sf, cf) = el.true_anomaly.sin_cos();
-    let (vr, vt) = (el.e * sf, 1.0 + el.e * cf);
-    let vn = vr.hypot(vt);
-    let (sg, cg) = (vr / vn, vt / vn);
-    Vec3::new(
-        a_tnh.x * sg - a_tnh.y * cg,
-        a_tnh.x * cg + a_tnh.y * sg,
-        a_tnh.z,
-    )
+/// The r,θ,h components of an acceleration given in t,n,h, on the orbit `el`
+/// ([`tnh_to_rth_by_angle`] with the flight-path angle of `el`).
+pub fn rth_from_tnh_on(el: &Keplerian, a_tnh: &Vec3) -> Vec3 {
+    tnh_to_rth_by_angle(el.flight_path_angle_sin_cos(), a_tnh)
 }
 
 /// Classical element rates for the acceleration `a_rth` (m/s², r,θ,h) on the orbit `el`
@@ -75,23 +68,34 @@ pub fn tnh_to_rth(el: &Keplerian, a_tnh: &Vec3) -> Vec3 {
 /// - dM/dt = n + (b/(a h e))((p cos f − 2 r e) a_r − (p + r) sin f a_θ), b = a√(1 − e²)
 ///
 /// # Errors
-/// [`crate::SailError::InvalidArgument`] naming `mu` (not > 0), `a_rth` (not finite) or an
-/// element out of range (see [`Keplerian::new`]).
+/// [`SailError::InvalidArgument`] naming `mu_m3_s2` (not > 0), `a_rth` (not finite), `e`
+/// (not an ellipse: the rates are those of bound orbits) or an element out of range (see
+/// [`Keplerian::new`]).
 pub fn keplerian_rates_rth(el: &Keplerian, mu: f64, a_rth: &Vec3) -> Result<KeplerianRates> {
-    positive("mu", mu)?;
-    finite_vec("a_rth", a_rth)?;
-    let el = Keplerian::new(el.a, el.e, el.i, el.raan, el.argp, el.true_anomaly)?;
+    check::mu(mu)?;
+    check::finite_vec("a_rth", a_rth)?;
+    let el = Keplerian::new(
+        el.a_m,
+        el.e,
+        el.i_rad,
+        el.raan_rad,
+        el.argp_rad,
+        el.true_anomaly_rad,
+    )?;
+    if el.e >= 1.0 {
+        return Err(SailError::invalid("e", "an elliptic orbit (e < 1)", el.e));
+    }
     let (ar, at, ah) = (a_rth.x, a_rth.y, a_rth.z);
-    let (a, e) = (el.a, el.e);
-    let p = el.semi_latus_rectum();
+    let (a, e) = (el.a_m, el.e);
+    let p = el.semi_latus_rectum_m();
     let h = (mu * p).sqrt();
-    let (sf, cf) = el.true_anomaly.sin_cos();
+    let (sf, cf) = el.true_anomaly_rad.sin_cos();
     let r = p / (1.0 + e * cf);
-    let th = el.argument_of_latitude();
+    let th = el.argument_of_latitude_rad();
     let (sth, cth) = th.sin_cos();
-    let (si, ci) = el.i.sin_cos();
-    let equatorial = si < 1e-14;
-    let circular = e < E_CIRCULAR;
+    let (si, ci) = el.i_rad.sin_cos();
+    let equatorial = si < DEGENERATE;
+    let circular = e < DEGENERATE;
     let node = (!equatorial).then(|| r * sth * ah / (h * si));
     let peri_in_plane = (-p * cf * ar + (p + r) * sf * at) / (h * e);
     let argp = match (circular, node) {
@@ -117,14 +121,15 @@ pub fn keplerian_rates_rth(el: &Keplerian, mu: f64, a_rth: &Vec3) -> Result<Kepl
     })
 }
 
-/// Classical element rates for an acceleration given in t,n,h (converted with [`tnh_to_rth`]).
+/// Classical element rates for an acceleration given in t,n,h (converted with
+/// [`rth_from_tnh_on`]).
 /// In this frame da/dt = 2a²v a_t / μ (eq 17) and di/dt = (r cos θ / h) a_h (eq 15).
 ///
 /// # Errors
 /// As [`keplerian_rates_rth`], naming `a_tnh`.
 pub fn keplerian_rates_tnh(el: &Keplerian, mu: f64, a_tnh: &Vec3) -> Result<KeplerianRates> {
-    finite_vec("a_tnh", a_tnh)?;
-    keplerian_rates_rth(el, mu, &tnh_to_rth(el, a_tnh))
+    check::finite_vec("a_tnh", a_tnh)?;
+    keplerian_rates_rth(el, mu, &rth_from_tnh_on(el, a_tnh))
 }
 
 /// Modified-equinoctial element rates (Walker, Ireland & Owens 1985) for `a_rth` (r,θ,h).
@@ -135,13 +140,21 @@ pub fn keplerian_rates_tnh(el: &Keplerian, mu: f64, a_tnh: &Vec3) -> Result<Kepl
 /// L̇ = √(μp)(w/p)² + q (h sin L − k cos L) a_h / w. Regular at e = 0 and i = 0.
 ///
 /// # Errors
-/// [`crate::SailError::InvalidArgument`] naming `mu` or `p` (not > 0) or `a_rth` (not finite).
+/// [`SailError::InvalidArgument`] naming `mu_m3_s2` or `p_m` (not > 0) or `a_rth` (not
+/// finite).
 pub fn equinoctial_rates(el: &Equinoctial, mu: f64, a_rth: &Vec3) -> Result<EquinoctialRates> {
-    positive("mu", mu)?;
-    positive("p", el.p)?;
-    finite_vec("a_rth", a_rth)?;
+    check::mu(mu)?;
+    check::positive("p_m", el.p_m, "m")?;
+    check::finite_vec("a_rth", a_rth)?;
     let (ar, at, ah) = (a_rth.x, a_rth.y, a_rth.z);
-    let Equinoctial { p, f, g, h, k, l } = *el;
+    let Equinoctial {
+        p_m: p,
+        f,
+        g,
+        h,
+        k,
+        l_rad: l,
+    } = *el;
     let (sl, cl) = l.sin_cos();
     let w = 1.0 + f * cl + g * sl;
     let s2 = 1.0 + h * h + k * k;
@@ -164,5 +177,5 @@ pub fn equinoctial_rates(el: &Equinoctial, mu: f64, a_rth: &Vec3) -> Result<Equi
 /// As [`keplerian_rates_rth`].
 pub fn perigee_radius_rate(el: &Keplerian, mu: f64, a_rth: &Vec3) -> Result<f64> {
     let r = keplerian_rates_rth(el, mu, a_rth)?;
-    Ok((1.0 - el.e) * r.a - el.a * r.e)
+    Ok((1.0 - el.e) * r.a - el.a_m * r.e)
 }

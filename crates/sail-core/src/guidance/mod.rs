@@ -8,26 +8,13 @@
 //! are regular at α = 0 (the (α, δ) pair of eq 73 is not); the planar family is y = 0
 //! (δ = 0 for x ≥ 0, δ = π for x < 0).
 
+use crate::angles::gnomonic_partials;
+pub use crate::angles::{gnomonic_direction, gnomonic_to_angles};
+use crate::check;
 use crate::error::{Result, SailError};
+use crate::math::{rotation_between, Mat3, Vec3};
 use crate::sail::{Sail, Validity};
-use crate::steering::{planar_body_to_inertial, LawContext, SteeringLaw};
-use crate::{Mat3, Vec3, AU_M};
-
-/// r̂ from gnomonic coordinates.
-pub fn gnomonic_direction(x: f64, y: f64) -> Vec3 {
-    -Vec3::new(x, y, 1.0) / (1.0 + x * x + y * y).sqrt()
-}
-
-/// (α, δ) of eq 73 from gnomonic coordinates, with α ≥ 0 and δ in [0, 2π).
-pub fn gnomonic_to_angles(x: f64, y: f64) -> (f64, f64) {
-    let alpha = x.hypot(y).atan();
-    let delta = if x == 0.0 && y == 0.0 {
-        0.0
-    } else {
-        y.atan2(x).rem_euclid(std::f64::consts::TAU)
-    };
-    (alpha, delta)
-}
+use crate::AU_M;
 
 /// A stationary point of an attitude objective.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -315,12 +302,7 @@ fn force2_gradient(sail: &Sail, x: f64, y: f64) -> Result<(f64, f64)> {
     let j = sail
         .direction_jacobians(&r, AU_M, Validity::Unchecked)?
         .force;
-    // r̂ = −w/|w|, w = (x, y, 1): ∂r̂/∂x = −(e_x − (w·e_x) w/|w|²)/|w|, likewise y
-    let w = Vec3::new(x, y, 1.0);
-    let n2 = w.norm_squared();
-    let n = n2.sqrt();
-    let dx = -(Vec3::x() - w * (x / n2)) / n;
-    let dy = -(Vec3::y() - w * (y / n2)) / n;
+    let (dx, dy) = gnomonic_partials(x, y);
     Ok((2.0 * f.dot(&(j * dx)), 2.0 * f.dot(&(j * dy))))
 }
 
@@ -443,24 +425,6 @@ pub struct DirectedAttitude {
     pub value_n: f64,
 }
 
-/// A rotation taking unit `a` to unit `b` (any one; the roll about `b` is fixed afterwards).
-fn rotation_between(a: &Vec3, b: &Vec3) -> Mat3 {
-    let v = a.cross(b);
-    let c = a.dot(b);
-    if c < -1.0 + 1e-12 {
-        // antiparallel: rotate by π about any axis normal to a
-        let axis = if a.x.abs() < 0.9 {
-            a.cross(&Vec3::x())
-        } else {
-            a.cross(&Vec3::y())
-        }
-        .normalize();
-        return 2.0 * axis * axis.transpose() - Mat3::identity();
-    }
-    let vx = crate::skew(&v);
-    Mat3::identity() + vx + vx * vx / (1.0 + c)
-}
-
 /// Maximizes F·d over every attitude (3 degrees of freedom: the Sun direction in the body frame
 /// and the roll about the Sun line). For a body Sun direction r̂_b with force F_b, the best roll
 /// gives (F_b·r̂_b)(d·ŝ) + |F_b⊥|·|d⊥| (ŝ = `sun_to_sail`, ⊥ = normal to the Sun line), which is
@@ -475,8 +439,8 @@ pub fn max_dot_attitude(
     sun_to_sail: &Vec3,
     distance_m: f64,
 ) -> Result<DirectedAttitude> {
-    let d = crate::unit("d", d)?;
-    let s = crate::unit("sun_to_sail", sun_to_sail)?;
+    let d = check::unit("d", d)?;
+    let s = check::unit("sun_to_sail", sun_to_sail)?;
     sail.pressure().pressure(distance_m)?;
     ensure_faces_sun(sail)?;
     let ds = d.dot(&s);
@@ -497,7 +461,7 @@ pub fn max_dot_attitude(
     let roll = if f0p.norm() > 1e-300 && dp.norm() > 1e-12 {
         let (u, w) = (f0p.normalize(), dp.normalize());
         let ang = u.cross(&w).dot(&s).atan2(u.dot(&w));
-        nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(s), ang).into_inner()
+        crate::math::rot_axis(&nalgebra::Unit::new_normalize(s), ang)
     } else {
         Mat3::identity()
     };
@@ -530,8 +494,8 @@ pub fn max_energy_alpha_in(
     e_sin_f: f64,
     one_plus_e_cos_f: f64,
 ) -> Result<f64> {
-    crate::error::finite("e_sin_f", e_sin_f)?;
-    crate::error::finite("one_plus_e_cos_f", one_plus_e_cos_f)?;
+    check::finite("e_sin_f", e_sin_f)?;
+    check::finite("one_plus_e_cos_f", one_plus_e_cos_f)?;
     let (x_neg, x_pos) = (range.x_neg, range.x_pos);
     let (e, g) = (e_sin_f, one_plus_e_cos_f);
     // body components → (F_r, F_θ) rows of T(α): r̂_b and q = (cos α, 0, −sin α)
@@ -645,53 +609,4 @@ pub fn energy_law_cubic(t: &crate::SailTensors) -> Result<([f64; 4], [f64; 4])> 
         [out[0] * s, out[1] * s, out[2] * s, out[3] * s]
     };
     Ok((cond(c), cond(g)))
-}
-
-/// The generalized-model maximum-energy law (eqs 102–104): at each instant the attitude that
-/// maximizes da/dt, i.e. F·v̂. Planar: δ = 0 with the body y axis along −ĥ and α from
-/// [`max_energy_alpha_planar`]; three-dimensional: [`max_dot_attitude`] with d = v̂.
-#[derive(Debug, Clone)]
-pub struct MaxEnergy {
-    sail: Sail,
-    planar: bool,
-    range: PlanarRange,
-}
-
-impl MaxEnergy {
-    /// The law for `sail`, planar (the paper's study) or over all attitudes.
-    ///
-    /// # Errors
-    /// [`SailError::InvalidArgument`] naming `sail` if it is not valid facing the Sun.
-    pub fn new(sail: Sail, planar: bool) -> Result<Self> {
-        let range = PlanarRange::of(&sail)?;
-        Ok(MaxEnergy {
-            sail,
-            planar,
-            range,
-        })
-    }
-}
-
-impl SteeringLaw for MaxEnergy {
-    fn body_to_inertial(&self, ctx: &LawContext) -> Result<Mat3> {
-        let (r, th, h) = ctx.orbit_frame()?;
-        let v = ctx.v_m_s;
-        if self.planar {
-            // v = (μ/h)(e sin f r̂ + (1 + e cos f) θ̂): the weights are v's components
-            let alpha = max_energy_alpha_in(&self.sail, &self.range, v.dot(&r), v.dot(&th))?;
-            Ok(planar_body_to_inertial(&r, &th, &h, alpha))
-        } else {
-            Ok(
-                max_dot_attitude(&self.sail, &v, &ctx.sun_to_sail, ctx.sun_distance_m)?
-                    .body_to_frame,
-            )
-        }
-    }
-    fn name(&self) -> &str {
-        if self.planar {
-            "max_energy"
-        } else {
-            "max_energy_3d"
-        }
-    }
 }

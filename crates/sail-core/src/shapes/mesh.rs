@@ -1,7 +1,7 @@
 //! Triangle meshes: validation, facets, optics groups, and OBJ / STL files.
 
 use crate::error::{Result, SailError};
-use crate::geometry::FacetSet;
+use crate::surface::FacetSet;
 use crate::tensors::SailTensors;
 use crate::Vec3;
 use std::path::Path;
@@ -58,7 +58,7 @@ impl TriangleMesh {
                 .norm_squared()
                 .max((c - a).norm_squared())
                 .max((c - b).norm_squared());
-            let cn = crate::norm_scaled(&cross);
+            let cn = crate::math::norm_scaled(&cross);
             if cn.is_nan() || scale == 0.0 || cn <= 1e-12 * scale {
                 return Err(SailError::invalid(
                     format!("triangles[{j}]"),
@@ -102,7 +102,7 @@ impl TriangleMesh {
             );
             let cross = (b - a).cross(&(c - a));
             // validated non-degenerate: the scaled norm and normal are exact to rounding
-            let norm = crate::norm_scaled(&cross);
+            let norm = crate::math::norm_scaled(&cross);
             f.normals.push(cross / norm);
             f.areas.push(0.5 * norm);
             f.centroids.push((a + b + c) / 3.0);

@@ -2,7 +2,7 @@
 //! valid for a Sun direction (every facet lit from the front), and, where facets are kept, the
 //! data for the exact facet-by-facet sum.
 
-use crate::{Mat3, Vec3};
+use crate::math::{Mat3, Vec3};
 use std::sync::Arc;
 
 /// A facet counts as back-lit when n̂·r̂ exceeds this (grazing facets contribute nothing).
@@ -182,5 +182,13 @@ impl Region {
             normals: self.normals.clone(),
             facets: self.facets.as_ref().map(|f| Arc::new(f.translated(offset))),
         }
+    }
+}
+
+/// The normal set of a paraboloid-like surface whose normals are exactly a cone.
+pub(crate) fn cone_region(axis: Vec3, half_angle: f64, facets: Option<FacetSet>) -> Region {
+    Region {
+        normals: NormalSet::Cone { axis, half_angle },
+        facets: facets.map(Arc::new),
     }
 }

@@ -1,0 +1,137 @@
+//! The one home of argument validation. Every public function checks its arguments through
+//! these, so that a rejection always names the argument as the caller spells it and states the
+//! accepted range in the same words.
+
+use crate::error::{Result, SailError};
+use crate::math::{rotation_error, Mat3, Vec3};
+
+/// Largest departure from a proper rotation accepted from a caller (see
+/// [`crate::math::rotation_error`]).
+pub const ROTATION_TOLERANCE: f64 = 1e-9;
+
+/// `value` if it is finite.
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` when `value` is NaN or infinite.
+pub fn finite(name: &str, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(SailError::invalid(name, "a finite number", value))
+    }
+}
+
+/// `value` if it is finite and > 0; `unit` (e.g. `"m"`, or `""`) is quoted in the error.
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn positive(name: &str, value: f64, unit: &str) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(SailError::invalid(
+            name,
+            with_unit("a finite number > 0", unit),
+            value,
+        ))
+    }
+}
+
+/// `value` if it is finite and ≥ 0.
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn non_negative(name: &str, value: f64, unit: &str) -> Result<f64> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(SailError::invalid(
+            name,
+            with_unit("a finite number ≥ 0", unit),
+            value,
+        ))
+    }
+}
+
+/// `value` if it is finite and in the closed range [`lo`, `hi`].
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn in_range(name: &str, value: f64, lo: f64, hi: f64) -> Result<f64> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(value)
+    } else {
+        Err(SailError::invalid(
+            name,
+            format!("a finite number in [{lo}, {hi}]"),
+            value,
+        ))
+    }
+}
+
+/// `v` if every component is finite.
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn finite_vec(name: &str, v: &Vec3) -> Result<Vec3> {
+    if v.iter().all(|c| c.is_finite()) {
+        Ok(*v)
+    } else {
+        Err(SailError::invalid(
+            name,
+            "a finite 3-vector",
+            [v.x, v.y, v.z],
+        ))
+    }
+}
+
+/// `v` normalised (scaled by its largest component first, so that the squares neither under-
+/// nor overflow).
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` for a zero, NaN or infinite vector.
+pub fn unit(name: &str, v: &Vec3) -> Result<Vec3> {
+    let m = v.amax();
+    if v.iter().all(|c| c.is_finite()) && m > 0.0 {
+        let w = v / m;
+        Ok(w / w.norm())
+    } else {
+        Err(SailError::invalid(
+            name,
+            "a finite, non-zero 3-vector",
+            [v.x, v.y, v.z],
+        ))
+    }
+}
+
+/// `q` if it is a proper rotation (qᵀq = I and det q = +1 to [`ROTATION_TOLERANCE`]).
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn rotation(name: &str, q: &Mat3) -> Result<Mat3> {
+    if q.iter().all(|v| v.is_finite()) && rotation_error(q) < ROTATION_TOLERANCE {
+        Ok(*q)
+    } else {
+        Err(SailError::invalid(
+            name,
+            "a proper rotation matrix (qᵀq = I, det q = +1)",
+            q,
+        ))
+    }
+}
+
+/// A gravitational parameter, named `mu_m3_s2`: finite and > 0.
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `mu_m3_s2` otherwise.
+pub fn mu(mu_m3_s2: f64) -> Result<f64> {
+    positive("mu_m3_s2", mu_m3_s2, "m³/s²")
+}
+
+fn with_unit(what: &str, unit: &str) -> String {
+    if unit.is_empty() {
+        what.to_string()
+    } else {
+        format!("{what} {unit}")
+    }
+}

@@ -1,0 +1,42 @@
+//! Flat plates: exact tensors from one facet.
+
+use crate::check;
+use crate::error::{Result, SailError};
+use crate::math::Vec3;
+use crate::surface::FacetSet;
+use crate::tensors::SailTensors;
+
+/// A flat `width_m × height_m` rectangle in the plane z = centre.z, sides along x and y,
+/// normal +z (Sun on +z), tensors about the origin. Exact: one facet at the centroid.
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] for a non-positive or non-finite side or a non-finite centre.
+pub fn flat_rectangle(width_m: f64, height_m: f64, centre: Vec3) -> Result<SailTensors> {
+    check::positive("width_m", width_m, "m")?;
+    check::positive("height_m", height_m, "m")?;
+    check::finite_vec("centre", &centre)?;
+    SailTensors::from_facets(FacetSet {
+        normals: vec![Vec3::z()],
+        areas: vec![width_m * height_m],
+        centroids: vec![centre],
+        exact: true,
+    })
+    .map_err(|e| match e {
+        SailError::InvalidArgument { got, .. } => SailError::InvalidArgument {
+            name: "centre".into(),
+            expected: "a finite point".into(),
+            got,
+        },
+        other => other,
+    })
+}
+
+/// A flat plate of `area_m2` centred on the origin, normal +z (a square, for the facet data).
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `area_m2` if it is not finite and positive.
+pub fn flat_plate(area_m2: f64) -> Result<SailTensors> {
+    check::positive("area_m2", area_m2, "m²")?;
+    let side = area_m2.sqrt();
+    flat_rectangle(side, side, Vec3::zeros())
+}
