@@ -62,6 +62,24 @@ pub enum SailError {
 }
 
 impl SailError {
+    /// The same error with the argument name of an [`SailError::InvalidArgument`] passed through
+    /// `rename` (other variants unchanged): for naming a batch row (`r_hat[3]`) or the caller's
+    /// spelling of an argument.
+    pub fn renamed(self, rename: impl FnOnce(String) -> String) -> SailError {
+        match self {
+            SailError::InvalidArgument {
+                name,
+                expected,
+                got,
+            } => SailError::InvalidArgument {
+                name: rename(name),
+                expected,
+                got,
+            },
+            other => other,
+        }
+    }
+
     /// The underlying error, through any [`SailError::During`] layers.
     pub fn root(&self) -> &SailError {
         match self {

@@ -1,6 +1,7 @@
 //! Solar radiation pressure as a function of distance: point source and finite solar disk
 //! (paper 000, eq 3).
 
+use crate::check;
 use crate::error::{Result, SailError};
 
 /// The astronomical unit in metres (IAU 2012 Resolution B2, exact).
@@ -112,16 +113,8 @@ impl SolarPressure {
     }
 }
 
-fn check_p(p: f64) -> Result<()> {
-    if p.is_finite() && p > 0.0 {
-        Ok(())
-    } else {
-        Err(SailError::invalid(
-            "p_1au_n_m2",
-            "a finite pressure > 0 N/m²",
-            p,
-        ))
-    }
+fn check_p(p: f64) -> Result<f64> {
+    check::positive("p_1au_n_m2", p, "N/m²")
 }
 
 fn check_r(r: f64) -> Result<()> {

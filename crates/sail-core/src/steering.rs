@@ -127,8 +127,8 @@ impl FlatSailMaxEnergy {
         let h = ctx.r_m.cross(&ctx.v_m_s).norm();
         if !(r > 0.0 && h > 0.0 && r.is_finite() && h.is_finite()) {
             return Err(SailError::invalid(
-                "state",
-                "finite, non-zero r and v, not parallel",
+                "r, v",
+                "a non-zero position and velocity that are not parallel",
                 [r, h],
             ));
         }

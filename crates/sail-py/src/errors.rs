@@ -45,16 +45,19 @@ impl<T> IntoPy<T> for Result<T, SailError> {
 /// Appends the batch row to the argument name of an error from row `row` of a batch (a single
 /// input keeps the plain name).
 pub fn row_error(e: SailError, row: usize, single: bool) -> SailError {
-    match e {
-        SailError::InvalidArgument {
-            name,
-            expected,
-            got,
-        } if !single => SailError::InvalidArgument {
-            name: format!("{name}[{row}]"),
-            expected,
-            got,
-        },
-        other => other,
+    if single {
+        e
+    } else {
+        e.renamed(|name| format!("{name}[{row}]"))
     }
+}
+
+/// The error with a core argument name replaced by the Python name it came from.
+pub fn python_names(e: SailError, names: &[(&str, &str)]) -> SailError {
+    e.renamed(|name| {
+        names
+            .iter()
+            .find(|(core, _)| *core == name)
+            .map_or(name, |(_, py)| py.to_string())
+    })
 }

@@ -187,37 +187,13 @@ fn heliocentric_run(
     sample_days: f64,
     validity: &str,
 ) -> PyResult<HeliocentricRun> {
-    if !(days.is_finite() && days > 0.0) {
-        return Err(invalid("days", "a finite duration > 0 days", days));
-    }
-    if !(sample_days.is_finite() && sample_days > 0.0) {
-        return Err(invalid(
-            "sample_days",
-            "a finite spacing > 0 days",
-            sample_days,
-        ));
-    }
     let validity = crate::convert::validity(validity)?;
     let initial = match (r0_m, v0_m_s) {
         (None, None) => None,
-        (Some(r), Some(v)) => {
-            let (r, v) = (vector(r, "r0_m")?, vector(v, "v0_m_s")?);
-            if !(r.iter().all(|x| x.is_finite()) && r.norm() > 0.0) {
-                return Err(invalid(
-                    "r0_m",
-                    "a finite, non-zero position (m)",
-                    format!("{:?}", [r.x, r.y, r.z]),
-                ));
-            }
-            if !v.iter().all(|x| x.is_finite()) {
-                return Err(invalid(
-                    "v0_m_s",
-                    "a finite velocity (m/s)",
-                    format!("{:?}", [v.x, v.y, v.z]),
-                ));
-            }
-            Some(core::orbit::OrbitState::new(r, v))
-        }
+        (Some(r), Some(v)) => Some(core::orbit::OrbitState::new(
+            vector(r, "r0_m")?,
+            vector(v, "v0_m_s")?,
+        )),
         (Some(_), None) => return Err(invalid("v0_m_s", "a (3,) velocity with r0_m", "None")),
         (None, Some(_)) => return Err(invalid("r0_m", "a (3,) position with v0_m_s", "None")),
     };
@@ -231,6 +207,17 @@ fn heliocentric_run(
     let inner = &sail.inner;
     let run = py
         .detach(|| prop::heliocentric_run(inner, law, &cfg))
+        .map_err(|e| {
+            crate::errors::python_names(
+                e,
+                &[
+                    ("duration_s", "days"),
+                    ("sample_step_s", "sample_days"),
+                    ("initial.r_m", "r0_m"),
+                    ("initial.v_m_s", "v0_m_s"),
+                ],
+            )
+        })
         .py()?;
     Ok(HeliocentricRun {
         inner: run,

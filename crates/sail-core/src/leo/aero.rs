@@ -131,34 +131,69 @@ fn flow(density: f64, velocity: &Vec3) -> Result<(f64, Vec3)> {
     Ok((density * v * v, velocity / v))
 }
 
+/// The side of a sail the free-molecular flow meets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FlowSide {
+    /// n̂·t̂ ≥ 0 on every facet: s = +1.
+    Front,
+    /// n̂·t̂ ≤ 0 on every facet: s = −1.
+    Back,
+    /// Facets on both sides; `minority` counts those (or the normal samples) on the smaller one.
+    Both {
+        /// Facets or normal samples met from the minority side.
+        minority: usize,
+    },
+}
+
+impl FlowSide {
+    /// [`FlowSide::Front`] for `x` ≥ 0, else [`FlowSide::Back`].
+    fn by_sign(x: f64) -> Self {
+        if x >= 0.0 {
+            FlowSide::Front
+        } else {
+            FlowSide::Back
+        }
+    }
+
+    /// s = +1 for [`FlowSide::Front`], −1 otherwise (the majority's sign is the caller's to pick
+    /// for [`FlowSide::Both`]).
+    pub fn sign(self) -> f64 {
+        match self {
+            FlowSide::Front => 1.0,
+            _ => -1.0,
+        }
+    }
+}
+
 impl TensorAero {
     /// A model with the given gas–surface parameters.
     pub fn new(gas: FreeMolecular) -> Self {
         TensorAero { gas }
     }
 
-    /// The side s = ±1 (s = sign of n̂·t̂ on every facet) for the sail `t` moving along `dir`
-    /// (normalised here), or `Err(count)` with the number of facets (or normal samples) met
-    /// from the minority side when the flow meets the surface from both sides. Tensors without
+    /// Which side of the sail `t`, moving along `dir` (normalised here), the flow meets: s = +1
+    /// when n̂·t̂ ≥ 0 on every facet, −1 when ≤ 0 on every facet, or both sides. Tensors without
     /// regions (assembled by hand) take s from the sign of J1·t̂.
     ///
     /// # Errors
     /// [`SailError::InvalidArgument`] naming `velocity` if `dir` is zero or not finite.
-    pub fn flow_side(t: &SailTensors, dir: &Vec3) -> Result<std::result::Result<f64, usize>> {
+    pub fn flow_side(t: &SailTensors, dir: &Vec3) -> Result<FlowSide> {
         let d = check::unit("velocity", dir)?;
         if t.regions().is_empty() {
-            return Ok(Ok(if t.j1.dot(&d) >= 0.0 { 1.0 } else { -1.0 }));
+            return Ok(FlowSide::by_sign(t.j1.dot(&d)));
         }
         // s = +1: no facet with n·t̂ < 0, i.e. none "back-lit" by molecules arriving along −t̂.
         let behind_plus = t.back_lit_count(&(-d))?;
         if behind_plus == 0 {
-            return Ok(Ok(1.0));
+            return Ok(FlowSide::Front);
         }
         let behind_minus = t.back_lit_count(&d)?;
         if behind_minus == 0 {
-            return Ok(Ok(-1.0));
+            return Ok(FlowSide::Back);
         }
-        Ok(Err(behind_plus.min(behind_minus)))
+        Ok(FlowSide::Both {
+            minority: behind_plus.min(behind_minus),
+        })
     }
 
     /// Force (N) and moment about the reference point (N·m), body frame, for the sail moving at
@@ -180,16 +215,14 @@ impl TensorAero {
         validity: Validity,
     ) -> Result<ForceMoment> {
         let (rv2, d) = flow(density, velocity)?;
-        let side = TensorAero::flow_side(t, &d)?;
-        let s = match (side, validity) {
-            (Ok(s), _) => s,
-            (Err(n), Validity::Error) => {
+        let s = match (TensorAero::flow_side(t, &d)?, validity) {
+            (FlowSide::Both { minority }, Validity::Error) => {
                 return Err(SailError::NotLit {
                     r_hat: [-d.x, -d.y, -d.z],
-                    back_lit: n,
+                    back_lit: minority,
                 })
             }
-            (Err(_), Validity::FacetSum) => {
+            (FlowSide::Both { .. }, Validity::FacetSum) => {
                 if !t.has_facets() {
                     return Err(SailError::NoFacets { part: 0 });
                 }
@@ -207,13 +240,8 @@ impl TensorAero {
                     moment: acc.moment * rv2,
                 });
             }
-            (Err(_), Validity::Unchecked) => {
-                if t.j1.dot(&d) >= 0.0 {
-                    1.0
-                } else {
-                    -1.0
-                }
-            }
+            (FlowSide::Both { .. }, Validity::Unchecked) => FlowSide::by_sign(t.j1.dot(&d)).sign(),
+            (side, _) => side.sign(),
         };
         let fm = self.tensor_unit(t, &d, s);
         Ok(ForceMoment {

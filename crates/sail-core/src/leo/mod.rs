@@ -63,7 +63,7 @@ pub mod shadow;
 pub mod srp;
 pub mod sun;
 
-pub use aero::{FreeMolecular, TensorAero};
+pub use aero::{FlowSide, FreeMolecular, TensorAero};
 pub use atmosphere::ExponentialAtmosphere;
 pub use plate::FlatPlate;
 

@@ -3,7 +3,7 @@
 
 use super::aero::FreeMolecular;
 use crate::check::{self, finite_vec};
-use crate::error::{Result, SailError};
+use crate::error::Result;
 use crate::Vec3;
 
 /// A flat plate with characteristic acceleration `a0` (eq 13), area-to-mass ratio and
@@ -24,16 +24,10 @@ impl FlatPlate {
     /// A validated plate.
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `a0` (not finite, < 0), `area_to_mass` (not > 0) or
+    /// [`crate::SailError::InvalidArgument`] naming `a0` (not finite, < 0), `area_to_mass` (not > 0) or
     /// a gas parameter (see [`FreeMolecular::new`]).
     pub fn new(a0: f64, area_to_mass: f64, gas: FreeMolecular) -> Result<Self> {
-        if !(a0.is_finite() && a0 >= 0.0) {
-            return Err(SailError::invalid(
-                "a0",
-                "a finite acceleration ≥ 0 m/s²",
-                a0,
-            ));
-        }
+        check::non_negative("a0", a0, "m/s²")?;
         check::positive("area_to_mass", area_to_mass, "")?;
         let gas = FreeMolecular::new(gas.sigma_n, gas.sigma_t, gas.vb_over_v)?;
         Ok(FlatPlate {
@@ -48,7 +42,7 @@ impl FlatPlate {
     /// [`super::srp::flat_plate_srp`]).
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `normal` or `sun` (zero, not finite).
+    /// [`crate::SailError::InvalidArgument`] naming `normal` or `sun` (zero, not finite).
     pub fn srp_acceleration(&self, normal: &Vec3, sun: &Vec3) -> Result<Vec3> {
         super::srp::flat_plate_srp(self.a0, normal, sun)
     }
@@ -58,12 +52,10 @@ impl FlatPlate {
     /// orbital velocity).
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `normal` (zero, not finite), `density` (not finite,
+    /// [`crate::SailError::InvalidArgument`] naming `normal` (zero, not finite), `density` (not finite,
     /// < 0) or `speed` (not finite, < 0).
     pub fn aero_acceleration(&self, normal: &Vec3, density: f64, speed: f64) -> Result<Vec3> {
-        if !(speed.is_finite() && speed >= 0.0) {
-            return Err(SailError::invalid("speed", "a finite speed ≥ 0 m/s", speed));
-        }
+        check::non_negative("speed", speed, "m/s")?;
         if speed == 0.0 {
             check_density(density)?;
             check::unit("normal", normal)?;
@@ -73,11 +65,11 @@ impl FlatPlate {
     }
 
     /// Aerodynamic acceleration (m/s²) for the velocity `velocity` relative to the atmosphere
-    /// (m/s, same frame as `normal`; e.g. from [`super::frames::relative_velocity`] for a
+    /// (m/s, same frame as `normal`; e.g. from [`crate::orbit::frames::relative_velocity`] for a
     /// co-rotating atmosphere): the flow direction is v̂ instead of t̂.
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `normal` (zero, not finite), `density` (not finite,
+    /// [`crate::SailError::InvalidArgument`] naming `normal` (zero, not finite), `density` (not finite,
     /// < 0) or `velocity` (not finite). A zero velocity gives zero.
     pub fn aero_acceleration_relative(
         &self,
@@ -113,13 +105,5 @@ impl FlatPlate {
 }
 
 fn check_density(density: f64) -> Result<f64> {
-    if density.is_finite() && density >= 0.0 {
-        Ok(density)
-    } else {
-        Err(SailError::invalid(
-            "density",
-            "a finite density ≥ 0 kg/m³",
-            density,
-        ))
-    }
+    check::non_negative("density", density, "kg/m³")
 }

@@ -1,7 +1,7 @@
 //! Solar radiation pressure of a flat plate in Earth orbit (paper 001 eqs 11–14).
 
 use crate::check;
-use crate::error::{Result, SailError};
+use crate::error::Result;
 use crate::Vec3;
 
 /// The acceleration a = −a0 (r̂_s⊙·N̂)² N̂ (eq 12) of a flat plate with characteristic
@@ -14,16 +14,10 @@ use crate::Vec3;
 /// same for N̂ and −N̂.
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming `a0` (not finite, < 0), `normal` or `sun` (zero, not
+/// [`crate::SailError::InvalidArgument`] naming `a0` (not finite, < 0), `normal` or `sun` (zero, not
 /// finite).
 pub fn flat_plate_srp(a0: f64, normal: &Vec3, sun: &Vec3) -> Result<Vec3> {
-    if !(a0.is_finite() && a0 >= 0.0) {
-        return Err(SailError::invalid(
-            "a0",
-            "a finite acceleration ≥ 0 m/s²",
-            a0,
-        ));
-    }
+    check::non_negative("a0", a0, "m/s²")?;
     let n = check::unit("normal", normal)?;
     let s = check::unit("sun", sun)?;
     let c = s.dot(&n);
@@ -34,7 +28,7 @@ pub fn flat_plate_srp(a0: f64, normal: &Vec3, sun: &Vec3) -> Result<Vec3> {
 /// pressure `p_n_m2` (N/m², 4.56e-6 at 1 AU) and `area_to_mass` (m²/kg).
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming an argument that is not finite and > 0 (or `eta` > 1).
+/// [`crate::SailError::InvalidArgument`] naming an argument that is not finite and > 0 (or `eta` > 1).
 pub fn characteristic_acceleration(eta: f64, p_n_m2: f64, area_to_mass: f64) -> Result<f64> {
     check::in_range("eta", eta, f64::MIN_POSITIVE, 1.0)?;
     check::positive("p_n_m2", p_n_m2, "")?;
@@ -45,7 +39,7 @@ pub fn characteristic_acceleration(eta: f64, p_n_m2: f64, area_to_mass: f64) -> 
 /// The area-to-mass ratio A/m = a0 / (2ηP) (eq 13 solved), m²/kg.
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming an argument that is not finite and > 0 (or `eta` > 1).
+/// [`crate::SailError::InvalidArgument`] naming an argument that is not finite and > 0 (or `eta` > 1).
 pub fn area_to_mass_from_a0(a0: f64, eta: f64, p_n_m2: f64) -> Result<f64> {
     check::positive("a0", a0, "")?;
     check::in_range("eta", eta, f64::MIN_POSITIVE, 1.0)?;

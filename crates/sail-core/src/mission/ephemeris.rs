@@ -44,7 +44,7 @@ impl CircularSun {
     /// (s) at `distance_m` (m), on an ecliptic of obliquity `obliquity` (rad).
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `lambda0` (not finite), `period_s` or `distance_m`
+    /// [`crate::SailError::InvalidArgument`] naming `lambda0` (not finite), `period_s` or `distance_m`
     /// (not > 0) or `obliquity` (outside [0, π/2]).
     pub fn new(lambda0: f64, period_s: f64, obliquity: f64, distance_m: f64) -> Result<Self> {
         paper_sun_direction(0.0, lambda0, period_s, obliquity)?;
@@ -79,7 +79,7 @@ impl SunEphemeris for CircularSun {
     /// distance · [`paper_sun_direction`].
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `t_s` if not finite.
+    /// [`crate::SailError::InvalidArgument`] naming `t_s` if not finite.
     fn sun_position_m(&self, t_s: f64) -> Result<Vec3> {
         Ok(
             self.distance_m
@@ -100,7 +100,7 @@ impl LowPrecisionSun {
     /// [`crate::leo::sun::julian_date`]).
     ///
     /// # Errors
-    /// As [`low_precision_sun`]: [`SailError::InvalidArgument`] naming `jd`.
+    /// As [`low_precision_sun`]: [`crate::SailError::InvalidArgument`] naming `jd`.
     pub fn new(jd_epoch: f64) -> Result<Self> {
         low_precision_sun(jd_epoch)?;
         Ok(LowPrecisionSun { jd_epoch })

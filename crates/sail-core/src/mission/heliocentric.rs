@@ -148,7 +148,9 @@ pub fn heliocentric_run(
     let law_name = sail_force.law().name().to_string();
     let s0 = match c.initial {
         Some(s) => {
-            s.validate("initial")?;
+            check::finite_vec("initial.r_m", &s.r_m)?;
+            check::finite_vec("initial.v_m_s", &s.v_m_s)?;
+            s.validate("initial.r_m")?;
             s
         }
         None => OrbitState::circular(c.mu_m3_s2, AU_M)?,

@@ -35,7 +35,7 @@
 
 use super::ephemeris::{CircularSun, SunEphemeris};
 use crate::check;
-use crate::error::{Result, SailError};
+use crate::error::Result;
 use crate::leo::j2::{j2_acceleration, J2_EARTH};
 use crate::leo::{shadow, srp, ExponentialAtmosphere, FlatPlate, FreeMolecular};
 use crate::leo::{MU_EARTH, R_EARTH_M, R_EARTH_PAPER_M};
@@ -60,7 +60,7 @@ impl J2Gravity {
     /// `radius_m` (m) and unnormalised coefficient `j2`.
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `mu_m3_s2` or `radius_m` (not finite and > 0) or
+    /// [`crate::SailError::InvalidArgument`] naming `mu_m3_s2` or `radius_m` (not finite and > 0) or
     /// `j2` (not finite).
     pub fn new(mu_m3_s2: f64, radius_m: f64, j2: f64) -> Result<Self> {
         Ok(J2Gravity {
@@ -99,7 +99,7 @@ impl ForceModel for J2Gravity {
     /// The J2 acceleration at `state.r_m` (inertial z along the polar axis).
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `r` for a zero or non-finite position.
+    /// [`crate::SailError::InvalidArgument`] naming `r` for a zero or non-finite position.
     fn acceleration(&self, _t_s: f64, state: &OrbitState) -> Result<Vec3> {
         j2_acceleration(&state.r_m, self.mu_m3_s2, self.radius_m, self.j2)
     }
@@ -123,7 +123,7 @@ impl AtmosphereModel for ExponentialAtmosphere {
     /// [`ExponentialAtmosphere::density`] at `altitude_m`.
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `altitude_m` below −100 km or not finite.
+    /// [`crate::SailError::InvalidArgument`] naming `altitude_m` below −100 km or not finite.
     fn density_kg_m3(&self, _t_s: f64, _r_m: &Vec3, altitude_m: f64) -> Result<f64> {
         self.density(altitude_m)
     }
@@ -219,7 +219,7 @@ impl FlatPlateLeo {
     /// [`ExponentialAtmosphere`], no shadow, no co-rotation, R = [`R_EARTH_PAPER_M`].
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `a0`, `area_to_mass` or a gas parameter of
+    /// [`crate::SailError::InvalidArgument`] naming `a0`, `area_to_mass` or a gas parameter of
     /// `plate` out of range (re-checked with [`FlatPlate::new`]: its fields are public).
     pub fn new(plate: FlatPlate, law: Arc<dyn PlateSteering>) -> Result<Self> {
         let plate = FlatPlate::new(plate.a0, plate.area_to_mass, plate.gas)?;
@@ -241,7 +241,7 @@ impl FlatPlateLeo {
     /// [`FlatPlateLeo::new`].
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `area_m2` or `mass_kg` (not finite and > 0),
+    /// [`crate::SailError::InvalidArgument`] naming `area_m2` or `mass_kg` (not finite and > 0),
     /// `eta` (outside (0, 1]) or a gas parameter.
     pub fn from_area_mass(
         area_m2: f64,
@@ -279,7 +279,7 @@ impl FlatPlateLeo {
     /// axis (e.g. [`crate::leo::OMEGA_EARTH_RAD_S`]; 0 switches it off).
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `omega_rad_s` if not finite.
+    /// [`crate::SailError::InvalidArgument`] naming `omega_rad_s` if not finite.
     pub fn with_corotation(mut self, omega_rad_s: f64) -> Result<Self> {
         self.omega_rad_s = check::finite("omega_rad_s", omega_rad_s)?;
         Ok(self)
@@ -288,7 +288,7 @@ impl FlatPlateLeo {
     /// The same model with another Earth radius for altitudes and shadow.
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `earth_radius_m` unless finite and > 0.
+    /// [`crate::SailError::InvalidArgument`] naming `earth_radius_m` unless finite and > 0.
     pub fn with_earth_radius(mut self, earth_radius_m: f64) -> Result<Self> {
         self.earth_radius_m = check::positive("earth_radius_m", earth_radius_m, "m")?;
         Ok(self)
@@ -307,7 +307,7 @@ impl FlatPlateLeo {
     /// The context the law sees at this state.
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `r, v` (zero, not finite or parallel), the
+    /// [`crate::SailError::InvalidArgument`] naming `r, v` (zero, not finite or parallel), the
     /// ephemeris' or atmosphere's argument, `sun_position` (the Sun at the spacecraft) or the
     /// shadow model's argument (e.g. `r` inside the Earth for [`Shadow::Conical`]).
     pub fn context(&self, t_s: f64, state: &OrbitState) -> Result<LeoContext> {
@@ -323,13 +323,7 @@ impl FlatPlateLeo {
         let sun_dir = check::unit("sun_position", &(sun - r))?;
         let altitude = r.norm() - self.earth_radius_m;
         let density = self.atmosphere.density_kg_m3(t_s, &r, altitude)?;
-        if !(density.is_finite() && density >= 0.0) {
-            return Err(SailError::invalid(
-                "density",
-                "a finite density ≥ 0 kg/m³ from the atmosphere model",
-                density,
-            ));
-        }
+        check::non_negative("density", density, "kg/m³ from the atmosphere model")?;
         let v_rel = relative_velocity(state, self.omega_rad_s)?;
         let sunlit = match self.shadow {
             Shadow::Off => 1.0,
@@ -354,7 +348,7 @@ impl FlatPlateLeo {
     /// Context, normal and the two accelerations at this state.
     ///
     /// # Errors
-    /// As [`FlatPlateLeo::context`]; the law's error; [`SailError::InvalidArgument`] naming
+    /// As [`FlatPlateLeo::context`]; the law's error; [`crate::SailError::InvalidArgument`] naming
     /// `normal_tnh` if the law's normal is zero or not finite.
     pub fn evaluate(&self, t_s: f64, state: &OrbitState) -> Result<PlateEvaluation> {
         let (ctx, frame, v_rel) = self.context_and_frame(t_s, state)?;

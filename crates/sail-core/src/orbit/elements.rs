@@ -111,6 +111,21 @@ impl Keplerian {
         })
     }
 
+    /// These elements, checked as [`Keplerian::new`] checks them (the fields are public).
+    ///
+    /// # Errors
+    /// As [`Keplerian::new`].
+    pub fn validated(&self) -> Result<Self> {
+        Keplerian::new(
+            self.a_m,
+            self.e,
+            self.i_rad,
+            self.raan_rad,
+            self.argp_rad,
+            self.true_anomaly_rad,
+        )
+    }
+
     /// Elements of `state` about a body with gravitational parameter `mu_m3_s2`, through the
     /// equinoctial elements (the classical vector route for a retrograde equatorial orbit).
     ///
@@ -156,14 +171,7 @@ impl Keplerian {
     /// [`Keplerian::new`]).
     pub fn to_state(&self, mu_m3_s2: f64) -> Result<OrbitState> {
         let mu = check::mu(mu_m3_s2)?;
-        let el = Keplerian::new(
-            self.a_m,
-            self.e,
-            self.i_rad,
-            self.raan_rad,
-            self.argp_rad,
-            self.true_anomaly_rad,
-        )?;
+        let el = self.validated()?;
         let (si, ci) = el.i_rad.sin_cos();
         let (so, co) = el.raan_rad.sin_cos();
         let p_hat = Vec3::new(co, so, 0.0);
@@ -188,14 +196,7 @@ impl Keplerian {
     /// [`SailError::InvalidArgument`] naming a field out of range (see [`Keplerian::new`]), or
     /// `i_rad` for i = π (where the equinoctial elements are singular).
     pub fn to_equinoctial(&self) -> Result<Equinoctial> {
-        let k = Keplerian::new(
-            self.a_m,
-            self.e,
-            self.i_rad,
-            self.raan_rad,
-            self.argp_rad,
-            self.true_anomaly_rad,
-        )?;
+        let k = self.validated()?;
         if PI - k.i_rad <= DEGENERATE {
             return Err(SailError::invalid(
                 "i_rad",

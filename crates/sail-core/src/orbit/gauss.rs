@@ -74,14 +74,7 @@ pub fn rth_from_tnh_on(el: &Keplerian, a_tnh: &Vec3) -> Vec3 {
 pub fn keplerian_rates_rth(el: &Keplerian, mu: f64, a_rth: &Vec3) -> Result<KeplerianRates> {
     check::mu(mu)?;
     check::finite_vec("a_rth", a_rth)?;
-    let el = Keplerian::new(
-        el.a_m,
-        el.e,
-        el.i_rad,
-        el.raan_rad,
-        el.argp_rad,
-        el.true_anomaly_rad,
-    )?;
+    let el = el.validated()?;
     if el.e >= 1.0 {
         return Err(SailError::invalid("e", "an elliptic orbit (e < 1)", el.e));
     }

@@ -174,7 +174,7 @@ fn s_k3(x: f64) -> f64 {
 /// 24 × 64 quadrature discretisation for the facet-sum fallback.
 ///
 /// # Errors
-/// As [`check`].
+/// As [`check()`].
 pub fn circular_billowed(radius_m: f64, alpha_max: f64) -> Result<SailTensors> {
     check(radius_m, alpha_max)?;
     let (r0, a) = (radius_m, alpha_max);

@@ -20,25 +20,6 @@ const KEPLERIAN_NAMES: &[(&str, &str)] = &[
 ];
 const EQUINOCTIAL_NAMES: &[(&str, &str)] = &[("p_m", "p"), ("l_rad", "l"), ("mu_m3_s2", "mu")];
 
-/// The error with a core argument name replaced by the Python name it came from.
-fn python_names(e: SailError, names: &[(&str, &str)]) -> SailError {
-    match e {
-        SailError::InvalidArgument {
-            name,
-            expected,
-            got,
-        } => SailError::InvalidArgument {
-            name: names
-                .iter()
-                .find(|(core, _)| *core == name)
-                .map_or(name, |(_, py)| py.to_string()),
-            expected,
-            got,
-        },
-        other => other,
-    }
-}
-
 /// (3, 3) matrix with columns t, n, h (inertial components) of the state (r, v).
 #[pyfunction]
 pub(super) fn tnh_frame<'py>(
@@ -129,7 +110,7 @@ pub(super) fn state_from_keplerian<'py>(
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
     let s = o::Keplerian::new(a, e, i, raan, argp, true_anomaly)
         .and_then(|k| k.to_state(mu))
-        .map_err(|e| python_names(e, KEPLERIAN_NAMES))
+        .map_err(|e| crate::errors::python_names(e, KEPLERIAN_NAMES))
         .py()?;
     Ok((vec_out(py, &s.r_m), vec_out(py, &s.v_m_s)))
 }
@@ -181,7 +162,7 @@ pub(super) fn state_from_equinoctial<'py>(
         l_rad: l,
     }
     .to_state(mu)
-    .map_err(|e| python_names(e, EQUINOCTIAL_NAMES))
+    .map_err(|e| crate::errors::python_names(e, EQUINOCTIAL_NAMES))
     .py()?;
     Ok((vec_out(py, &s.r_m), vec_out(py, &s.v_m_s)))
 }
