@@ -1,19 +1,18 @@
 //! Generalized centres of pressure (paper 000 §II.C, eqs 63–72), as corrected, and the
 //! reduced 9-constant moment (eq 33) against the full tensors.
 
+mod common;
+
+use common::study_optics;
 use sail_core::shapes::circular::circular_billowed;
 use sail_core::shapes::{flat_rectangle, four_quadrant, quadrant};
-use sail_core::{Optics, Sail, SailTensors, Validity, Vec3, AU_M};
-
-fn optics() -> Optics {
-    Optics::new(0.9, 1.0, 0.8, 0.5, 0.05, 0.3).unwrap()
-}
+use sail_core::{Sail, SailTensors, Validity, Vec3, AU_M};
 
 /// Largest relative moment error of the reduced model over lit directions (sun angle < 60°).
 fn reduced_moment_error(t: &SailTensors) -> f64 {
     let c = t.centres_of_pressure().unwrap();
-    let full = Sail::new(t.clone(), optics()).unwrap();
-    let red = Sail::new(t.reduced(&c), optics()).unwrap();
+    let full = Sail::new(t.clone(), study_optics()).unwrap();
+    let red = Sail::new(t.reduced(&c), study_optics()).unwrap();
     let mut worst: f64 = 0.0;
     for i in 0..12 {
         for j in 0..12 {

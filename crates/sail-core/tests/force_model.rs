@@ -1,13 +1,12 @@
 //! The force model itself (paper 000, eqs 1–10): the tensor force against McInnes' flat-plate
 //! formulas, the printed eq 8 shown wrong, and the count of independent J3 entries.
 
+mod common;
+
+use common::study_optics;
 use sail_core::evaluation::{facet_sum, tensor_force_moment};
 use sail_core::shapes::{flat_plate, four_quadrant, quadrant};
 use sail_core::{Optics, Sail, Vec3, AU_M, P_1AU_N_M2};
-
-fn optics() -> Optics {
-    Optics::new(0.9, 1.0, 0.8, 0.5, 0.05, 0.3).unwrap()
-}
 
 fn sun(alpha: f64, delta: f64) -> Vec3 {
     Vec3::new(
@@ -22,8 +21,8 @@ fn flat_plate_equals_mcinnes_normal_and_transverse_components() {
     // McInnes (1999) §2.6: F_n = P A (a1 cos²α + a2 cos α) along −n̂, F_t = P A a3 cos α sin α
     // along the transverse direction of r̂ — written out here independently of the tensors.
     let area = 37.0;
-    let sail = Sail::new(flat_plate(area).unwrap(), optics()).unwrap();
-    let o = optics();
+    let sail = Sail::new(flat_plate(area).unwrap(), study_optics()).unwrap();
+    let o = study_optics();
     for &(alpha, delta) in &[(0.0, 0.0), (0.4, 0.0), (1.0, 2.0), (1.4, -0.7)] {
         let r = sun(alpha, delta);
         let f = sail.force(&r, AU_M).unwrap();
@@ -53,7 +52,7 @@ fn printed_eq8(n: &Vec3, r: &Vec3, o: &Optics) -> Vec3 {
 fn printed_eq_8_has_the_wrong_sign_on_the_a3_term() {
     let q = quadrant(100.0, 0.04).unwrap();
     let facets = q.regions()[0].facets.as_ref().unwrap();
-    let o = optics();
+    let o = study_optics();
     let r = sun(0.5, 0.3);
     let reference = facet_sum(facets, &o, &r, &Vec3::zeros()).force; // eqs 1-2 per element
     let tensor = tensor_force_moment(&q, &o, &r).force; // eq 10

@@ -1,18 +1,15 @@
 //! Accelerations: free-molecular flat plate (eqs 4–10), SRP flat plate (eqs 11–14), and the
 //! tensor-sail aerodynamics against the facet-by-facet sum.
 
+mod common;
+
+use common::GAS;
 use sail_core::leo::aero::{FreeMolecular, TensorAero};
 use sail_core::leo::srp::{area_to_mass_from_a0, characteristic_acceleration, flat_plate_srp};
 use sail_core::leo::FlatPlate;
 use sail_core::orbit::frames::unit_from_angles;
 use sail_core::{shapes, SailError, Validity, Vec3};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
-
-const GAS: FreeMolecular = FreeMolecular {
-    sigma_n: 0.8,
-    sigma_t: 0.8,
-    vb_over_v: 0.05,
-};
 
 fn grid() -> impl Iterator<Item = (f64, f64)> {
     (0..48).flat_map(|i| {

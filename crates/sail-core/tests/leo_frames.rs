@@ -1,5 +1,8 @@
 //! Frames (t,n,h; r,θ,h; eq 3) and orbital elements (Keplerian ⇄ state via equinoctial).
 
+mod common;
+
+use common::ang_diff;
 use sail_core::leo::{MU_EARTH, MU_EARTH_PAPER};
 use sail_core::orbit::elements::{Equinoctial, Keplerian};
 use sail_core::orbit::frames::{
@@ -12,10 +15,6 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 fn close(a: &Vec3, b: &Vec3, tol: f64) -> bool {
     (a - b).norm() <= tol * (1.0 + b.norm())
-}
-
-fn ang_diff(a: f64, b: f64) -> f64 {
-    (a - b + PI).rem_euclid(TAU) - PI
 }
 
 #[test]

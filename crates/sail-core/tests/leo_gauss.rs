@@ -1,6 +1,9 @@
 //! Gauss' variational equations against finite differences of the elements along short arcs
 //! integrated numerically (a fixed-step RK4 kept here, in the test).
 
+mod common;
+
+use common::{state_of, wrap_angle};
 use sail_core::leo::j2::{j2_acceleration, j2_node_rate, J2_EARTH};
 use sail_core::leo::{MU_EARTH, R_EARTH_M};
 use sail_core::orbit::elements::{Equinoctial, Keplerian};
@@ -11,7 +14,7 @@ use sail_core::orbit::gauss::{
 };
 use sail_core::orbit::OrbitState;
 use sail_core::Vec3;
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::TAU;
 
 const MU: f64 = MU_EARTH;
 
@@ -23,7 +26,7 @@ enum Frame {
 
 /// Two-body plus a perturbation fixed in the local frame (a constant vector in r,θ,h or t,n,h).
 fn deriv(y: &[f64; 6], acc: &Vec3, frame: Frame) -> [f64; 6] {
-    let s = state(y);
+    let s = state_of(y);
     let (r, v) = (s.r_m, s.v_m_s);
     let p = match frame {
         Frame::Rth => Rth::from_state(&s).unwrap().vector_to_inertial(acc),
@@ -54,14 +57,6 @@ fn rk4(y0: [f64; 6], acc: &Vec3, frame: Frame, dt: f64, steps: usize) -> [f64; 6
     y
 }
 
-fn state(y: &[f64; 6]) -> OrbitState {
-    OrbitState::from_slice(y).unwrap()
-}
-
-fn unwrap(d: f64) -> f64 {
-    (d + PI).rem_euclid(TAU) - PI
-}
-
 /// Central differences over ±H and ±H/2 s (RK4 with 0.025 s steps), combined by Richardson
 /// extrapolation so that the O(H²) truncation (relative 3e-6 at H = 4 s) cancels.
 const H: f64 = 2.0;
@@ -76,13 +71,13 @@ fn arc(y0: [f64; 6], acc: &Vec3, frame: Frame) -> States {
     let f1 = rk4(f2, acc, frame, dt, STEPS / 2);
     let b2 = rk4(y0, acc, frame, -dt, STEPS / 2);
     let b1 = rk4(b2, acc, frame, -dt, STEPS / 2);
-    [state(&f1), state(&b1), state(&f2), state(&b2)]
+    [state_of(&f1), state_of(&b1), state_of(&f2), state_of(&b2)]
 }
 
 /// Richardson-extrapolated derivative of `g` (differences passed through `wrap`).
 fn fd<T>(s: &States, elems: impl Fn(&OrbitState) -> T, g: impl Fn(&T) -> f64, wrap: bool) -> f64 {
     let e: Vec<T> = s.iter().map(elems).collect();
-    let w = |d: f64| if wrap { unwrap(d) } else { d };
+    let w = |d: f64| if wrap { wrap_angle(d) } else { d };
     let d1 = w(g(&e[0]) - g(&e[1])) / (2.0 * H);
     let d2 = w(g(&e[2]) - g(&e[3])) / H;
     (4.0 * d2 - d1) / 3.0

@@ -1,6 +1,9 @@
 //! Analytic optima (paper 001 §III–IV) against brute-force grids over (α_N, β_N), and the
 //! printed formulas that are wrong.
 
+mod common;
+
+use common::GAS;
 use sail_core::leo::aero::FreeMolecular;
 use sail_core::leo::optima::Extremum::{self, Max, Min};
 use sail_core::leo::optima::{
@@ -11,12 +14,6 @@ use sail_core::leo::FlatPlate;
 use sail_core::orbit::frames::{angles_from_unit, unit_from_angles};
 use sail_core::{SailError, Vec3};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
-
-const GAS: FreeMolecular = FreeMolecular {
-    sigma_n: 0.8,
-    sigma_t: 0.8,
-    vb_over_v: 0.05,
-};
 
 /// a_SRP,h / a0 (eq 19 for sun-facing N, the same plate otherwise).
 fn srp_h(n: &Vec3, s: &Vec3) -> f64 {

@@ -1,6 +1,9 @@
 //! The LEO force models of `mission::leo` in integrated runs, checked against the secular
 //! J2 node rate and against Gauss' equations evaluated independently of the integrator.
 
+mod common;
+
+use common::{name_of, state_of};
 use sail_core::leo::j2::{j2_node_rate, J2_EARTH};
 use sail_core::leo::optima::Extremum;
 use sail_core::leo::sun::{julian_date, low_precision_sun};
@@ -17,13 +20,9 @@ use sail_core::propagation::{
     integrate, Dynamics, ForceModel, IntegratorOptions, Output, PointMassGravity, Solution,
 };
 use sail_core::steering::{FixedNormal, InclinationGoal, InclinationOptimum};
-use sail_core::{SailError, Vec3};
+use sail_core::Vec3;
 use std::f64::consts::TAU;
 use std::sync::Arc;
-
-fn state_of(y: &[f64]) -> OrbitState {
-    OrbitState::from_slice(y).unwrap()
-}
 
 fn elements(y: &[f64], mu: f64) -> Keplerian {
     let s = state_of(y);
@@ -255,13 +254,6 @@ fn srp_optimum_changes_the_inclination_as_gauss_says() {
             rel < 1e-3,
             "goal {goal:?}: Δi {di:e}, ∫ {integral:e}, rel {rel:e}"
         );
-    }
-}
-
-fn name_of(e: SailError) -> String {
-    match e {
-        SailError::InvalidArgument { name, .. } => name,
-        other => panic!("expected InvalidArgument, got {other:?}"),
     }
 }
 

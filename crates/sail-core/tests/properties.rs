@@ -1,7 +1,8 @@
 //! Property tests of the tensor model on random triangle soups.
 //!
 //! A soup is 1–40 independent triangles with vertices in a ±50 m box, each wound so that its
-//! normal is within 60° of +z (the Sun side) and none of them a sliver (see [`accept`]).
+//! normal is within 60° of +z (the Sun side) and none of them a sliver (see `accept` in
+//! `common::gen`, where the generators are).
 //!
 //! # Tolerances
 //! Every property compares two floating-point evaluations of one exact quantity. When both are
@@ -22,18 +23,19 @@
 //! above the worst-case rounding of a 40-facet sum) only matters when the result nearly
 //! cancels. Properties that rebuild a mesh from transformed vertices use [`REBUILD`] (see there).
 
-use std::f64::consts::TAU;
+mod common;
 
-use nalgebra::{Quaternion, UnitQuaternion};
+use common::gen::{
+    any_direction, direction_near, flat_soup, lit_direction, optics, point, rotation, soup, Tri,
+};
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 use sail_core::evaluation::{facet_sum, tensor_force_moment};
 use sail_core::{
-    ForceMoment, Mat3, Optics, Sail, SailError, SailPart, SailTensors, SolarPressure, TriangleMesh,
+    ForceMoment, Optics, Sail, SailError, SailPart, SailTensors, SolarPressure, TriangleMesh,
     Validity, Vec3, AU_M, P_1AU_N_M2,
 };
 
-type Tri = [Vec3; 3];
 type PResult = Result<(), TestCaseError>;
 
 /// Relative tolerance for sums of the same terms, relative to the scale Σ|term| (module docs).
@@ -43,8 +45,9 @@ const FLOOR: f64 = 1e-14;
 /// Relative tolerance (to the scale) when a mesh is rebuilt from rotated or shifted vertices:
 /// the vertices are then rounded, which moves an edge e by ε·|v| (|v| ≤ 150·√3 ≈ 260 m after a
 /// shift of up to 100 m per axis) and the unit normal by up to ε·|v|·|e|/(2 a) ≤
-/// ε·260/(MIN_SHAPE·MIN_EDGE) ≈ 6e-12, and the centroid by ε·|v|. 1e-9 leaves a wide margin
-/// and still catches any formula error (those are O(1)).
+/// ε·260/(MIN_SHAPE·MIN_EDGE) ≈ 6e-12 (the generators' limits, `common::gen`), and the
+/// centroid by ε·|v|. 1e-9 leaves a wide margin and still catches any formula error (those
+/// are O(1)).
 const REBUILD: f64 = 1e-9;
 /// 4 ≥ a1 + |a2| + a3 for every valid optics (a1 ≤ 2, |a2| ≤ 1, a3 ≤ 1): the force and moment
 /// per unit of tensor scale.
@@ -53,131 +56,8 @@ const COEF: f64 = 4.0;
 /// Cases per property.
 const CASES: u32 = 64;
 
-const BOX: f64 = 50.0;
-/// cos 60°: the most a normal may tilt from +z.
-const MAX_TILT_COS: f64 = 0.5;
-/// Minimum 2·area / (longest edge)², i.e. no sliver triangles.
-const MIN_SHAPE: f64 = 1e-2;
-/// Minimum longest edge, m.
-const MIN_EDGE: f64 = 0.5;
 /// The crate's lit tolerance (geometry::LIT_TOLERANCE), restated: back-lit iff n̂·r̂ > 1e-12.
 const LIT_TOL: f64 = 1e-12;
-
-// ---------------------------------------------------------------------------------------------
-// Generators
-// ---------------------------------------------------------------------------------------------
-
-/// Orients `t` so its normal has n_z > 0, or rejects it if it is a sliver, tiny, or tilted
-/// more than 60° from ±z.
-fn accept(t: Tri) -> Option<Tri> {
-    let [a, b, c] = t;
-    let e2 = (b - a)
-        .norm_squared()
-        .max((c - a).norm_squared())
-        .max((c - b).norm_squared());
-    let cr = (b - a).cross(&(c - a));
-    if e2 < MIN_EDGE * MIN_EDGE
-        || cr.norm() < MIN_SHAPE * e2
-        || cr.z.abs() < MAX_TILT_COS * cr.norm()
-    {
-        return None;
-    }
-    Some(if cr.z > 0.0 { [a, b, c] } else { [a, c, b] })
-}
-
-fn point(half: f64) -> impl Strategy<Value = Vec3> {
-    (-half..=half, -half..=half, -half..=half).prop_map(|(x, y, z)| Vec3::new(x, y, z))
-}
-
-/// Either a large triangle (vertices anywhere in the box) or a small one (0.5–10 m) anywhere.
-fn triangle() -> impl Strategy<Value = Tri> {
-    let large = [point(BOX), point(BOX), point(BOX)];
-    let small = (
-        point(BOX - 10.0),
-        0.5..10.0_f64,
-        [point(1.0), point(1.0), point(1.0)],
-    )
-        .prop_map(|(c, s, [u, v, w])| [c + s * u, c + s * v, c + s * w]);
-    prop_oneof![large, small]
-        .prop_filter_map("sliver, tiny or tilted more than 60° from +z", accept)
-}
-
-fn soup() -> impl Strategy<Value = Vec<Tri>> {
-    prop::collection::vec(triangle(), 1..=40)
-}
-
-/// A soup in the plane z = const, every normal +z.
-fn flat_soup() -> impl Strategy<Value = Vec<Tri>> {
-    (-BOX..=BOX).prop_flat_map(|z| {
-        let tri = [
-            (-BOX..=BOX, -BOX..=BOX),
-            (-BOX..=BOX, -BOX..=BOX),
-            (-BOX..=BOX, -BOX..=BOX),
-        ]
-        .prop_filter_map("degenerate", move |p| {
-            accept(p.map(|(x, y)| Vec3::new(x, y, z)))
-        });
-        prop::collection::vec(tri, 1..=40)
-    })
-}
-
-/// Valid optics: ρ, s, B_f, B_b in [0, 1], ε_f, ε_b in [0.01, 1].
-fn optics() -> impl Strategy<Value = Optics> {
-    (
-        0.0..=1.0_f64,
-        0.0..=1.0_f64,
-        0.0..=1.0_f64,
-        0.0..=1.0_f64,
-        0.01..=1.0_f64,
-        0.01..=1.0_f64,
-    )
-        .prop_map(|(rho, s, bf, bb, ef, eb)| Optics::new(rho, s, bf, bb, ef, eb).expect("in range"))
-}
-
-/// A unit Sun-to-sail direction within `max_angle` of `axis` (one of ±x, ±z).
-fn direction_near(axis: Vec3, max_angle: f64) -> impl Strategy<Value = Vec3> {
-    (0.0..=max_angle, 0.0..TAU).prop_map(move |(th, ph)| {
-        // an orthonormal pair perpendicular to the axis
-        let e1 = if axis.x.abs() > 0.5 {
-            Vec3::y()
-        } else {
-            Vec3::x()
-        };
-        let e2 = axis.cross(&e1);
-        th.cos() * axis + th.sin() * (ph.cos() * e1 + ph.sin() * e2)
-    })
-}
-
-/// Lit directions: within 25° of −z, so n̂·r̂ ≤ −cos 85° for every facet of a soup.
-fn lit_direction() -> impl Strategy<Value = Vec3> {
-    direction_near(-Vec3::z(), 25_f64.to_radians())
-}
-
-/// Any unit direction.
-fn any_direction() -> impl Strategy<Value = Vec3> {
-    (-1.0..=1.0_f64, 0.0..TAU).prop_map(|(z, ph)| {
-        let s = (1.0 - z * z).max(0.0).sqrt();
-        Vec3::new(s * ph.cos(), s * ph.sin(), z)
-    })
-}
-
-/// A proper rotation from a random unit quaternion.
-fn rotation() -> impl Strategy<Value = Mat3> {
-    [
-        -1.0..=1.0_f64,
-        -1.0..=1.0_f64,
-        -1.0..=1.0_f64,
-        -1.0..=1.0_f64,
-    ]
-    .prop_filter("quaternion too short to normalise", |q| {
-        q.iter().map(|v| v * v).sum::<f64>() > 1e-2
-    })
-    .prop_map(|[w, x, y, z]| {
-        UnitQuaternion::from_quaternion(Quaternion::new(w, x, y, z))
-            .to_rotation_matrix()
-            .into_inner()
-    })
-}
 
 // ---------------------------------------------------------------------------------------------
 // Helpers
