@@ -13,7 +13,7 @@ use sail_core::propagation::{
     integrate, Event, ForceModel, IntegratorOptions, Output, PointMassGravity,
 };
 use sail_core::steering::{FixedSunAngle, FlatSailMaxEnergy, LawContext, SteeringLaw};
-use sail_core::{Mat3, SailError, Vec3};
+use sail_core::{Mat3, SailError, Vec3, AU_M};
 use std::sync::Arc;
 
 #[test]
@@ -43,13 +43,19 @@ fn bad_arguments_are_named() {
     assert_eq!(invalid_name(run(&c)), "sample_step_s");
     let mut c = base.clone();
     c.initial = Some(OrbitState::new(Vec3::zeros(), Vec3::zeros()));
-    assert_eq!(invalid_name(run(&c)), "initial");
+    assert_eq!(invalid_name(run(&c)), "initial.r_m");
     let mut c = base.clone();
     c.initial = Some(OrbitState::new(
         Vec3::new(f64::NAN, 0.0, 0.0),
         Vec3::zeros(),
     ));
-    assert_eq!(invalid_name(run(&c)), "initial");
+    assert_eq!(invalid_name(run(&c)), "initial.r_m");
+    let mut c = base.clone();
+    c.initial = Some(OrbitState::new(
+        Vec3::new(AU_M, 0.0, 0.0),
+        Vec3::new(0.0, f64::INFINITY, 0.0),
+    ));
+    assert_eq!(invalid_name(run(&c)), "initial.v_m_s");
 
     // The integrator's own arguments.
     let k = Kepler::new(MU_EARTH, 1.0e7, 0.1);
