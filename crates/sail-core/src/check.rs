@@ -120,12 +120,42 @@ pub fn rotation(name: &str, q: &Mat3) -> Result<Mat3> {
     }
 }
 
-/// A gravitational parameter, named `mu_m3_s2`: finite and > 0.
+/// The largest gravitational parameter accepted, m³/s² (about 75 solar masses).
+pub const MAX_MU_M3_S2: f64 = 1e22;
+/// The accepted spacecraft masses, kg.
+pub const MASS_RANGE_KG: (f64, f64) = (1e-6, 1e9);
+
+/// A gravitational parameter, named `mu_m3_s2`: finite, > 0 and at most [`MAX_MU_M3_S2`].
 ///
 /// # Errors
 /// [`SailError::InvalidArgument`] naming `mu_m3_s2` otherwise.
 pub fn mu(mu_m3_s2: f64) -> Result<f64> {
-    positive("mu_m3_s2", mu_m3_s2, "m³/s²")
+    if mu_m3_s2.is_finite() && mu_m3_s2 > 0.0 && mu_m3_s2 <= MAX_MU_M3_S2 {
+        Ok(mu_m3_s2)
+    } else {
+        Err(SailError::invalid(
+            "mu_m3_s2",
+            format!("a finite number in (0, {MAX_MU_M3_S2:e}] m³/s²"),
+            mu_m3_s2,
+        ))
+    }
+}
+
+/// A spacecraft mass named `name`, in [`MASS_RANGE_KG`].
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn mass(name: &str, mass_kg: f64) -> Result<f64> {
+    let (lo, hi) = MASS_RANGE_KG;
+    if mass_kg.is_finite() && (lo..=hi).contains(&mass_kg) {
+        Ok(mass_kg)
+    } else {
+        Err(SailError::invalid(
+            name,
+            format!("a mass in [{lo:e}, {hi:e}] kg"),
+            mass_kg,
+        ))
+    }
 }
 
 fn with_unit(what: &str, unit: &str) -> String {

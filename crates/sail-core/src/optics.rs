@@ -28,7 +28,7 @@ impl Optics {
     ///
     /// # Errors
     /// [`SailError::InvalidArgument`] naming the field when a value is not finite, ρ or s is
-    /// outside [0, 1], a B or ε is negative, or ε_f + ε_b = 0.
+    /// outside [0, 1], a B or ε is outside [0, 1], or ε_f + ε_b = 0.
     ///
     /// # Examples
     /// ```
@@ -83,15 +83,17 @@ impl Optics {
                 return Err(SailError::invalid(name, "a finite number in [0, 1]", v));
             }
         }
-        let nonneg = [
+        // B is 2/3 for a Lambertian surface and between 0 and 1 for real films; emissivities
+        // are fractions of black-body emission
+        let fractions = [
             ("b_front", self.b_front),
             ("b_back", self.b_back),
             ("eps_front", self.eps_front),
             ("eps_back", self.eps_back),
         ];
-        for (name, v) in nonneg {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(SailError::invalid(name, "a finite number >= 0", v));
+        for (name, v) in fractions {
+            if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
+                return Err(SailError::invalid(name, "a finite number in [0, 1]", v));
             }
         }
         if self.eps_front + self.eps_back <= 0.0 {

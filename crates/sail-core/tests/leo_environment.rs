@@ -42,11 +42,11 @@ fn exponential_rows_and_range() {
         assert!((just_below - from_row).abs() <= 1e-9 * from_row);
         assert_eq!(atm.scale_height(h0 * 1e3).unwrap(), big_h * 1e3);
     }
-    // outside 0–1000 km: the end rows
+    // above 1000 km: the last row; below the surface: nothing (the spacecraft has landed)
     let top = 3.019e-15 * (-(1500.0 - 1000.0) / 268.0f64).exp();
     assert!((atm.density(1500e3).unwrap() - top).abs() < 1e-15 * top);
-    assert!((atm.density(-1e3).unwrap() - 1.225 * (1.0 / 7.249f64).exp()).abs() < 1e-12);
-    for bad in [f64::NAN, f64::INFINITY, -2e5] {
+    assert_eq!(atm.density(0.0).unwrap(), 1.225);
+    for bad in [f64::NAN, f64::INFINITY, -2e5, -1e3, -1e-9] {
         assert!(matches!(
             atm.density(bad),
             Err(SailError::InvalidArgument { ref name, .. }) if name == "altitude_m"

@@ -326,6 +326,28 @@ fn bad_inputs_are_named() {
             },
             "ap[2]",
         ),
+        // beyond the indices' scales (ap ends at 400; F10.7 has never exceeded ~450)
+        (
+            MsisInput {
+                ap: Ap::Daily(1e4),
+                ..good
+            },
+            "ap",
+        ),
+        (
+            MsisInput {
+                ap: Ap::History([4.0, 4.0, 4.0, 4.0, 4.0, 4.0, 401.0]),
+                ..good
+            },
+            "ap[6]",
+        ),
+        (
+            MsisInput {
+                f107_previous_day: 1e4,
+                ..good
+            },
+            "f107_previous_day",
+        ),
         (
             MsisInput {
                 local_solar_time_h: Some(25.0),

@@ -176,7 +176,18 @@ impl SailTensors {
             edge_samples: 65,
         };
         Ok(wrap(
-            core::shapes::circular_billowed_quadrature(radius, alpha_max, q).py()?,
+            core::shapes::circular_billowed_quadrature(radius, alpha_max, q)
+                .map_err(|e| {
+                    crate::errors::python_names(
+                        e,
+                        &[
+                            ("nodes_u", "nodes_r"),
+                            ("nodes_v", "nodes_theta"),
+                            ("nodes_u * nodes_v", "nodes_r * nodes_theta"),
+                        ],
+                    )
+                })
+                .py()?,
         ))
     }
 

@@ -35,11 +35,12 @@ pub const VALLADO_TABLE: [(f64, f64, f64); 28] = [
     (1000.0, 3.019e-15, 268.00),
 ];
 
-/// Lowest accepted altitude, m: the first row is extrapolated below 0 km down to here.
-pub const MIN_ALTITUDE_M: f64 = -100e3;
+/// Lowest accepted altitude, m: the surface (the table starts there; below it a spacecraft
+/// has hit the ground).
+pub const MIN_ALTITUDE_M: f64 = 0.0;
 
-/// The piecewise-exponential density model of [`VALLADO_TABLE`]. Below 0 km the first row is
-/// used (down to [`MIN_ALTITUDE_M`]), above 1000 km the last row.
+/// The piecewise-exponential density model of [`VALLADO_TABLE`], from the surface
+/// ([`MIN_ALTITUDE_M`]) up; above 1000 km the last row.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ExponentialAtmosphere;
 
@@ -60,12 +61,12 @@ impl ExponentialAtmosphere {
     ///
     /// # Errors
     /// [`SailError::InvalidArgument`] naming `altitude_m` if not finite or below
-    /// [`MIN_ALTITUDE_M`] (−100 km).
+    /// [`MIN_ALTITUDE_M`] (the surface).
     pub fn density(&self, altitude_m: f64) -> Result<f64> {
         if !(altitude_m.is_finite() && altitude_m >= MIN_ALTITUDE_M) {
             return Err(SailError::invalid(
                 "altitude_m",
-                "a finite altitude ≥ -100000 m",
+                "a finite altitude ≥ 0 m (above the surface)",
                 altitude_m,
             ));
         }

@@ -12,16 +12,20 @@ pub const J2_EARTH: f64 = 1.082_626_68e-3;
 /// −(μ/r) J2 (R/r)² P2(z/r).
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming `r` (zero, not finite), `mu` or `radius_m` (not > 0) or
-/// `j2` (not finite).
+/// [`SailError::InvalidArgument`] naming `r` (not finite, or inside the body: |r| < `radius_m`,
+/// where the expansion does not hold), `mu` or `radius_m` (not > 0) or `j2` (not finite).
 pub fn j2_acceleration(r: &Vec3, mu: f64, radius_m: f64, j2: f64) -> Result<Vec3> {
     finite_vec("r", r)?;
     check::positive("mu", mu, "")?;
     check::positive("radius_m", radius_m, "")?;
     check::finite("j2", j2)?;
     let rn = r.norm();
-    if rn.is_nan() || rn <= 0.0 {
-        return Err(SailError::invalid("r", "a non-zero position", rn));
+    if rn.is_nan() || rn < radius_m {
+        return Err(SailError::invalid(
+            "r",
+            format!("a position outside the body (|r| ≥ radius_m = {radius_m} m)"),
+            rn,
+        ));
     }
     let z2 = (r.z / rn).powi(2);
     let k = -1.5 * j2 * mu * radius_m * radius_m / rn.powi(5);

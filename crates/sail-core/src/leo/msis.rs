@@ -9,6 +9,11 @@ use nrlmsise00::{Input, MagneticActivity, Model};
 /// Highest accepted altitude, m. The model is fitted up to about 1000 km; above, its diffusive
 /// profiles extrapolate.
 pub const MSIS_MAX_ALTITUDE_M: f64 = 3000e3;
+/// Largest accepted ap index: the ap scale ends at 400 (Kp = 9o).
+pub const MAX_AP: f64 = 400.0;
+/// Largest accepted F10.7 flux, solar flux units: above every value observed since 1947
+/// (about 450), beyond which the model's fit means nothing.
+pub const MAX_F107: f64 = 500.0;
 
 /// Geomagnetic activity for [`Nrlmsise00`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -81,8 +86,8 @@ impl Nrlmsise00 {
     /// # Errors
     /// [`SailError::InvalidArgument`] naming the field of [`MsisInput`] that is out of range or
     /// not finite (`day_of_year` 1–366, `seconds_ut` [0, 86400], `altitude_m`
-    /// [0, 3e6], `latitude_rad` [−π/2, π/2], `longitude_rad` finite, F10.7 values > 0,
-    /// `ap` values ≥ 0).
+    /// [0, 3e6], `latitude_rad` [−π/2, π/2], `longitude_rad` finite, F10.7 values in
+    /// (0, [`MAX_F107`]], `ap` values in [0, [`MAX_AP`]]).
     pub fn evaluate(&self, input: &MsisInput) -> Result<MsisOutput> {
         if !(1..=366).contains(&input.day_of_year) {
             return Err(SailError::invalid(
@@ -96,16 +101,26 @@ impl Nrlmsise00 {
         let half = std::f64::consts::FRAC_PI_2;
         in_range("latitude_rad", input.latitude_rad, -half, half)?;
         check::finite("longitude_rad", input.longitude_rad)?;
-        check::positive("f107_average", input.f107_average, "")?;
-        check::positive("f107_previous_day", input.f107_previous_day, "")?;
+        in_range(
+            "f107_average",
+            input.f107_average,
+            f64::MIN_POSITIVE,
+            MAX_F107,
+        )?;
+        in_range(
+            "f107_previous_day",
+            input.f107_previous_day,
+            f64::MIN_POSITIVE,
+            MAX_F107,
+        )?;
         let magnetic = match input.ap {
             Ap::Daily(a) => {
-                in_range("ap", a, 0.0, f64::MAX)?;
+                in_range("ap", a, 0.0, MAX_AP)?;
                 MagneticActivity::Daily { ap: a }
             }
             Ap::History(h) => {
                 for (k, a) in h.iter().enumerate() {
-                    in_range(&format!("ap[{k}]"), *a, 0.0, f64::MAX)?;
+                    in_range(&format!("ap[{k}]"), *a, 0.0, MAX_AP)?;
                 }
                 MagneticActivity::History { ap: h }
             }

@@ -80,19 +80,31 @@ pub fn low_precision_sun(jd: f64) -> Result<(Vec3, f64)> {
 /// *Astronomical Algorithms*, ch. 7), valid for dates after 1582-10-15.
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming `month` (not 1–12), `day` (not in [1, 32)) or `year`.
+/// [`SailError::InvalidArgument`] naming `month` (not 1–12), `day` (not in [1, n + 1) for a
+/// month of n days) or `year` (not 1583–9999).
 pub fn julian_date(year: i32, month: u32, day: f64) -> Result<f64> {
     if !(1..=12).contains(&month) {
         return Err(SailError::invalid("month", "1 to 12", month));
-    }
-    if !(day.is_finite() && (1.0..32.0).contains(&day)) {
-        return Err(SailError::invalid("day", "a day of month in [1, 32)", day));
     }
     if !(1583..=9999).contains(&year) {
         return Err(SailError::invalid(
             "year",
             "a Gregorian year 1583 to 9999",
             year,
+        ));
+    }
+    let leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
+    let days = match month {
+        2 if leap => 29,
+        2 => 28,
+        4 | 6 | 9 | 11 => 30,
+        _ => 31,
+    };
+    if !(day.is_finite() && day >= 1.0 && day < f64::from(days) + 1.0) {
+        return Err(SailError::invalid(
+            "day",
+            format!("a day of the month in [1, {})", days + 1),
+            day,
         ));
     }
     let (y, m) = if month <= 2 {

@@ -40,11 +40,14 @@ pub struct HeliocentricConfig {
     pub validity: Validity,
     /// Largest integrator step, s; `None` for no limit.
     pub max_step_s: Option<f64>,
+    /// Most integrator step attempts: a run that needs more ends with an error saying so
+    /// (a year about the Sun takes a few dozen).
+    pub max_steps: usize,
 }
 
 impl HeliocentricConfig {
     /// A run of `duration_s` for a sail of `mass_kg` with the defaults: μ_sun, circular at
-    /// 1 AU, rtol 1e-10, one sample a day, [`Validity::Error`], no step limit.
+    /// 1 AU, rtol 1e-10, one sample a day, [`Validity::Error`], no step limit, 10⁶ attempts.
     pub fn new(mass_kg: f64, duration_s: f64) -> Self {
         HeliocentricConfig {
             mass_kg,
@@ -55,6 +58,7 @@ impl HeliocentricConfig {
             sample_step_s: DAY_S,
             validity: Validity::Error,
             max_step_s: None,
+            max_steps: 1_000_000,
         }
     }
 }
@@ -166,6 +170,7 @@ pub fn heliocentric_run(
         .to_vec();
     let mut options = IntegratorOptions::new(c.rtol, 0.0).with_atol(atol);
     options.max_step = c.max_step_s;
+    options.max_steps = c.max_steps;
 
     let mut times: Vec<f64> = (0..n_samples as usize)
         .map(|k| k as f64 * c.sample_step_s)

@@ -251,7 +251,7 @@ impl FlatPlateLeo {
         law: Arc<dyn PlateSteering>,
     ) -> Result<Self> {
         let area = check::positive("area_m2", area_m2, "m²")?;
-        let mass = check::positive("mass_kg", mass_kg, "kg")?;
+        let mass = check::mass("mass_kg", mass_kg)?;
         let am = check::positive("area_m2 / mass_kg", area / mass, "m²/kg")?;
         let a0 = srp::characteristic_acceleration(eta, crate::P_1AU_N_M2, am)?;
         Self::new(FlatPlate::new(a0, am, gas)?, law)

@@ -47,7 +47,7 @@ impl SailForce {
     /// [`SailError::InvalidArgument`] naming `mass_kg` unless finite and positive, or
     /// `mu_m3_s2` unless finite and positive.
     pub fn new(sail: Sail, law: Arc<dyn SteeringLaw>, mass_kg: f64, mu_m3_s2: f64) -> Result<Self> {
-        check::positive("mass_kg", mass_kg, "kg")?;
+        check::mass("mass_kg", mass_kg)?;
         let name = format!("sail ({})", law.name());
         Ok(SailForce {
             sail,

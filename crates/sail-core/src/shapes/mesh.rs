@@ -85,16 +85,15 @@ impl TriangleMesh {
 
     /// Unit normal, area and centroid of every triangle.
     pub fn facets(&self) -> FacetSet {
-        self.facets_where(|_| true)
+        self.facets_of(0..self.triangles.len())
     }
 
-    fn facets_where(&self, keep: impl Fn(usize) -> bool) -> FacetSet {
+    fn facets_of(&self, triangles: impl Iterator<Item = usize>) -> FacetSet {
         let mut f = FacetSet {
             exact: true,
             ..FacetSet::default()
         };
-        for (j, t) in self.triangles.iter().enumerate().filter(|(j, _)| keep(*j)) {
-            let _ = j;
+        for t in triangles.map(|j| &self.triangles[j]) {
             let (a, b, c) = (
                 self.vertices[t[0]],
                 self.vertices[t[1]],
@@ -134,17 +133,34 @@ impl TriangleMesh {
             ));
         }
         let count = groups.iter().max().map_or(0, |m| m + 1);
-        (0..count)
-            .map(|g| {
-                let f = self.facets_where(|j| groups[j] == g);
-                if f.is_empty() {
+        // every group needs a triangle, so there are at most as many groups as triangles:
+        // checked before the buckets are allocated
+        if count > self.triangles.len() {
+            return Err(SailError::invalid(
+                "groups",
+                format!(
+                    "group indices below the number of triangles ({})",
+                    self.triangles.len()
+                ),
+                count - 1,
+            ));
+        }
+        let mut members: Vec<Vec<usize>> = vec![Vec::new(); count];
+        for (j, g) in groups.iter().enumerate() {
+            members[*g].push(j);
+        }
+        members
+            .into_iter()
+            .enumerate()
+            .map(|(g, tris)| {
+                if tris.is_empty() {
                     return Err(SailError::invalid(
                         "groups",
                         "every group from 0 to the maximum used",
                         g,
                     ));
                 }
-                SailTensors::from_facets(f)
+                SailTensors::from_facets(self.facets_of(tris.into_iter()))
             })
             .collect()
     }
@@ -161,7 +177,11 @@ impl TriangleMesh {
             single_index: true,
             ..Default::default()
         };
-        let (models, _) = tobj::load_obj(path, &opts).map_err(|e| mesh_err(path, e))?;
+        let bytes = read_bounded(path)?;
+        let (models, _) = tobj::load_obj_buf(&mut bytes.as_slice(), &opts, |_| {
+            Err(tobj::LoadError::OpenFileFailed)
+        })
+        .map_err(|e| mesh_err(path, e))?;
         let mut vertices = Vec::new();
         let mut triangles = Vec::new();
         for m in models {
@@ -190,8 +210,9 @@ impl TriangleMesh {
     /// As [`TriangleMesh::from_obj`].
     pub fn from_stl(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
-        let mut file = std::fs::File::open(path).map_err(|e| mesh_err(path, e))?;
-        let m = stl_io::read_stl(&mut file).map_err(|e| mesh_err(path, e))?;
+        let bytes = read_bounded(path)?;
+        let m =
+            stl_io::read_stl(&mut std::io::Cursor::new(bytes)).map_err(|e| mesh_err(path, e))?;
         let vertices = m
             .vertices
             .iter()
@@ -200,6 +221,35 @@ impl TriangleMesh {
         let triangles = m.faces.iter().map(|f| f.vertices).collect();
         TriangleMesh::new(vertices, triangles)
     }
+}
+
+/// The largest mesh file read, bytes (1 GiB: ≈ 20 million binary-STL triangles).
+pub const MAX_MESH_FILE_BYTES: u64 = 1 << 30;
+
+/// The bytes of the regular file `path`, at most [`MAX_MESH_FILE_BYTES`] of them (a device
+/// such as /dev/zero, a directory or a larger file is refused before anything is read).
+fn read_bounded(path: &Path) -> Result<Vec<u8>> {
+    use std::io::Read;
+    let meta = std::fs::metadata(path).map_err(|e| mesh_err(path, e))?;
+    if !meta.is_file() {
+        return Err(mesh_err(path, "not a regular file"));
+    }
+    if meta.len() > MAX_MESH_FILE_BYTES {
+        return Err(mesh_err(
+            path,
+            format!("larger than {MAX_MESH_FILE_BYTES} bytes ({})", meta.len()),
+        ));
+    }
+    let file = std::fs::File::open(path).map_err(|e| mesh_err(path, e))?;
+    let mut bytes = Vec::new();
+    // the file may grow while it is read: never take more than the bound
+    file.take(MAX_MESH_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| mesh_err(path, e))?;
+    if bytes.len() as u64 > MAX_MESH_FILE_BYTES {
+        return Err(mesh_err(path, "grew past the size bound while read"));
+    }
+    Ok(bytes)
 }
 
 fn mesh_err(path: &Path, e: impl std::fmt::Display) -> SailError {

@@ -56,6 +56,48 @@ fn checked_domain(surface: &impl ParametricSurface) -> Result<((f64, f64), (f64,
     }
 }
 
+/// Most Gauss–Legendre nodes along one parameter.
+pub const MAX_NODES_PER_AXIS: usize = 4096;
+/// Most quadrature nodes in all (each keeps a normal, an area and a centroid: ≈ 56 bytes).
+pub const MAX_NODES: usize = 1 << 22;
+/// Most cells of a [`mesh`] of a parametric surface (two triangles each).
+pub const MAX_MESH_CELLS: usize = 1 << 22;
+/// Most normal samples along each domain edge.
+pub const MAX_EDGE_SAMPLES: usize = 100_000;
+
+/// Checks a quadrature's sizes against the bounds above, naming the field.
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `nodes_u`, `nodes_v` (0 or above
+/// [`MAX_NODES_PER_AXIS`], or a product above [`MAX_NODES`]) or `edge_samples` (above
+/// [`MAX_EDGE_SAMPLES`]).
+pub fn check_quadrature(q: &Quadrature) -> Result<()> {
+    for (name, n) in [("nodes_u", q.nodes_u), ("nodes_v", q.nodes_v)] {
+        if n == 0 || n > MAX_NODES_PER_AXIS {
+            return Err(SailError::invalid(
+                name,
+                format!("1 to {MAX_NODES_PER_AXIS} nodes"),
+                n,
+            ));
+        }
+    }
+    if q.nodes_u * q.nodes_v > MAX_NODES {
+        return Err(SailError::invalid(
+            "nodes_u * nodes_v",
+            format!("at most {MAX_NODES} nodes in all"),
+            q.nodes_u * q.nodes_v,
+        ));
+    }
+    if q.edge_samples > MAX_EDGE_SAMPLES {
+        return Err(SailError::invalid(
+            "edge_samples",
+            format!("at most {MAX_EDGE_SAMPLES} samples per edge"),
+            q.edge_samples,
+        ));
+    }
+    Ok(())
+}
+
 fn rule(n: usize, name: &str) -> Result<GaussLegendre> {
     let n = NonZeroUsize::new(n).ok_or_else(|| SailError::invalid(name, "at least 1 node", n))?;
     Ok(GaussLegendre::new(n))
@@ -77,6 +119,7 @@ fn unit_normal(s: &impl ParametricSurface, u: f64, v: f64) -> Option<(Vec3, f64)
 /// or the surface is degenerate (zero or non-finite area element) at a node.
 pub fn integrate(surface: &impl ParametricSurface, q: Quadrature) -> Result<SailTensors> {
     let ((u0, u1), (v0, v1)) = checked_domain(surface)?;
+    check_quadrature(&q)?;
     let (gu, gv) = (rule(q.nodes_u, "nodes_u")?, rule(q.nodes_v, "nodes_v")?);
     let (hu, hv) = (0.5 * (u1 - u0), 0.5 * (v1 - v0));
     let mut facets = FacetSet {
@@ -142,10 +185,10 @@ pub fn mesh(
     cells_u: usize,
     cells_v: usize,
 ) -> Result<crate::TriangleMesh> {
-    if cells_u == 0 || cells_v == 0 {
+    if cells_u == 0 || cells_v == 0 || cells_u.saturating_mul(cells_v) > MAX_MESH_CELLS {
         return Err(SailError::invalid(
             "cells",
-            "at least one cell along u and v",
+            format!("at least one cell along u and v, at most {MAX_MESH_CELLS} in all"),
             (cells_u, cells_v),
         ));
     }
