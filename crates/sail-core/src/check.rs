@@ -1,6 +1,27 @@
 //! The one home of argument validation. Every public function checks its arguments through
 //! these, so that a rejection always names the argument as the caller spells it and states the
 //! accepted range in the same words.
+//!
+//! ## Domains
+//! Each accepted input gives a finite result; everything outside is an
+//! [`SailError::InvalidArgument`] naming the argument, raised before anything is allocated,
+//! read or integrated.
+//!
+//! | argument | domain | where |
+//! |---|---|---|
+//! | spacecraft mass | [1e-6, 1e9] kg ([`MASS_RANGE_KG`]) | [`mass`] |
+//! | gravitational parameter μ | (0, 1e22] m³/s² ([`MAX_MU_M3_S2`]) | [`mu`] |
+//! | optical ρ, s, B_f, B_b, ε_f, ε_b | [0, 1] each, ε_f + ε_b > 0 | [`crate::Optics::new`] |
+//! | distance from the Sun | above the solar radius | [`crate::SolarPressure::pressure`] |
+//! | quadrature nodes | 1 to 4096 per parameter, ≤ 2²² in all; ≤ 10⁵ edge samples | [`crate::shapes::parametric::check_quadrature`] |
+//! | parametric mesh cells | ≤ 2²² | [`crate::shapes::parametric::mesh`] |
+//! | mesh files | regular files of ≤ 1 GiB | [`crate::shapes::TriangleMesh::from_obj`], [`crate::shapes::TriangleMesh::from_stl`] |
+//! | optics groups of a mesh | indices below the number of triangles, none empty | [`crate::shapes::TriangleMesh::tensors_by_group`] |
+//! | altitude, exponential atmosphere | ≥ 0 m | [`crate::leo::ExponentialAtmosphere::density`] |
+//! | NRLMSISE-00 indices | ap in [0, 400], F10.7 in (0, 500] sfu, altitude [0, 3000 km] | [`crate::leo::msis`] |
+//! | dates | Gregorian 1583–9999, days that exist | [`crate::leo::sun::julian_date`] |
+//! | J2 position | outside the body's reference sphere | [`crate::leo::j2::j2_acceleration`] |
+//! | heliocentric step budget | 10⁶ attempts by default | [`crate::mission::HeliocentricConfig`] |
 
 use crate::error::{Result, SailError};
 use crate::math::{rotation_error, Mat3, Vec3};
