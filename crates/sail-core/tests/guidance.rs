@@ -3,7 +3,8 @@
 
 use sail_core::guidance::{
     energy_law_cubic, gnomonic_direction, max_dot_attitude, max_energy_alpha_planar,
-    max_force_attitude, max_force_attitude_planar, max_force_stationary_planar, StationaryKind,
+    max_force_attitude, max_force_attitude_planar, max_force_stationary_planar, PlanarRange,
+    StationaryKind,
 };
 use sail_core::partials::sun_direction;
 use sail_core::shapes::{flat_plate, four_quadrant, quadrant};
@@ -165,30 +166,49 @@ fn four_quadrant_maximum_force_is_eq_109() {
 }
 
 #[test]
-fn max_force_3d_matches_a_grid_for_an_asymmetric_sail() {
+fn max_force_matches_a_grid_over_the_valid_range_for_an_asymmetric_sail() {
     let q = quadrant(100.0, 0.04)
         .unwrap()
         .rotated(&sail_core::math::rot_z(0.4))
         .unwrap();
     let sail = Sail::new(q, study_optics()).unwrap();
-    let (alpha, delta) = max_force_attitude(&sail).unwrap();
+    // |F| where the tensor model is valid, None elsewhere
     let f = |a: f64, d: f64| {
-        sail.evaluate(&sun_direction(a, d), AU_M, Validity::Unchecked)
-            .unwrap()
-            .force
-            .norm()
+        sail.evaluate(&sun_direction(a, d), AU_M, Validity::Error)
+            .ok()
+            .map(|fm| fm.force.norm())
     };
-    let best = f(alpha, delta);
+    // planar: every 0.01° of the valid planar range, both ends included
+    let range = PlanarRange::of(&sail).unwrap();
+    let (lo, hi) = (-range.x_neg.atan(), range.x_pos.atan());
+    let n = ((hi - lo).to_degrees() * 100.0).ceil() as usize;
+    let planar_grid = (0..=n)
+        .map(|i| lo + (hi - lo) * i as f64 / n as f64)
+        .map(|a| f(a.abs(), if a < 0.0 { std::f64::consts::PI } else { 0.0 }).unwrap())
+        .fold(0.0, f64::max);
+    let (alpha, delta) = max_force_attitude_planar(&sail).unwrap();
+    let planar = f(alpha, delta).expect("a valid attitude");
+    assert!(
+        planar >= planar_grid * (1.0 - 1e-12),
+        "planar {planar} < grid {planar_grid}"
+    );
+    // 3-D: every valid attitude of a 0.1° × 1° grid over the hemisphere
+    let (alpha, delta) = max_force_attitude(&sail).unwrap();
+    let best = f(alpha, delta).expect("a valid attitude");
     let mut grid_best: f64 = 0.0;
-    for i in 0..200 {
+    for i in 0..900 {
         for j in 0..360 {
             let (a, d) = ((i as f64 * 0.1).to_radians(), (j as f64).to_radians());
-            grid_best = grid_best.max(f(a, d));
+            grid_best = grid_best.max(f(a, d).unwrap_or(0.0));
         }
     }
     assert!(
         best >= grid_best * (1.0 - 1e-12),
         "{best} < grid {grid_best}"
+    );
+    assert!(
+        best >= planar * (1.0 - 1e-12),
+        "3-D {best} < planar {planar}"
     );
 }
 
