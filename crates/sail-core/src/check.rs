@@ -162,6 +162,69 @@ pub fn mu(mu_m3_s2: f64) -> Result<f64> {
     }
 }
 
+/// The accepted lengths of a sail (sides, radii, vertex coordinates), m.
+pub const LENGTH_RANGE_M: (f64, f64) = (1e-6, 1e7);
+/// The accepted areas of a sail, m² (the squares of [`LENGTH_RANGE_M`]).
+pub const AREA_RANGE_M2: (f64, f64) = (1e-12, 1e14);
+/// The accepted distances from the Sun and orbit radii, m (1 km to 670 AU).
+pub const DISTANCE_RANGE_M: (f64, f64) = (1e3, 1e14);
+/// The largest accepted speed, m/s (c / 300).
+pub const MAX_SPEED_M_S: f64 = 1e6;
+/// The largest accepted air density, kg/m³ (about 800 times sea level).
+pub const MAX_DENSITY_KG_M3: f64 = 1e3;
+
+fn within(name: &str, value: f64, (lo, hi): (f64, f64), unit: &str) -> Result<f64> {
+    if value.is_finite() && (lo..=hi).contains(&value) {
+        Ok(value)
+    } else {
+        Err(SailError::invalid(
+            name,
+            format!("a number in [{lo:e}, {hi:e}] {unit}"),
+            value,
+        ))
+    }
+}
+
+/// A length named `name`, in [`LENGTH_RANGE_M`].
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn length(name: &str, length_m: f64) -> Result<f64> {
+    within(name, length_m, LENGTH_RANGE_M, "m")
+}
+
+/// An area named `name`, in [`AREA_RANGE_M2`].
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn area(name: &str, area_m2: f64) -> Result<f64> {
+    within(name, area_m2, AREA_RANGE_M2, "m²")
+}
+
+/// A distance named `name`, in [`DISTANCE_RANGE_M`].
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn distance(name: &str, distance_m: f64) -> Result<f64> {
+    within(name, distance_m, DISTANCE_RANGE_M, "m")
+}
+
+/// A speed named `name`, in [0, [`MAX_SPEED_M_S`]].
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn speed(name: &str, speed_m_s: f64) -> Result<f64> {
+    within(name, speed_m_s, (0.0, MAX_SPEED_M_S), "m/s")
+}
+
+/// An air density named `name`, in [0, [`MAX_DENSITY_KG_M3`]].
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn density(name: &str, density_kg_m3: f64) -> Result<f64> {
+    within(name, density_kg_m3, (0.0, MAX_DENSITY_KG_M3), "kg/m³")
+}
+
 /// A spacecraft mass named `name`, in [`MASS_RANGE_KG`].
 ///
 /// # Errors

@@ -118,12 +118,13 @@ fn check_p(p: f64) -> Result<f64> {
 }
 
 fn check_r(r: f64) -> Result<()> {
-    if r.is_finite() && r > R_SUN_M {
+    let far = crate::check::DISTANCE_RANGE_M.1;
+    if r.is_finite() && r > R_SUN_M && r <= far {
         Ok(())
     } else {
         Err(SailError::invalid(
             "distance_m",
-            format!("a finite distance > R_sun = {R_SUN_M} m"),
+            format!("a distance in (R_sun = {R_SUN_M} m, {far:e} m]"),
             r,
         ))
     }

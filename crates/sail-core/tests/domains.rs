@@ -175,3 +175,53 @@ fn heliocentric_runs_reject_what_would_not_finish() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn lengths_areas_distances_speeds_and_densities_have_physical_ranges() {
+    use sail_core::leo::{FlatPlate, FreeMolecular};
+    use sail_core::shapes::{
+        circular_billowed, flat_plate, flat_rectangle, four_quadrant, quadrant,
+    };
+    use sail_core::{Sail, SolarPressure, AU_M};
+    // finite inputs that once overflowed the tensors or the force
+    assert_eq!(invalid_name(flat_plate(1e308)), "area_m2");
+    assert_eq!(invalid_name(quadrant(3.2e114, 0.3)), "side");
+    assert_eq!(
+        invalid_name(four_quadrant(1.0, 5e-324).and(four_quadrant(5e-324, 0.1))),
+        "side"
+    );
+    assert_eq!(invalid_name(circular_billowed(1e-300, 0.3)), "radius");
+    assert_eq!(
+        invalid_name(flat_rectangle(1e200, 1e200, Vec3::zeros())),
+        "width_m"
+    );
+    // the largest accepted sail still gives finite tensors, force and centres
+    let t = flat_plate(1e14).unwrap();
+    let sail = Sail::new(t.clone(), Optics::ideal()).unwrap();
+    let f = sail.force(&Vec3::new(0.0, 0.0, -1.0), AU_M).unwrap();
+    assert!(f.iter().all(|x| x.is_finite()) && f.z < 0.0);
+    assert!(t.centres_of_pressure().is_ok());
+    let big = four_quadrant(1e7, 0.3).unwrap();
+    assert!(big
+        .k2
+        .iter()
+        .chain(big.k3.to_flat().iter())
+        .all(|x| x.is_finite()));
+    // distances from the Sun: above the solar radius, at most 1e14 m
+    let p = SolarPressure::default();
+    assert_eq!(invalid_name(p.pressure(1e308)), "distance_m");
+    assert!(p.pressure(1e14).unwrap() > 0.0);
+    // speeds and densities of the free-molecular flow
+    let plate = FlatPlate::new(2e-4, 25.79, FreeMolecular::default()).unwrap();
+    let n = Vec3::new(1.0, 0.0, 0.0);
+    assert_eq!(
+        invalid_name(plate.aero_acceleration(&n, 1.0, 1e160)),
+        "speed"
+    );
+    assert_eq!(
+        invalid_name(plate.aero_acceleration(&n, 1e160, 7.5e3)),
+        "density"
+    );
+    let a = plate.aero_acceleration(&n, 1e3, 1e6).unwrap();
+    assert!(a.iter().all(|x| x.is_finite()));
+}

@@ -112,14 +112,9 @@ pub struct TensorAero {
 
 /// Checks density and relative velocity; returns (ρv², t̂).
 fn flow(density: f64, velocity: &Vec3) -> Result<(f64, Vec3)> {
-    if !(density.is_finite() && density >= 0.0) {
-        return Err(SailError::invalid(
-            "density",
-            "a finite density ≥ 0 kg/m³",
-            density,
-        ));
-    }
+    check::density("density", density)?;
     finite_vec("velocity", velocity)?;
+    check::speed("velocity", crate::math::norm_scaled(velocity))?;
     let v = velocity.norm();
     if v.is_nan() || v <= 0.0 {
         return Err(SailError::invalid(

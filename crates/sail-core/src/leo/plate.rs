@@ -55,7 +55,7 @@ impl FlatPlate {
     /// [`crate::SailError::InvalidArgument`] naming `normal` (zero, not finite), `density` (not finite,
     /// < 0) or `speed` (not finite, < 0).
     pub fn aero_acceleration(&self, normal: &Vec3, density: f64, speed: f64) -> Result<Vec3> {
-        check::non_negative("speed", speed, "m/s")?;
+        check::speed("speed", speed)?;
         if speed == 0.0 {
             check_density(density)?;
             check::unit("normal", normal)?;
@@ -80,7 +80,7 @@ impl FlatPlate {
         check_density(density)?;
         let n = check::unit("normal", normal)?;
         finite_vec("velocity", velocity)?;
-        let v = velocity.norm();
+        let v = check::speed("velocity", crate::math::norm_scaled(velocity))?;
         if v == 0.0 {
             return Ok(Vec3::zeros());
         }
@@ -105,5 +105,5 @@ impl FlatPlate {
 }
 
 fn check_density(density: f64) -> Result<f64> {
-    check::non_negative("density", density, "kg/m³")
+    check::density("density", density)
 }

@@ -68,7 +68,7 @@ pub fn circular_billowed_quadrature(
 /// [`SailError::InvalidArgument`] naming `radius` (finite, > 0) or `alpha_max` (finite,
 /// |α| ≤ 10).
 pub fn check(radius_m: f64, alpha_max: f64) -> Result<()> {
-    check::positive("radius", radius_m, "m")?;
+    check::length("radius", radius_m)?;
     if !(alpha_max.is_finite() && alpha_max.abs() <= 10.0) {
         return Err(SailError::invalid(
             "alpha_max",

@@ -12,8 +12,8 @@ use crate::tensors::SailTensors;
 /// # Errors
 /// [`SailError::InvalidArgument`] for a non-positive or non-finite side or a non-finite centre.
 pub fn flat_rectangle(width_m: f64, height_m: f64, centre: Vec3) -> Result<SailTensors> {
-    check::positive("width_m", width_m, "m")?;
-    check::positive("height_m", height_m, "m")?;
+    check::length("width_m", width_m)?;
+    check::length("height_m", height_m)?;
     check::finite_vec("centre", &centre)?;
     SailTensors::from_facets(FacetSet {
         normals: vec![Vec3::z()],
@@ -36,7 +36,7 @@ pub fn flat_rectangle(width_m: f64, height_m: f64, centre: Vec3) -> Result<SailT
 /// # Errors
 /// [`SailError::InvalidArgument`] naming `area_m2` if it is not finite and positive.
 pub fn flat_plate(area_m2: f64) -> Result<SailTensors> {
-    check::positive("area_m2", area_m2, "m²")?;
+    check::area("area_m2", area_m2)?;
     let side = area_m2.sqrt();
     flat_rectangle(side, side, Vec3::zeros())
 }

@@ -8,7 +8,7 @@ use std::path::Path;
 
 /// Vertex coordinates are limited to this magnitude so that the moment tensors (position ×
 /// area, ~coordinate³) stay finite.
-pub const MAX_COORDINATE_M: f64 = 1e100;
+pub const MAX_COORDINATE_M: f64 = crate::check::LENGTH_RANGE_M.1;
 
 /// A triangle mesh of the sail surface. The facet normal is `(v1 − v0) × (v2 − v0)` normalised:
 /// counter-clockwise winding seen from the Sun gives the sun-facing normal.

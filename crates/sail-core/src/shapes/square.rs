@@ -31,8 +31,15 @@ impl Quadrant {
             return (0.0, 0.0);
         }
         let rad = (h * h + d * d) / (2.0 * d);
-        let s = (rad * rad - y * y).sqrt();
-        ((rad - d) - s, y / s)
+        if (rad * rad).is_finite() {
+            let s = (rad * rad - y * y).sqrt();
+            return ((rad - d) - s, y / s);
+        }
+        // a billow so small that rad² overflows: with u = y/rad, rad − s = y²/(rad(1 + √(1 − u²)))
+        // and the slope y/s = u/√(1 − u²), neither of which overflows
+        let u = y / rad;
+        let c = (1.0 - u * u).sqrt();
+        (y * (y / rad) / (1.0 + c) - d, u / c)
     }
 }
 
@@ -55,7 +62,7 @@ impl ParametricSurface for Quadrant {
 }
 
 fn check_square(side_m: f64, billow: f64) -> Result<()> {
-    check::positive("side", side_m, "m")?;
+    check::length("side", side_m)?;
     if !(billow.is_finite() && (0.0..0.5).contains(&billow)) {
         return Err(SailError::invalid(
             "billow",
