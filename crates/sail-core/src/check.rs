@@ -12,7 +12,12 @@
 //! | spacecraft mass | [1e-6, 1e9] kg ([`MASS_RANGE_KG`]) | [`mass`] |
 //! | gravitational parameter μ | (0, 1e22] m³/s² ([`MAX_MU_M3_S2`]) | [`mu`] |
 //! | optical ρ, s, B_f, B_b, ε_f, ε_b | [0, 1] each, ε_f + ε_b > 0 | [`crate::Optics::new`] |
-//! | distance from the Sun | above the solar radius | [`crate::SolarPressure::pressure`] |
+//! | sail lengths (sides, radii, vertex coordinates) | [1e-6, 1e7] m ([`LENGTH_RANGE_M`]) | [`length`] |
+//! | sail areas | [1e-12, 1e14] m² ([`AREA_RANGE_M2`]) | [`area`] |
+//! | distance from the Sun | above the solar radius, ≤ 1e14 m | [`crate::SolarPressure::pressure`] |
+//! | orbit radii of initial states | [1e3, 1e14] m ([`DISTANCE_RANGE_M`]) | [`distance`] |
+//! | speeds (flow, initial states) | [0, 1e6] m/s ([`MAX_SPEED_M_S`]) | [`speed`] |
+//! | air density | [0, 1e3] kg/m³ ([`MAX_DENSITY_KG_M3`]) | [`density`] |
 //! | quadrature nodes | 1 to 4096 per parameter, ≤ 2²² in all; ≤ 10⁵ edge samples | [`crate::shapes::parametric::check_quadrature`] |
 //! | parametric mesh cells | ≤ 2²² | [`crate::shapes::parametric::mesh`] |
 //! | mesh files | regular files of ≤ 1 GiB | [`crate::shapes::TriangleMesh::from_obj`], [`crate::shapes::TriangleMesh::from_stl`] |
