@@ -36,7 +36,7 @@
 //! | leaf | [`angles`] | Sun direction from the sun-line and cone angles (eq 73), gnomonic coordinates |
 //! | sail | [`optics`] | optical parameters (ρ, s, B_f, B_b, ε_f, ε_b) and the coefficients a1–a3 |
 //! | sail | [`pressure`] | solar radiation pressure against distance: point source, finite disk (eq 3) |
-//! | sail | [`surface`] | what tensors remember of their surface: facets, normal sets, regions |
+//! | sail | [`surface`] | what tensors remember of their surface: facets, normal sets, regions, the bounding cones of the validity test |
 //! | sail | [`tensors`] | J1, J2, J3, K2, K3, L and their rotation, translation and sum |
 //! | sail | [`shapes`] | tensors from meshes, parametric surfaces, flat plates, the square and circular sails |
 //! | sail | [`evaluation`] | force and moment by the tensor route and by the facet sum, side by side |
@@ -89,7 +89,7 @@ pub use optics::Optics;
 pub use pressure::{SolarPressure, AU_M, P_1AU_N_M2, R_SUN_M};
 pub use sail::{ForceMoment, Sail, SailPart, Validity};
 pub use shapes::TriangleMesh;
-pub use surface::{FacetSet, NormalSet, Region};
+pub use surface::{FacetSet, NormalBound, NormalSet, Region};
 pub use tensors::SailTensors;
 
 /// The README's Rust example, run as a doctest.

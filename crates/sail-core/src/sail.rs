@@ -8,6 +8,7 @@ use crate::evaluation::{facet_sum, tensor_force_moment};
 use crate::math::Vec3;
 use crate::optics::Optics;
 use crate::pressure::SolarPressure;
+use crate::surface::NormalBound;
 use crate::tensors::SailTensors;
 
 /// Tensors with the optics of the film they describe (one optics group).
@@ -49,6 +50,13 @@ pub struct ForceMoment {
 pub struct Sail {
     parts: Vec<SailPart>,
     pressure: SolarPressure,
+    /// One cone containing the normals of every region of every part (the one-dot test).
+    bound: NormalBound,
+}
+
+/// The merged bound of every region of every part.
+fn bound_of(parts: &[SailPart]) -> NormalBound {
+    NormalBound::merged(parts.iter().flat_map(|p| p.tensors.region_bounds()))
 }
 
 impl Sail {
@@ -80,7 +88,11 @@ impl Sail {
                 })
             })
             .collect::<Result<Vec<_>>>()?;
-        Ok(Sail { parts, pressure })
+        Ok(Sail {
+            bound: bound_of(&parts),
+            parts,
+            pressure,
+        })
     }
 
     /// The same sail with another pressure model.
@@ -97,6 +109,12 @@ impl Sail {
     /// The pressure model.
     pub fn pressure(&self) -> SolarPressure {
         self.pressure
+    }
+
+    /// A cone containing the normals of every part: where it proves r̂ lit, the tensor model
+    /// is valid (see [`NormalBound`]).
+    pub fn normal_bound(&self) -> NormalBound {
+        self.bound
     }
 
     /// The moment reference point shared by all parts, body frame, m.
@@ -119,7 +137,9 @@ impl Sail {
     ) -> Result<ForceMoment> {
         let r = check::unit("r_hat", r_hat)?;
         let p = self.pressure.pressure(distance_m)?;
-        if validity == Validity::Error {
+        // r is normalised once; only where the merged cone does not decide is the exact count
+        // made, as `ensure_lit` always made it (from r, normalised again by each part)
+        if validity == Validity::Error && !self.bound.proves_lit(&r) {
             self.ensure_lit(&r)?;
         }
         let mut out = ForceMoment {
@@ -194,10 +214,16 @@ impl Sail {
     /// # Errors
     /// [`SailError::InvalidArgument`] for a zero or non-finite `r_hat`.
     pub fn back_lit_count(&self, r_hat: &Vec3) -> Result<usize> {
-        self.parts
+        // the same normalisation (and error) as each part's
+        let r = check::unit("r_hat", r_hat)?;
+        if self.bound.proves_lit(&r) {
+            return Ok(0);
+        }
+        Ok(self
+            .parts
             .iter()
-            .map(|p| p.tensors.back_lit_count(r_hat))
-            .sum()
+            .map(|p| p.tensors.back_lit_count_unit(&r))
+            .sum())
     }
 
     /// `Ok(())` when the tensor model is valid for `r_hat`, else [`SailError::NotLit`] with
@@ -298,9 +324,11 @@ impl Sail {
                 })
             })
             .collect::<Result<Vec<_>>>()?;
+        // the reduced moments keep every region, so the bound is unchanged
         Ok(Sail {
             parts,
             pressure: self.pressure,
+            bound: self.bound,
         })
     }
 }

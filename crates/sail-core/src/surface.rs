@@ -1,8 +1,10 @@
 //! What a set of tensors remembers of its surface: enough to tell whether the tensor model is
 //! valid for a Sun direction (every facet lit from the front), and, where facets are kept, the
-//! data for the exact facet-by-facet sum.
+//! data for the exact facet-by-facet sum; and the bounding cones ([`NormalBound`]) that decide
+//! validity with one dot product wherever they can.
 
 use crate::math::{Mat3, Vec3};
+use std::f64::consts::FRAC_PI_2;
 use std::sync::Arc;
 
 /// A facet counts as back-lit when n̂·r̂ exceeds this (grazing facets contribute nothing).
@@ -107,7 +109,8 @@ impl NormalSet {
     }
 
     /// How many normals are lit from behind for the Sun direction `r_hat` (unit). A cone that
-    /// is not entirely facing the Sun counts as one.
+    /// is not entirely facing the Sun counts as one. This is the exact count; the tensors test
+    /// their [`NormalBound`]s first and make it only where those do not decide.
     pub fn count_back_lit(&self, r_hat: &Vec3) -> usize {
         match self {
             NormalSet::Cone { axis, half_angle } => {
@@ -150,6 +153,177 @@ impl NormalSet {
             },
         }
     }
+}
+
+/// Angle, radians, by which the one-dot test ([`NormalBound::proves_lit`]) keeps clear of the
+/// validity limit: it decides only when every normal is at least acos(tol) + this from r̂.
+/// Every rounding error of the test and of the exact count it stands for is ≲ 1e-14 in the
+/// cosine, and the margin buys ≥ 4e-12 there (see [`NormalBound`]).
+pub const BOUND_MARGIN: f64 = 1e-8;
+
+/// The widest bounding cone the one-dot test uses, radians: θ + acos(tol) + margin then stays
+/// 1e-3 below π, where sin ≥ 9e-4 turns the margin angle into a margin in the cosine.
+pub const MAX_BOUND_HALF_ANGLE: f64 = FRAC_PI_2 - 1e-3;
+
+/// Closed-form cones narrower than this (the flat disc, half-angle 0) get no bound: their exact
+/// test rests on sin(φ − θ) > 0, which rounding decides when both θ and π − φ vanish.
+const MIN_CONE_HALF_ANGLE: f64 = 1e-6;
+
+/// Added to every computed angle of a bound: covers the rounding of atan2, cross and dot
+/// products (a few 1e-16 rad).
+const ANGLE_SLACK: f64 = 1e-12;
+
+/// How far from unit length an axis or normal may be for a bound to be built on it (rotations
+/// are accepted to 1e-9, so normals drift by about that much per rotation).
+const UNIT_SLACK: f64 = 1e-6;
+
+/// A cone of directions (unit `axis`, half-angle θ) containing every normal of a region (or of
+/// several), kept with the threshold cos(θ + acos(tol) + margin) so that "every normal is lit"
+/// is decided by one dot product where the cone decides it.
+///
+/// **The threshold.** For r̂ at angle φ from the axis, the largest n̂·r̂ over the unit normals
+/// within θ of the axis is cos(max(φ − θ, 0)). With β = acos(tol) ∈ (0, π/2), "every n̂·r̂ ≤ tol"
+/// is cos(max(φ − θ, 0)) ≤ tol ⟺ max(φ − θ, 0) ≥ β ⟺ φ ≥ θ + β, and for θ + β ≤ π (φ ≤ π,
+/// cos decreasing on [0, π]) that is cos φ ≤ cos(θ + β), i.e. axis·r̂ ≤ cos(θ + β).
+///
+/// **The margin.** The test passes when fl(axis·r̂) ≤ T = fl(cos(θ + β + η)), η =
+/// [`BOUND_MARGIN`]. Both vectors are unit to a few ulps, so cos φ ≤ cos(θ + β + η) + 2e-15,
+/// while cos(θ + β + η/2) − cos(θ + β + η) ≥ (η/2)·sin(π − 9e-4) ≥ 4.5e-12 (θ ≤
+/// [`MAX_BOUND_HALF_ANGLE`]): hence φ > θ + β + η/2, and every normal is at least β + η/3 from
+/// r̂ (and from the ulp-different r̂ the exact count normalises again). Then
+/// - a finite set: n̂·r̂ ≤ cos(β + η/3) ≤ tol − 3.3e-9 < 0, so fl(n·r̂) ≤ tol for every
+///   normal (|n| within 1e-6 of 1), and [`NormalSet::count_back_lit`] is 0 whether or not its
+///   own cone pre-test passes;
+/// - a closed-form cone (θ ≥ 1e-6): ψ = φ − θ ∈ (β + η/3, π − θ], so sin ψ ≥ 9.9e-7 and
+///   cos ψ ≤ −3.3e-9, each far beyond the ≲ 3e-15 error of the exact test's
+///   `s cos θ − c sin θ > 0` and `c cos θ + s sin θ ≤ tol`: both hold, the count is 0.
+///
+/// A merged cone (axis A, half-angle Θ ≥ ∠(A, aᵢ) + θᵢ for every part i) contains each part's
+/// cone (triangle inequality on the sphere), so when it passes, ∠(aᵢ, r̂) ≥ ∠(A, r̂) − ∠(A, aᵢ)
+/// > θᵢ + β + η/2 for every part, and the same holds part by part.
+///
+/// A bound never decides "back-lit": where it does not pass, the exact count is made.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NormalBound {
+    axis: Vec3,
+    half_angle: f64,
+    threshold: f64,
+}
+
+impl NormalBound {
+    /// No normals at all: nothing can be back-lit, the test always passes.
+    fn empty() -> Self {
+        NormalBound {
+            axis: Vec3::zeros(),
+            half_angle: f64::NEG_INFINITY,
+            threshold: f64::INFINITY,
+        }
+    }
+
+    /// No usable cone: the test never passes.
+    fn unbounded() -> Self {
+        NormalBound {
+            axis: Vec3::zeros(),
+            half_angle: f64::INFINITY,
+            threshold: f64::NEG_INFINITY,
+        }
+    }
+
+    fn is_empty(&self) -> bool {
+        self.threshold == f64::INFINITY
+    }
+
+    /// The cone about unit `axis` of `half_angle` (unbounded when too wide or not finite).
+    fn cone(axis: Vec3, half_angle: f64) -> Self {
+        if !(half_angle.is_finite() && (0.0..=MAX_BOUND_HALF_ANGLE).contains(&half_angle)) {
+            return NormalBound::unbounded();
+        }
+        NormalBound {
+            axis,
+            half_angle,
+            threshold: (half_angle + LIT_TOLERANCE.acos() + BOUND_MARGIN).cos(),
+        }
+    }
+
+    /// The bound of one normal set, built on the normals themselves (a finite set: the cone
+    /// about their normalised sum through the farthest normal) or on the closed-form cone.
+    pub fn of_normals(set: &NormalSet) -> Self {
+        match set {
+            NormalSet::Cone { axis, half_angle } => {
+                let near_unit =
+                    axis.iter().all(|v| v.is_finite()) && (axis.norm() - 1.0).abs() <= UNIT_SLACK;
+                if !(near_unit && *half_angle >= MIN_CONE_HALF_ANGLE) {
+                    return NormalBound::unbounded();
+                }
+                NormalBound::cone(axis.normalize(), half_angle + ANGLE_SLACK)
+            }
+            NormalSet::Finite { normals, .. } => {
+                if normals.is_empty() {
+                    return NormalBound::empty();
+                }
+                let usable = normals.iter().all(|n| {
+                    n.iter().all(|v| v.is_finite()) && (n.norm() - 1.0).abs() <= UNIT_SLACK
+                });
+                let sum: Vec3 = normals.iter().sum();
+                let len = sum.norm();
+                if !(usable && len.is_finite() && len > 0.0) {
+                    return NormalBound::unbounded();
+                }
+                let axis = sum / len;
+                let half = normals
+                    .iter()
+                    .map(|n| angle_between(&axis, n))
+                    .fold(0.0_f64, f64::max);
+                NormalBound::cone(axis, half + ANGLE_SLACK)
+            }
+        }
+    }
+
+    /// One bound containing all of `bounds`: the cone about the normalised sum of their axes
+    /// through the farthest of their cones (unbounded if any is, empty if all are).
+    pub fn merged<'a>(bounds: impl IntoIterator<Item = &'a NormalBound>) -> Self {
+        let cones: Vec<&NormalBound> = bounds.into_iter().filter(|b| !b.is_empty()).collect();
+        if cones.is_empty() {
+            return NormalBound::empty();
+        }
+        if cones.iter().any(|b| b.half_angle().is_none()) {
+            return NormalBound::unbounded();
+        }
+        let sum: Vec3 = cones.iter().map(|b| b.axis).sum();
+        let len = sum.norm();
+        if !(len.is_finite() && len > 0.0) {
+            return NormalBound::unbounded();
+        }
+        let axis = sum / len;
+        let half = cones
+            .iter()
+            .map(|b| angle_between(&axis, &b.axis) + b.half_angle)
+            .fold(0.0_f64, f64::max);
+        NormalBound::cone(axis, half + ANGLE_SLACK)
+    }
+
+    /// `true` when the cone alone proves every normal lit (n̂·r̂ ≤ tol, and the exact count is
+    /// 0) for the unit Sun direction `r_hat` (unit to within 1e-14); `false` says nothing.
+    #[inline]
+    pub fn proves_lit(&self, r_hat: &Vec3) -> bool {
+        self.axis.dot(r_hat) <= self.threshold
+    }
+
+    /// The unit axis (zero for a bound without a cone).
+    pub fn axis(&self) -> Vec3 {
+        self.axis
+    }
+
+    /// The half-angle, radians, or `None` when there is no cone (no normals, or none usable).
+    pub fn half_angle(&self) -> Option<f64> {
+        self.half_angle.is_finite().then_some(self.half_angle)
+    }
+}
+
+/// The angle between two vectors, accurate near 0 (unlike acos) and independent of their
+/// lengths.
+fn angle_between(a: &Vec3, b: &Vec3) -> f64 {
+    a.cross(b).norm().atan2(a.dot(b))
 }
 
 /// One piece of surface behind a set of tensors: its normal set and, if kept, its facets.

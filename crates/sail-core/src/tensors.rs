@@ -5,7 +5,7 @@
 use crate::check;
 use crate::error::{Result, SailError};
 use crate::math::{skew, Mat3, Tensor3, Vec3};
-use crate::surface::{FacetSet, Region};
+use crate::surface::{FacetSet, NormalBound, Region};
 
 /// The surface-normal distribution integrals of a sail, with the moment tensors taken about
 /// [`SailTensors::reference_point`] (body frame). See the crate docs for index conventions.
@@ -26,6 +26,27 @@ pub struct SailTensors {
     /// The reference point R about which K2, K3 and L are taken, body frame, m.
     pub reference_point: Vec3,
     regions: Vec<Region>,
+    /// The bound of each region's normals, and one containing them all: the one-dot validity
+    /// test. Recomputed wherever the regions change (set, rotated, combined).
+    bounds: RegionBounds,
+}
+
+/// The bounds of a list of regions: one per region and their merger.
+#[derive(Debug, Clone, PartialEq)]
+struct RegionBounds {
+    each: Vec<NormalBound>,
+    all: NormalBound,
+}
+
+impl RegionBounds {
+    fn of(regions: &[Region]) -> Self {
+        let each: Vec<NormalBound> = regions
+            .iter()
+            .map(|r| NormalBound::of_normals(&r.normals))
+            .collect();
+        let all = NormalBound::merged(&each);
+        RegionBounds { each, all }
+    }
 }
 
 impl SailTensors {
@@ -54,6 +75,7 @@ impl SailTensors {
             k3,
             l,
             reference_point,
+            bounds: RegionBounds::of(&regions),
             regions,
         };
         t.check_finite()?;
@@ -126,7 +148,7 @@ impl SailTensors {
                 ));
             }
         }
-        let mut t = SailTensors::accumulate(
+        let t = SailTensors::accumulate(
             facets
                 .normals
                 .iter()
@@ -134,8 +156,7 @@ impl SailTensors {
                 .zip(&facets.centroids)
                 .map(|((n, a), c)| (*n, *a, *c)),
         );
-        t.regions = vec![Region::from_facets(facets)];
-        Ok(t)
+        Ok(t.with_regions(vec![Region::from_facets(facets)]))
     }
 
     /// Sums the integrands over weighted samples `(normal, weight, position)` about the origin,
@@ -165,6 +186,7 @@ impl SailTensors {
             l,
             reference_point: Vec3::zeros(),
             regions: Vec::new(),
+            bounds: RegionBounds::of(&[]),
         }
     }
 
@@ -180,8 +202,20 @@ impl SailTensors {
 
     /// Replaces the regions (for tensors assembled by hand or closed forms).
     pub fn with_regions(mut self, regions: Vec<Region>) -> Self {
+        self.bounds = RegionBounds::of(&regions);
         self.regions = regions;
         self
+    }
+
+    /// A cone containing the normals of every region: where it proves r̂ lit, so is every
+    /// facet (see [`NormalBound`]).
+    pub fn normal_bound(&self) -> NormalBound {
+        self.bounds.all
+    }
+
+    /// The bound of each region's normals, in the order of [`SailTensors::regions`].
+    pub fn region_bounds(&self) -> &[NormalBound] {
+        &self.bounds.each
     }
 
     /// `true` if every region keeps facets, so the exact facet sum is available.
@@ -197,11 +231,27 @@ impl SailTensors {
     /// [`SailError::InvalidArgument`] if `r_hat` is zero or not finite.
     pub fn back_lit_count(&self, r_hat: &Vec3) -> Result<usize> {
         let r = check::unit("r_hat", r_hat)?;
-        Ok(self
-            .regions
+        Ok(self.back_lit_count_unit(&r))
+    }
+
+    /// [`SailTensors::back_lit_count`] for a unit `r`: the bounds first, the exact per-region
+    /// count ([`crate::NormalSet::count_back_lit`]) only where they do not decide. A bound that
+    /// passes proves that count 0, so the result is the exact count for every `r`.
+    pub(crate) fn back_lit_count_unit(&self, r: &Vec3) -> usize {
+        if self.bounds.all.proves_lit(r) {
+            return 0;
+        }
+        self.regions
             .iter()
-            .map(|g| g.normals.count_back_lit(&r))
-            .sum())
+            .zip(&self.bounds.each)
+            .map(|(g, b)| {
+                if b.proves_lit(r) {
+                    0
+                } else {
+                    g.normals.count_back_lit(r)
+                }
+            })
+            .sum()
     }
 
     /// `true` when the tensor model is valid for `r_hat` (no back-lit facet). Tensors without
@@ -241,6 +291,7 @@ impl SailTensors {
         check::finite_vec("offset", offset)?;
         let mut t = self.about(&(self.reference_point - offset))?;
         t.reference_point = self.reference_point;
+        // translation moves facets, not normals: the bounds (cloned by `about`) still hold
         t.regions = self.regions.iter().map(|r| r.translated(offset)).collect();
         Ok(t)
     }
@@ -261,8 +312,10 @@ impl SailTensors {
             k3: self.k3.rotated(q),
             l: q * self.l * q.transpose(),
             reference_point: q * self.reference_point,
-            regions: self.regions.iter().map(|r| r.rotated(q)).collect(),
-        })
+            regions: Vec::new(),
+            bounds: RegionBounds::of(&[]),
+        }
+        .with_regions(self.regions.iter().map(|r| r.rotated(q)).collect()))
     }
 
     /// The tensors of the union of two surfaces (they must not overlap), about this one's
@@ -274,6 +327,12 @@ impl SailTensors {
         let o = other.about(&self.reference_point)?;
         let mut regions = self.regions.clone();
         regions.extend(o.regions.iter().cloned());
+        let mut each = self.bounds.each.clone();
+        each.extend(o.bounds.each.iter().copied());
+        let bounds = RegionBounds {
+            all: NormalBound::merged(&each),
+            each,
+        };
         Ok(SailTensors {
             j1: self.j1 + o.j1,
             j2: self.j2 + o.j2,
@@ -283,6 +342,7 @@ impl SailTensors {
             l: self.l + o.l,
             reference_point: self.reference_point,
             regions,
+            bounds,
         })
     }
 }
