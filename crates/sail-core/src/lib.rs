@@ -41,6 +41,7 @@
 //! | sail | [`shapes`] | tensors from meshes, parametric surfaces, flat plates, the square and circular sails |
 //! | sail | [`evaluation`] | force and moment by the tensor route and by the facet sum, side by side |
 //! | sail | [`sail`] | [`Sail`]: parts with optics, a pressure model and the validity policy |
+//! | sail | [`state`] | the serialized form (serde), read back through the constructors' checks; versioned JSON documents |
 //! | sail | [`centres`] | generalized centres of pressure and the 9-constant moment (§II) |
 //! | sail | [`partials`] | analytic partial derivatives of force and moment (§III) |
 //! | orbit | [`orbit`] | two-body state, Keplerian and equinoctial elements, frames, Gauss' equations |
@@ -78,6 +79,7 @@ pub mod pressure;
 pub mod propagation;
 pub mod sail;
 pub mod shapes;
+pub mod state;
 pub mod steering;
 pub mod surface;
 pub mod tensors;

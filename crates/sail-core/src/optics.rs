@@ -7,7 +7,9 @@ use crate::error::{Result, SailError};
 /// `rho` is the reflectivity ρ, `s` the specular fraction, `b_front`/`b_back` the Lambertian
 /// coefficients B_f/B_b and `eps_front`/`eps_back` the emissivities ε_f/ε_b of the front
 /// (sun-facing) and back surfaces.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Serialized as its six fields; deserialized through [`Optics::new`]'s checks
+/// ([`crate::state`]).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Optics {
     /// Reflectivity ρ, 0 ≤ ρ ≤ 1.
     pub rho: f64,

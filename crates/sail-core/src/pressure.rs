@@ -13,7 +13,11 @@ pub const P_1AU_N_M2: f64 = 4.56e-6;
 
 /// How the pressure varies with distance from the Sun. Both models return `p_1au_n_m2` at
 /// exactly 1 AU; they differ in shape (the finite disk matters only near the Sun).
-#[derive(Debug, Clone, Copy, PartialEq)]
+///
+/// Serialized as `{"kind": "point_source" | "finite_disk", "p_1au_n_m2": …}`; deserialized
+/// through the constructors' checks ([`crate::state`]).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
 pub enum SolarPressure {
     /// P(r) = P₁ (AU/r)².
     PointSource {

@@ -12,7 +12,7 @@ use crate::surface::NormalBound;
 use crate::tensors::SailTensors;
 
 /// Tensors with the optics of the film they describe (one optics group).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SailPart {
     /// The tensors.
     pub tensors: SailTensors,
@@ -46,11 +46,15 @@ pub struct ForceMoment {
 }
 
 /// A sail made of parts sharing one body frame and one moment reference point.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// Serialized as its parts and pressure model; deserialized through [`Sail::from_parts`]
+/// ([`crate::state`]).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Sail {
     parts: Vec<SailPart>,
     pressure: SolarPressure,
     /// One cone containing the normals of every region of every part (the one-dot test).
+    #[serde(skip_serializing)]
     bound: NormalBound,
 }
 
@@ -82,8 +86,14 @@ impl Sail {
             .into_iter()
             .map(|p| {
                 p.optics.validate()?;
+                // a part already about r0 is kept as it is (bit for bit, signs of zeros too)
+                let tensors = if p.tensors.reference_point == r0 {
+                    p.tensors
+                } else {
+                    p.tensors.about(&r0)?
+                };
                 Ok(SailPart {
-                    tensors: p.tensors.about(&r0)?,
+                    tensors,
                     optics: p.optics,
                 })
             })

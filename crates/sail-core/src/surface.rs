@@ -3,6 +3,7 @@
 //! data for the exact facet-by-facet sum; and the bounding cones ([`NormalBound`]) that decide
 //! validity with one dot product wherever they can.
 
+use crate::error::{Result, SailError};
 use crate::math::{Mat3, Vec3};
 use std::f64::consts::FRAC_PI_2;
 use std::sync::Arc;
@@ -11,7 +12,10 @@ use std::sync::Arc;
 pub const LIT_TOLERANCE: f64 = 1e-12;
 
 /// Flat surface elements: unit normal (sun-facing side), area and centroid, in the body frame.
-#[derive(Debug, Clone, PartialEq, Default)]
+///
+/// Serialized as its four fields; deserialized with the checks of
+/// [`crate::SailTensors::from_facets`] ([`crate::state`]).
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
 pub struct FacetSet {
     /// Unit normals of the sun-facing side.
     pub normals: Vec<Vec3>,
@@ -35,6 +39,50 @@ impl FacetSet {
         self.normals.is_empty()
     }
 
+    /// `Ok` when the arrays have equal, non-zero lengths and every normal is finite and unit
+    /// (to `unit_tolerance`), every area finite and > 0, every centroid finite; errors name
+    /// `name` and the entry, e.g. `facets.areas[3]`.
+    pub(crate) fn check(&self, name: &str, unit_tolerance: f64) -> Result<()> {
+        let n = self.normals.len();
+        if n == 0 || self.areas.len() != n || self.centroids.len() != n {
+            return Err(SailError::invalid(
+                name,
+                "equal, non-zero numbers of normals, areas and centroids",
+                (n, self.areas.len(), self.centroids.len()),
+            ));
+        }
+        for (idx, ((nrm, a), c)) in self
+            .normals
+            .iter()
+            .zip(&self.areas)
+            .zip(&self.centroids)
+            .enumerate()
+        {
+            if !(nrm.iter().all(|v| v.is_finite()) && (nrm.norm() - 1.0).abs() < unit_tolerance) {
+                return Err(SailError::invalid(
+                    format!("{name}.normals[{idx}]"),
+                    "a finite unit vector",
+                    [nrm.x, nrm.y, nrm.z],
+                ));
+            }
+            if !(a.is_finite() && *a > 0.0) {
+                return Err(SailError::invalid(
+                    format!("{name}.areas[{idx}]"),
+                    "a finite area > 0",
+                    a,
+                ));
+            }
+            if !c.iter().all(|v| v.is_finite()) {
+                return Err(SailError::invalid(
+                    format!("{name}.centroids[{idx}]"),
+                    "a finite point",
+                    [c.x, c.y, c.z],
+                ));
+            }
+        }
+        Ok(())
+    }
+
     fn rotated(&self, q: &Mat3) -> Self {
         FacetSet {
             normals: self.normals.iter().map(|n| q * n).collect(),
@@ -54,7 +102,12 @@ impl FacetSet {
 
 /// The set of unit normals a surface has, in a form that answers "is every normal facing
 /// away from r̂?" exactly.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// Serialized as `{"kind": "cone", "axis", "half_angle"}` or `{"kind": "finite", "normals",
+/// "bound_axis", "bound_half_angle"}` (the sine and cosine are recomputed); deserialized with
+/// every invariant checked ([`crate::state`]).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
 pub enum NormalSet {
     /// Every unit normal within `half_angle` of `axis`, and only those (a paraboloid of
     /// revolution: the billowed circular sail).
@@ -73,6 +126,7 @@ pub enum NormalSet {
         /// Half-angle of that cone, radians (may exceed π/2, then the pre-test never passes).
         bound_half_angle: f64,
         /// (sin, cos) of `bound_half_angle`, kept so the pre-test needs no trigonometry.
+        #[serde(skip_serializing)]
         bound_sin_cos: (f64, f64),
     },
 }
@@ -327,7 +381,7 @@ fn angle_between(a: &Vec3, b: &Vec3) -> f64 {
 }
 
 /// One piece of surface behind a set of tensors: its normal set and, if kept, its facets.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Region {
     /// The normals, for the validity test.
     pub normals: NormalSet,

@@ -9,7 +9,10 @@ use crate::surface::{FacetSet, NormalBound, Region};
 
 /// The surface-normal distribution integrals of a sail, with the moment tensors taken about
 /// [`SailTensors::reference_point`] (body frame). See the crate docs for index conventions.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// Serialized as the tensors, the reference point and the regions; deserialized through
+/// [`SailTensors::from_parts`] with every region checked ([`crate::state`]).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SailTensors {
     /// J1_i = ∫ n_i dA, m².
     pub j1: Vec3,
@@ -28,6 +31,7 @@ pub struct SailTensors {
     regions: Vec<Region>,
     /// The bound of each region's normals, and one containing them all: the one-dot validity
     /// test. Recomputed wherever the regions change (set, rotated, combined).
+    #[serde(skip_serializing)]
     bounds: RegionBounds,
 }
 
@@ -111,43 +115,7 @@ impl SailTensors {
     /// [`SailError::InvalidArgument`] if the facet arrays differ in length, are empty, or hold
     /// a non-unit normal, a non-positive area or a non-finite value.
     pub fn from_facets(facets: FacetSet) -> Result<Self> {
-        let n = facets.normals.len();
-        if n == 0 || facets.areas.len() != n || facets.centroids.len() != n {
-            return Err(SailError::invalid(
-                "facets",
-                "equal, non-zero numbers of normals, areas and centroids",
-                (n, facets.areas.len(), facets.centroids.len()),
-            ));
-        }
-        for (idx, ((nrm, a), c)) in facets
-            .normals
-            .iter()
-            .zip(&facets.areas)
-            .zip(&facets.centroids)
-            .enumerate()
-        {
-            if !(nrm.iter().all(|v| v.is_finite()) && (nrm.norm() - 1.0).abs() < 1e-9) {
-                return Err(SailError::invalid(
-                    format!("facets.normals[{idx}]"),
-                    "a finite unit vector",
-                    [nrm.x, nrm.y, nrm.z],
-                ));
-            }
-            if !(a.is_finite() && *a > 0.0) {
-                return Err(SailError::invalid(
-                    format!("facets.areas[{idx}]"),
-                    "a finite area > 0",
-                    a,
-                ));
-            }
-            if !c.iter().all(|v| v.is_finite()) {
-                return Err(SailError::invalid(
-                    format!("facets.centroids[{idx}]"),
-                    "a finite point",
-                    [c.x, c.y, c.z],
-                ));
-            }
-        }
+        facets.check("facets", 1e-9)?;
         let t = SailTensors::accumulate(
             facets
                 .normals

@@ -6,6 +6,7 @@ mod errors;
 mod guidance;
 mod leo;
 mod optics;
+mod pickle;
 mod propagation;
 mod results;
 mod sail;

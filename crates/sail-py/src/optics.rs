@@ -5,9 +5,6 @@ use crate::errors::IntoPy;
 use pyo3::prelude::*;
 use sail_core as core;
 
-/// The six constructor arguments of `Optics`, for pickling.
-type OpticsArgs = (f64, f64, f64, f64, f64, f64);
-
 /// Optical properties of the sail film (McInnes' non-ideal model).
 #[pyclass(module = "solarsail._native", name = "Optics", frozen, from_py_object)]
 #[derive(Clone)]
@@ -88,13 +85,19 @@ impl Optics {
     fn __eq__(&self, other: &Optics) -> bool {
         self.inner == other.inner
     }
-    /// Pickle support: rebuilt from its six fields.
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, OpticsArgs)> {
-        let o = slf.get().inner;
-        Ok((
-            slf.get_type().into_any(),
-            (o.rho, o.s, o.b_front, o.b_back, o.eps_front, o.eps_back),
-        ))
+    /// Pickle support: the core's JSON document of the optics.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let state = slf.get().inner.to_json().py()?;
+        Ok((slf.get_type().getattr("_from_state")?, (state,)))
+    }
+
+    /// Rebuilds optics from the state of `__reduce__`, checked by the core.
+    #[staticmethod]
+    fn _from_state(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let text = crate::pickle::state_text(state)?;
+        Ok(Optics {
+            inner: core::Optics::from_json(&text).py()?,
+        })
     }
 
     fn __repr__(&self) -> String {
@@ -170,10 +173,19 @@ impl SolarPressure {
         self.map(py, distance_m, |r| self.inner.derivative(r))
     }
 
-    /// Pickle support: rebuilt by its constructor.
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (f64,))> {
-        let me = slf.get();
-        Ok((slf.get_type().getattr(me.kind())?, (me.inner.p_1au_n_m2(),)))
+    /// Pickle support: the core's JSON document of the pressure model.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let state = slf.get().inner.to_json().py()?;
+        Ok((slf.get_type().getattr("_from_state")?, (state,)))
+    }
+
+    /// Rebuilds a pressure model from the state of `__reduce__`, checked by the core.
+    #[staticmethod]
+    fn _from_state(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let text = crate::pickle::state_text(state)?;
+        Ok(SolarPressure {
+            inner: core::SolarPressure::from_json(&text).py()?,
+        })
     }
 
     fn __repr__(&self) -> String {

@@ -421,19 +421,19 @@ impl Sail {
         })
     }
 
-    /// Pickle support: rebuilt from its parts and pressure model.
-    #[allow(clippy::type_complexity)]
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(
-        Bound<'py, PyAny>,
-        (Vec<(SailTensors, Optics)>, SolarPressure),
-    )> {
-        let me = slf.get();
-        Ok((
-            slf.get_type().getattr("from_parts")?,
-            (me.parts(), me.pressure()),
-        ))
+    /// Pickle support: the core's JSON document of the sail (parts and pressure model).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let state = slf.get().inner.to_json().py()?;
+        Ok((slf.get_type().getattr("_from_state")?, (state,)))
+    }
+
+    /// Rebuilds a sail from the state of `__reduce__`, checked by the core.
+    #[staticmethod]
+    fn _from_state(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let text = crate::pickle::state_text(state)?;
+        Ok(Sail {
+            inner: core::Sail::from_json(&text).py()?,
+        })
     }
 
     fn __repr__(&self) -> String {

@@ -1,11 +1,10 @@
 //! `SailTensors` and `CentresOfPressure`.
 
 use crate::convert::{
-    labels, mat_out, matrix, t3_out, tensor3, triangles, vec_out, vecs_out, vector, vectors,
+    labels, mat_out, matrix, t3_out, tensor3, triangles, vec_out, vector, vectors,
 };
 use crate::errors::{invalid, IntoPy};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
 use sail_core as core;
 use sail_core::Vec3;
 
@@ -336,129 +335,17 @@ impl SailTensors {
         Ok(mat_out(py, &t.slice_last(k)))
     }
 
-    /// Pickle support: the tensors, reference point and regions (normal sets and facets).
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
-        let py = slf.py();
-        let t = &slf.get().inner;
-        let d = PyDict::new(py);
-        d.set_item("j1", vec_out(py, &t.j1))?;
-        d.set_item("j2", mat_out(py, &t.j2))?;
-        d.set_item("j3", t3_out(py, &t.j3))?;
-        d.set_item("k2", mat_out(py, &t.k2))?;
-        d.set_item("k3", t3_out(py, &t.k3))?;
-        d.set_item("l", mat_out(py, &t.l))?;
-        d.set_item("reference_point", vec_out(py, &t.reference_point))?;
-        let regions = PyList::empty(py);
-        for r in t.regions() {
-            let rd = PyDict::new(py);
-            match &r.normals {
-                core::NormalSet::Cone { axis, half_angle } => {
-                    rd.set_item("kind", "cone")?;
-                    rd.set_item("axis", vec_out(py, axis))?;
-                    rd.set_item("half_angle", *half_angle)?;
-                }
-                core::NormalSet::Finite { normals, .. } => {
-                    rd.set_item("kind", "finite")?;
-                    rd.set_item("normals", vecs_out(py, normals, false))?;
-                }
-            }
-            match &r.facets {
-                Some(f) => {
-                    let fd = PyDict::new(py);
-                    fd.set_item("normals", vecs_out(py, &f.normals, false))?;
-                    fd.set_item(
-                        "areas",
-                        numpy::IntoPyArray::into_pyarray(
-                            numpy::ndarray::Array1::from_vec(f.areas.clone()),
-                            py,
-                        ),
-                    )?;
-                    fd.set_item("centroids", vecs_out(py, &f.centroids, false))?;
-                    fd.set_item("exact", f.exact)?;
-                    rd.set_item("facets", fd)?;
-                }
-                None => rd.set_item("facets", py.None())?,
-            }
-            regions.append(rd)?;
-        }
-        d.set_item("regions", regions)?;
-        Ok((slf.get_type().getattr("_from_state")?, (d,)))
+    /// Pickle support: the core's JSON document of the tensors (with regions and facets).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let state = slf.get().inner.to_json().py()?;
+        Ok((slf.get_type().getattr("_from_state")?, (state,)))
     }
 
-    /// Rebuilds tensors from the state of `__reduce__` (pickle support).
+    /// Rebuilds tensors from the state of `__reduce__`, checked by the core.
     #[staticmethod]
-    fn _from_state(state: &Bound<'_, PyDict>) -> PyResult<Self> {
-        let get = |k: &str| -> PyResult<Bound<'_, PyAny>> {
-            state
-                .get_item(k)?
-                .ok_or_else(|| invalid("state", "a SailTensors pickle state", format!("no `{k}`")))
-        };
-        let mut regions = Vec::new();
-        for rd in get("regions")?
-            .cast_into::<PyList>()
-            .map_err(|_| invalid("state", "a list of regions", "another type"))?
-            .iter()
-        {
-            let rd = rd
-                .cast_into::<PyDict>()
-                .map_err(|_| invalid("state", "region dicts", "another type"))?;
-            let item = |k: &str| -> PyResult<Bound<'_, PyAny>> {
-                rd.get_item(k)?
-                    .ok_or_else(|| invalid("state", "a region", format!("no `{k}`")))
-            };
-            let kind: String = item("kind")?.extract()?;
-            let normals = match kind.as_str() {
-                "cone" => core::NormalSet::Cone {
-                    axis: vector(&item("axis")?, "axis")?,
-                    half_angle: item("half_angle")?.extract()?,
-                },
-                "finite" => core::NormalSet::finite(vectors(&item("normals")?, "normals")?.0),
-                other => {
-                    return Err(invalid(
-                        "state",
-                        "region kind \"cone\" or \"finite\"",
-                        other,
-                    ))
-                }
-            };
-            let f = item("facets")?;
-            let facets = if f.is_none() {
-                None
-            } else {
-                let fd = f
-                    .cast_into::<PyDict>()
-                    .map_err(|_| invalid("state", "a facets dict", "another type"))?;
-                let fi = |k: &str| -> PyResult<Bound<'_, PyAny>> {
-                    fd.get_item(k)?
-                        .ok_or_else(|| invalid("state", "facets", format!("no `{k}`")))
-                };
-                Some(std::sync::Arc::new(core::FacetSet {
-                    normals: vectors(&fi("normals")?, "normals")?.0,
-                    areas: crate::convert::f64_array(&fi("areas")?, "areas")?
-                        .iter()
-                        .copied()
-                        .collect(),
-                    centroids: vectors(&fi("centroids")?, "centroids")?.0,
-                    exact: fi("exact")?.extract()?,
-                }))
-            };
-            regions.push(core::Region { normals, facets });
-        }
-        Ok(wrap(
-            core::SailTensors::from_parts(
-                vector(&get("j1")?, "j1")?,
-                matrix(&get("j2")?, "j2")?,
-                tensor3(&get("j3")?, "j3")?,
-                matrix(&get("k2")?, "k2")?,
-                tensor3(&get("k3")?, "k3")?,
-                matrix(&get("l")?, "l")?,
-                vector(&get("reference_point")?, "reference_point")?,
-                regions,
-            )
-            .py()?,
-        ))
+    fn _from_state(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let text = crate::pickle::state_text(state)?;
+        Ok(wrap(core::SailTensors::from_json(&text).py()?))
     }
 
     fn __repr__(&self) -> String {

@@ -4,7 +4,9 @@ use nalgebra::{Matrix3, Vector3};
 use std::ops::{Add, AddAssign, Mul, Sub};
 
 /// Dense 3×3×3 tensor, stored as `data[i][j][k]`.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+/// Serialized as the nested array `[[[T_000, T_001, T_002], …], …]` (`data` as it is).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(transparent)]
 pub struct Tensor3 {
     /// Entries, `data[i][j][k] = T_ijk`.
     pub data: [[[f64; 3]; 3]; 3],
