@@ -8,10 +8,11 @@ use crate::evaluation::{facet_sum, tensor_force_moment};
 use crate::math::Vec3;
 use crate::optics::Optics;
 use crate::pressure::SolarPressure;
+use crate::surface::NormalBound;
 use crate::tensors::SailTensors;
 
 /// Tensors with the optics of the film they describe (one optics group).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SailPart {
     /// The tensors.
     pub tensors: SailTensors,
@@ -45,10 +46,21 @@ pub struct ForceMoment {
 }
 
 /// A sail made of parts sharing one body frame and one moment reference point.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// Serialized as its parts and pressure model; deserialized through [`Sail::from_parts`]
+/// ([`crate::state`]).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Sail {
     parts: Vec<SailPart>,
     pressure: SolarPressure,
+    /// One cone containing the normals of every region of every part (the one-dot test).
+    #[serde(skip_serializing)]
+    bound: NormalBound,
+}
+
+/// The merged bound of every region of every part.
+fn bound_of(parts: &[SailPart]) -> NormalBound {
+    NormalBound::merged(parts.iter().flat_map(|p| p.tensors.region_bounds()))
 }
 
 impl Sail {
@@ -74,13 +86,23 @@ impl Sail {
             .into_iter()
             .map(|p| {
                 p.optics.validate()?;
+                // a part already about r0 is kept as it is (bit for bit, signs of zeros too)
+                let tensors = if p.tensors.reference_point == r0 {
+                    p.tensors
+                } else {
+                    p.tensors.about(&r0)?
+                };
                 Ok(SailPart {
-                    tensors: p.tensors.about(&r0)?,
+                    tensors,
                     optics: p.optics,
                 })
             })
             .collect::<Result<Vec<_>>>()?;
-        Ok(Sail { parts, pressure })
+        Ok(Sail {
+            bound: bound_of(&parts),
+            parts,
+            pressure,
+        })
     }
 
     /// The same sail with another pressure model.
@@ -97,6 +119,12 @@ impl Sail {
     /// The pressure model.
     pub fn pressure(&self) -> SolarPressure {
         self.pressure
+    }
+
+    /// A cone containing the normals of every part: where it proves r̂ lit, the tensor model
+    /// is valid (see [`NormalBound`]).
+    pub fn normal_bound(&self) -> NormalBound {
+        self.bound
     }
 
     /// The moment reference point shared by all parts, body frame, m.
@@ -119,7 +147,9 @@ impl Sail {
     ) -> Result<ForceMoment> {
         let r = check::unit("r_hat", r_hat)?;
         let p = self.pressure.pressure(distance_m)?;
-        if validity == Validity::Error {
+        // r is normalised once; only where the merged cone does not decide is the exact count
+        // made, as `ensure_lit` always made it (from r, normalised again by each part)
+        if validity == Validity::Error && !self.bound.proves_lit(&r) {
             self.ensure_lit(&r)?;
         }
         let mut out = ForceMoment {
@@ -194,10 +224,16 @@ impl Sail {
     /// # Errors
     /// [`SailError::InvalidArgument`] for a zero or non-finite `r_hat`.
     pub fn back_lit_count(&self, r_hat: &Vec3) -> Result<usize> {
-        self.parts
+        // the same normalisation (and error) as each part's
+        let r = check::unit("r_hat", r_hat)?;
+        if self.bound.proves_lit(&r) {
+            return Ok(0);
+        }
+        Ok(self
+            .parts
             .iter()
-            .map(|p| p.tensors.back_lit_count(r_hat))
-            .sum()
+            .map(|p| p.tensors.back_lit_count_unit(&r))
+            .sum())
     }
 
     /// `Ok(())` when the tensor model is valid for `r_hat`, else [`SailError::NotLit`] with
@@ -298,9 +334,11 @@ impl Sail {
                 })
             })
             .collect::<Result<Vec<_>>>()?;
+        // the reduced moments keep every region, so the bound is unchanged
         Ok(Sail {
             parts,
             pressure: self.pressure,
+            bound: self.bound,
         })
     }
 }
