@@ -137,8 +137,10 @@ pub enum NormalSet {
 fn cone_faces_away(axis: &Vec3, (sin_t, cos_t): (f64, f64), r_hat: &Vec3) -> bool {
     let c = axis.dot(r_hat);
     let s = axis.cross(r_hat).norm();
-    // φ > θ  ⟺  sin(φ − θ) > 0;  then max n·r̂ = cos(φ − θ)
-    s * cos_t - c * sin_t > 0.0 && c * cos_t + s * sin_t <= LIT_TOLERANCE
+    // φ ∈ [0, π] and θ ∈ [0, π/2): φ − θ ∈ (−π/2, π]. Where φ > θ the largest n·r̂ over the
+    // cone is cos(φ − θ); sin(φ − θ) ≥ 0 keeps φ − θ = π (r̂ exactly opposite the axis, where
+    // the sine vanishes) and the cosine test then excludes φ = θ
+    s * cos_t - c * sin_t >= 0.0 && c * cos_t + s * sin_t <= LIT_TOLERANCE
 }
 
 impl NormalSet {

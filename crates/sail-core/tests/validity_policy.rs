@@ -410,3 +410,14 @@ fn not_lit_counts_back_lit_facets_of_every_part() {
         other => panic!("expected NotLit, got {other:?}"),
     }
 }
+
+#[test]
+fn a_flat_cone_facing_the_sun_exactly_is_lit() {
+    // r̂ exactly opposite the cone axis (φ = π) with half-angle 0: every normal faces the Sun
+    let t = sail_core::shapes::circular_billowed(10.0, 0.0).unwrap();
+    let r = sail_core::Vec3::new(0.0, 0.0, -1.0);
+    assert_eq!(t.back_lit_count(&r).unwrap(), 0);
+    let sail = sail_core::Sail::new(t, sail_core::Optics::ideal()).unwrap();
+    let f = sail.force(&r, sail_core::AU_M).unwrap();
+    assert!((f.z + 2.0 * 4.56e-6 * std::f64::consts::PI * 100.0).abs() < 1e-15);
+}
