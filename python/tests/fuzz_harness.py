@@ -1,0 +1,1033 @@
+"""Generated-input ("hardening") harness for the whole public Python API of solarsail.
+
+Shared by python/tests/test_generated_inputs.py (the CI run) and scripts/fuzz_python.py (the
+long run). Three parts:
+
+* Recipes. A call is described by plain, picklable data, so that it can be sent to another
+  process and printed as a reproducer:
+  ``("call", target, receiver, args, kwargs)``: ``target`` is a public name ("julian_date",
+  "SailTensors.flat_plate", "Sail.force": a method, called on ``receiver``) or a helper of this
+  module ("h:rebuild"); receiver, args and kwargs may hold nested recipes, which run first.
+  ``("np", fn, args)`` is a numpy array built in the worker (``np.full((10**6, 3), 1.0)``),
+  ``("file", kind)`` a crafted mesh file, ``("fn", name)`` a function of this module (the
+  surfaces given to ``parametric_tensors``).
+* Isolation. Every call runs in a worker process (a persistent pool; a worker that dies or
+  hangs is killed and replaced) under RLIMIT_AS = 2 GiB and a wall-clock bound (10 s per
+  request), so an abort, a segfault, a hang or an out-of-memory is caught and named: before
+  each call the worker writes the call's reproducer to its stderr, and the parent reads the
+  last unfinished one when the worker dies or is killed.
+* The rules, checked in the worker for every call, nested or not (:func:`judge_exception`,
+  :func:`check_result`): no BaseException that is not an Exception (pyo3's PanicException);
+  a raised error is a ValueError (or TypeError, or OSError); a ValueError of the package names
+  one of the call's parameters in backticks (`r_hat`, `r_hat[3]`; a ModelValidityError or a
+  MeshFileError may name it bare or quote the path); no non-finite number anywhere in a result
+  (tuples, lists, arrays, result records, the properties of returned objects); a complex
+  argument with a non-zero imaginary part is refused, not cast; returned objects pickle and
+  come back equal; a SailTensors has area >= 0 and an Optics emissivities in [0, 1].
+"""
+
+from __future__ import annotations
+
+import ast
+import inspect
+import io
+import math
+import os
+import pickle
+import re
+import selectors
+import signal
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Optional
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+CALL_TIMEOUT_S = 10.0
+MEMORY_CAP_BYTES = 2 << 30
+
+# ---------------------------------------------------------------------------------------------
+# Recipes and their rendering as Python source
+# ---------------------------------------------------------------------------------------------
+
+
+def call(target: str, *args: Any, recv: Any = None, **kwargs: Any) -> tuple:
+    return ("call", target, recv, tuple(args), dict(kwargs))
+
+
+def lazy(fn: str, *args: Any) -> tuple:
+    return ("np", fn, tuple(args))
+
+
+def is_recipe(x: Any) -> bool:
+    return type(x) is tuple and len(x) >= 2 and x[0] in ("call", "np", "file", "fn")
+
+
+def _render_float(x: float) -> str:
+    if math.isnan(x):
+        return "float('nan')"
+    if math.isinf(x):
+        return "float('inf')" if x > 0 else "-float('inf')"
+    return repr(float(x))
+
+
+def _render_complex(z: complex) -> str:
+    return f"complex({_render_float(z.real)}, {_render_float(z.imag)})"
+
+
+def render(x: Any, limit: int = 400) -> str:
+    """Python source that rebuilds ``x`` (with ``import numpy as np, solarsail as ss`` and this
+    module imported as ``fuzz_harness``)."""
+    s = _render(x)
+    return s if len(s) <= limit * 4 else s[: limit * 4] + " ...<cut>"
+
+
+def _render(x: Any) -> str:
+    if is_recipe(x):
+        kind = x[0]
+        if kind == "call":
+            _, target, recv, args, kwargs = x
+            parts = [_render(a) for a in args] + [f"{k}={_render(v)}" for k, v in kwargs.items()]
+            inner = ", ".join(parts)
+            if target.startswith("h:"):
+                return f"fuzz_harness.{target[2:]}({inner})"
+            if recv is not None:
+                return f"{_render(recv)}.{target.split('.', 1)[1]}({inner})"
+            return f"ss.{target}({inner})"
+        if kind == "np":
+            return f"np.{x[1]}({', '.join(_render(a) for a in x[2])})"
+        if kind == "file":
+            return f"fuzz_harness.crafted_file({x[1]!r})"
+        if kind == "fn":
+            return f"fuzz_harness.{x[1]}"
+    if isinstance(x, bool) or x is None:
+        return repr(x)
+    if isinstance(x, np.ndarray):
+        return _render_array(x)
+    if isinstance(x, np.generic):
+        return f"np.{type(x).__name__}({_render(x.item())})"
+    if isinstance(x, float):
+        return _render_float(x)
+    if isinstance(x, complex):
+        return _render_complex(x)
+    if isinstance(x, (int, str, bytes)):
+        return repr(x)
+    if isinstance(x, list):
+        return "[" + ", ".join(_render(v) for v in x) + "]"
+    if isinstance(x, tuple):
+        body = ", ".join(_render(v) for v in x)
+        return f"({body},)" if len(x) == 1 else f"({body})"
+    if isinstance(x, dict):
+        return "{" + ", ".join(f"{_render(k)}: {_render(v)}" for k, v in x.items()) + "}"
+    if isinstance(x, Path):
+        return f"pathlib.Path({str(x)!r})"
+    if type(x) is object:
+        return "object()"
+    return f"<{type(x).__name__}>"
+
+
+def _render_array(a: np.ndarray) -> str:
+    if a.size > 64:
+        return f"<array shape={a.shape} dtype={a.dtype}>"
+
+    def rec(v: Any) -> str:
+        if isinstance(v, list):
+            return "[" + ", ".join(rec(e) for e in v) + "]"
+        return _render(v)
+
+    body = rec(a.tolist())
+    return f"np.array({body}, dtype={str(a.dtype)!r})" if a.dtype != object else f"np.array({body}, dtype=object)"
+
+
+# ---------------------------------------------------------------------------------------------
+# Crafted files and helper functions (run in the worker; importable for reproducers)
+# ---------------------------------------------------------------------------------------------
+
+_FILE_DIR: Optional[Path] = None
+
+_TINY_OBJ = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0.1\nf 1 2 3\nf 2 4 3\n"
+
+
+def _stl_binary(tris: list, count: Optional[int] = None) -> bytes:
+    out = io.BytesIO()
+    out.write(b"solid-less binary header".ljust(80, b" "))
+    out.write(struct.pack("<I", len(tris) if count is None else count))
+    for t in tris:
+        out.write(struct.pack("<3f", 0.0, 0.0, 1.0))
+        for v in t:
+            out.write(struct.pack("<3f", *v))
+        out.write(b"\0\0")
+    return out.getvalue()
+
+
+_TRI = [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)]
+
+FILES: dict = {
+    "valid_obj": _TINY_OBJ.encode(),
+    "valid_stl_ascii": (
+        b"solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+        b"endloop\nendfacet\nendsolid t\n"
+    ),
+    "valid_stl_binary": _stl_binary([_TRI, [(1.0, 0.0, 0.0), (1.0, 1.0, 0.0), (0.0, 1.0, 0.0)]]),
+    "empty": b"",
+    "garbage": bytes(range(256)) * 8,
+    "obj_no_faces": b"v 0 0 0\nv 1 0 0\nv 0 1 0\n",
+    "obj_bad_index": b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n",
+    "obj_zero_index": b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n",
+    "obj_negative_index": b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -3\n",
+    "obj_huge_index": b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 18446744073709551617\n",
+    "obj_nan_vertex": b"v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+    "obj_inf_vertex": b"v 1e400 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+    "obj_huge_vertex": b"v 1e300 0 0\nv -1e300 1e300 0\nv 0 1 1e300\nf 1 2 3\n",
+    "obj_degenerate": b"v 0 0 0\nv 0 0 0\nv 0 0 0\nf 1 2 3\n",
+    "obj_text": b"this is not a mesh\n\xff\xfe\x00 v f\n",
+    "obj_two_vertex_face": b"v 0 0 0\nv 1 0 0\nf 1 2\n",
+    "obj_polygon": b"v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n",
+    "stl_huge_count": _stl_binary([_TRI], count=2**32 - 1),
+    "stl_truncated": _stl_binary([_TRI, _TRI])[:120],
+    "stl_nan": _stl_binary([[(float("nan"), 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)]]),
+    "stl_ascii_bad": b"solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0\nendloop\nendfacet\n",
+    "stl_ascii_unterminated": b"solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n",
+}
+
+
+def crafted_file(kind: str) -> str:
+    """The path of a crafted mesh file (written once into a temporary folder)."""
+    global _FILE_DIR
+    if kind == "directory":
+        return tempfile.gettempdir()
+    if _FILE_DIR is None:
+        _FILE_DIR = Path(tempfile.mkdtemp(prefix="solarsail-fuzz-"))
+    ext = ".stl" if "stl" in kind else ".obj"
+    p = _FILE_DIR / f"{kind}{ext}"
+    if not p.exists():
+        p.write_bytes(FILES[kind])
+    return str(p)
+
+
+def rebuild(obj: Any, ops: list) -> Any:
+    """``obj``'s pickle (its ``__reduce__``) with the fields changed by ``ops`` (``("set", path,
+    value)`` or ``("del", path)``, a path of keys and indices into the reduce arguments), then
+    called as unpickling would."""
+    fn, args = obj.__reduce__()[:2]
+    args = _deep_copy(args)
+    for op in ops:
+        path = op[1]
+        holder = args
+        for key in path[:-1]:
+            holder = holder[key]
+        if op[0] == "set":
+            holder[path[-1]] = op[2]
+        else:
+            del holder[path[-1]]
+    return fn(*args)
+
+
+def _deep_copy(x: Any) -> Any:
+    if isinstance(x, dict):
+        return {k: _deep_copy(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_deep_copy(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return x.copy()
+    return x
+
+
+def reduce_of(obj: Any) -> Any:
+    """``obj.__reduce__()`` (to look at a pickle state)."""
+    return obj.__reduce__()
+
+
+def roundtrip_snapshot(obj: Any) -> tuple:
+    """(snapshot of obj, snapshot of pickle.loads(pickle.dumps(obj))) — raises if it does not
+    pickle."""
+    return snapshot(obj), snapshot(pickle.loads(pickle.dumps(obj)))
+
+
+def negated(obj: Any, name: str) -> np.ndarray:
+    return -np.asarray(getattr(obj, name))
+
+
+def attribute(obj: Any, name: str) -> Any:
+    return getattr(obj, name)
+
+
+def many_groups(n: int) -> tuple:
+    """(vertices, triangles, groups): n separate small triangles, each its own group."""
+    i = np.arange(n, dtype=float)
+    v = np.zeros((3 * n, 3))
+    v[0::3, 0] = i
+    v[1::3, 0] = i + 0.5
+    v[2::3, 0] = i
+    v[2::3, 1] = 0.5
+    t = np.arange(3 * n).reshape(n, 3)
+    return v, t, np.arange(n)
+
+
+def mesh_groups_call(n: int) -> Any:
+    import solarsail as ss
+
+    v, t, g = many_groups(n)
+    return ss.SailTensors.from_mesh_groups(v, t, g)
+
+
+# surfaces for parametric_tensors (module functions, so they pickle by reference)
+def surf_plane(u, v):
+    return np.stack([u, v, np.zeros_like(u)], axis=-1)
+
+
+def surf_dish(u, v):
+    return np.stack([u, v, 0.05 * (u * u + v * v)], axis=-1)
+
+
+def surf_nan(u, v):
+    return np.stack([u, v, np.full_like(u, np.nan)], axis=-1)
+
+
+def surf_huge(u, v):
+    return np.stack([1e300 * u, 1e300 * v, np.zeros_like(u)], axis=-1)
+
+
+def surf_tiny(u, v):
+    return np.stack([1e-300 * u, 1e-300 * v, np.zeros_like(u)], axis=-1)
+
+
+def surf_wrong_shape(u, v):
+    return np.stack([u, v], axis=-1)
+
+
+def surf_degenerate(u, v):
+    return np.stack([u, np.zeros_like(u), np.zeros_like(u)], axis=-1)
+
+
+def surf_raises(u, v):
+    raise ZeroDivisionError("surface callback failed")
+
+
+def surf_complex(u, v):
+    return np.stack([u + 1j, v, np.zeros_like(u)], axis=-1)
+
+
+def tangents_plane(u, v):
+    one, zero = np.ones_like(u), np.zeros_like(u)
+    return np.stack([one, zero, zero], -1), np.stack([zero, one, zero], -1)
+
+
+def tangents_nan(u, v):
+    n = np.full_like(u, np.nan)
+    return np.stack([n, n, n], -1), np.stack([n, n, n], -1)
+
+
+HELPERS = {
+    "rebuild": rebuild,
+    "reduce_of": reduce_of,
+    "roundtrip_snapshot": roundtrip_snapshot,
+    "negated": negated,
+    "attribute": attribute,
+    "mesh_groups_call": mesh_groups_call,
+    "many_groups": many_groups,
+}
+
+# ---------------------------------------------------------------------------------------------
+# Parameter names (from the stub, the public contract) and target resolution
+# ---------------------------------------------------------------------------------------------
+
+_PARAMS: Optional[dict] = None
+
+
+def _stub_params() -> dict:
+    import solarsail
+
+    src = (Path(solarsail.__file__).parent / "_native.pyi").read_text()
+    out: dict = {}
+
+    def names(fn: ast.FunctionDef) -> list:
+        a = fn.args
+        got = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs]
+        return [n for n in got if n not in ("self", "cls")]
+
+    for node in ast.parse(src).body:
+        if isinstance(node, ast.FunctionDef):
+            out[node.name] = names(node)
+        elif isinstance(node, ast.ClassDef):
+            for m in node.body:
+                if isinstance(m, ast.FunctionDef):
+                    key = node.name if m.name == "__init__" else f"{node.name}.{m.name}"
+                    out[key] = names(m)
+            out.setdefault(node.name, [])
+    return out
+
+
+def param_names(target: str) -> list:
+    """The parameter names a message of a call of ``target`` may name."""
+    global _PARAMS
+    if _PARAMS is None:
+        _PARAMS = _stub_params()
+    import solarsail as ss
+
+    if target in _PARAMS:
+        return _PARAMS[target]
+    if target.startswith("pickle:"):
+        cls = target.split(":", 1)[1]
+        if cls == "SailTensors":
+            return ["state", "regions", "j1", "j2", "j3", "k2", "k3", "l", "reference_point", "kind",
+                    "axis", "half_angle", "normals", "facets", "areas", "centroids", "exact"]
+        if cls == "Sail":
+            return _PARAMS["Sail.from_parts"]
+        if cls == "SolarPressure":
+            return _PARAMS["SolarPressure.point_source"]
+        return _PARAMS.get(cls, [])
+    obj = getattr(ss, target.split(".")[0], None)
+    if obj is not None and target in ("sun_direction", "parametric_tensors"):
+        return list(inspect.signature(obj).parameters)
+    if isinstance(obj, type) and issubclass(obj, Mapping):  # the result records
+        return list(obj._fields)
+    return []
+
+
+def resolve_target(target: str, recv: Any) -> Callable:
+    import solarsail as ss
+
+    if target.startswith("h:"):
+        return HELPERS[target[2:]]
+    if target.startswith("pickle:"):
+        return rebuild
+    if recv is not None:
+        return getattr(recv, target.split(".", 1)[1])
+    obj: Any = ss
+    for part in target.split("."):
+        obj = getattr(obj, part)
+    return obj
+
+
+# ---------------------------------------------------------------------------------------------
+# The rules
+# ---------------------------------------------------------------------------------------------
+
+
+def _named(message: str, names: list, bare: bool = False) -> bool:
+    for n in names:
+        if re.search(r"`" + re.escape(n) + r"(?:\[[^`\]]*\]|\.[A-Za-z_][^`]*)*`", message):
+            return True
+        if bare and re.search(r"(?<![A-Za-z0-9_])" + re.escape(n) + r"(?![A-Za-z0-9_])", message):
+            return True
+    return False
+
+
+def _mentions_path(message: str, args: tuple, kwargs: dict) -> bool:
+    for a in list(args) + list(kwargs.values()):
+        if isinstance(a, (str, os.PathLike)) and str(a) and str(a) in message:
+            return True
+    return False
+
+
+def judge_exception(target: str, exc: BaseException, args: tuple, kwargs: dict, good: bool) -> list:
+    """The rule violations of a call of ``target`` that raised ``exc`` (empty if none)."""
+    import solarsail as ss
+
+    tname = type(exc).__name__
+    msg = str(exc)
+    if not isinstance(exc, Exception):
+        return [dict(kind="panic", exc_type=tname, message=msg)]
+    if isinstance(exc, TypeError):
+        if good:  # every argument had a valid type: a TypeError is a wrong type check (or a suite bug)
+            return [dict(kind="TypeError on valid argument types", exc_type=tname, message=msg)]
+        return []
+    if isinstance(exc, ValueError):
+        if isinstance(exc, ss.SolarsailError):
+            names = param_names(target)
+            if isinstance(exc, (ss.ModelValidityError, ss.MeshFileError)):
+                ok = _named(msg, names, bare=True) or _mentions_path(msg, args, kwargs)
+            else:
+                ok = _named(msg, names)
+            if not ok:
+                return [dict(kind="message names no argument", exc_type=tname, message=msg,
+                             detail=f"parameters: {', '.join(names) or '(none)'}")]
+        return []
+    if isinstance(exc, OSError):
+        return []
+    return [dict(kind="wrong exception type", exc_type=tname, message=msg)]
+
+
+def _has_complex(x: Any, depth: int = 0) -> bool:
+    if depth > 3:
+        return False
+    if isinstance(x, complex) or isinstance(x, np.complexfloating):
+        return x.imag != 0
+    if isinstance(x, np.ndarray):
+        if np.iscomplexobj(x):
+            return bool(np.any(x.imag != 0))
+        if x.dtype == object and x.size <= 64:
+            return any(_has_complex(v, depth + 1) for v in x.ravel())
+        return False
+    if isinstance(x, (list, tuple)):
+        return any(_has_complex(v, depth + 1) for v in x[:64])
+    return False
+
+
+def _is_package_object(x: Any) -> bool:
+    mod = type(x).__module__ or ""
+    return mod.startswith("solarsail") and not isinstance(x, (BaseException, Mapping))
+
+
+def _public_properties(x: Any) -> list:
+    out = []
+    for name in dir(type(x)):
+        if name.startswith("_"):
+            continue
+        if isinstance(inspect.getattr_static(type(x), name, None), (staticmethod, classmethod)):
+            continue
+        try:
+            v = getattr(x, name)
+        except Exception:  # reported by the snapshot
+            continue
+        if callable(v) and not isinstance(v, np.ndarray):
+            continue
+        out.append(name)
+    return out
+
+
+def snapshot(x: Any, depth: int = 0) -> Any:
+    """Plain data for ``x``: returned objects become {property: snapshot} dicts, records dicts,
+    sequences lists (for the finiteness walk, the pickle comparison and reporting)."""
+    if depth > 6:
+        return "<deep>"
+    if x is None or isinstance(x, (bool, int, float, complex, str, bytes, np.generic)):
+        return x
+    if isinstance(x, np.ndarray):
+        return x if x.dtype != object else [snapshot(v, depth + 1) for v in x.ravel()[:1000]]
+    if isinstance(x, Mapping):
+        return {"__type__": type(x).__name__, **{str(k): snapshot(x[k], depth + 1) for k in x.keys()}}
+    if isinstance(x, (list, tuple)):
+        return [snapshot(v, depth + 1) for v in x[:10000]]
+    if _is_package_object(x):
+        d: dict = {"__type__": type(x).__name__}
+        for name in _public_properties(x):
+            try:
+                d[name] = snapshot(getattr(x, name), depth + 1)
+            except Exception as e:  # noqa: BLE001
+                d[name] = f"<raised {type(e).__name__}: {e}>"
+        if hasattr(type(x), "__len__"):
+            try:
+                d["__len__"] = len(x)
+            except Exception as e:  # noqa: BLE001
+                d["__len__"] = f"<raised {type(e).__name__}>"
+        return d
+    return f"<{type(x).__name__}>"
+
+
+def non_finite(s: Any, path: str = "result") -> Optional[str]:
+    """Where the first non-finite number of a snapshot is (None if none)."""
+    if isinstance(s, bool) or s is None:
+        return None
+    if isinstance(s, (float, np.floating)):
+        return None if math.isfinite(s) else f"{path} = {s!r}"
+    if isinstance(s, (complex, np.complexfloating)):
+        return None if (math.isfinite(s.real) and math.isfinite(s.imag)) else f"{path} = {s!r}"
+    if isinstance(s, np.ndarray):
+        if s.dtype.kind in "fc":
+            bad = ~np.isfinite(s)
+            if bad.any():
+                idx = tuple(int(i) for i in np.argwhere(bad)[0])
+                return f"{path}[{', '.join(map(str, idx))}] = {s[idx]!r}"
+        return None
+    if isinstance(s, dict):
+        for k, v in s.items():
+            if k == "__type__":
+                continue
+            sub = f"{path}.{k}" if "__type__" in s else f"{path}[{k!r}]"
+            got = non_finite(v, sub)
+            if got:
+                return got
+        return None
+    if isinstance(s, list):
+        for i, v in enumerate(s):
+            got = non_finite(v, f"{path}[{i}]")
+            if got:
+                return got
+    return None
+
+
+def invariants(s: Any, path: str = "result") -> Optional[str]:
+    """Physical invariants of returned objects (a SailTensors' area >= 0, emissivities in [0, 1])."""
+    if isinstance(s, dict):
+        t = s.get("__type__")
+        if t == "SailTensors" and isinstance(s.get("area_m2"), float) and s["area_m2"] < 0:
+            return f"{path}.area_m2 = {s['area_m2']!r} < 0"
+        if t == "Optics":
+            for k in ("eps_front", "eps_back"):
+                v = s.get(k)
+                if isinstance(v, float) and not (0.0 <= v <= 1.0):
+                    return f"{path}.{k} = {v!r} is not an emissivity in [0, 1]"
+        for k, v in s.items():
+            if k != "__type__":
+                got = invariants(v, f"{path}.{k}" if t else f"{path}[{k!r}]")
+                if got:
+                    return got
+    elif isinstance(s, list):
+        for i, v in enumerate(s[:1000]):
+            got = invariants(v, f"{path}[{i}]")
+            if got:
+                return got
+    return None
+
+
+def _snap_equal(a: Any, b: Any) -> bool:
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        a, b = np.asarray(a), np.asarray(b)
+        if a.shape != b.shape:
+            return False
+        if a.dtype.kind in "fc" and b.dtype.kind in "fc":
+            return bool(np.array_equal(a, b, equal_nan=True))
+        return bool(np.array_equal(a, b))
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(_snap_equal(a[k], b[k]) for k in a)
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(_snap_equal(x, y) for x, y in zip(a, b))
+    if isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b):
+        return True
+    return type(a) is type(b) and a == b
+
+
+def _pickle_problem(x: Any, snap: Any) -> Optional[str]:
+    objs = [x] if _is_package_object(x) else [v for v in x if _is_package_object(v)][:4] if isinstance(x, (list, tuple)) else []
+    for o in objs:
+        try:
+            back = pickle.loads(pickle.dumps(o))
+        except BaseException as e:  # noqa: BLE001
+            return f"{type(o).__name__} does not pickle: {type(e).__name__}: {e}"
+        if not _snap_equal(snapshot(o), snapshot(back)):
+            return f"{type(o).__name__} does not come back equal from pickle"
+    return None
+
+
+def check_result(target: str, value: Any, args: tuple, kwargs: dict) -> tuple:
+    """(violations, snapshot) of a call of ``target`` that returned ``value``."""
+    out = []
+    snap = snapshot(value)
+    where = non_finite(snap)
+    if where:
+        out.append(dict(kind="non-finite result", exc_type="", message=where))
+    bad = invariants(snap)
+    if bad:
+        out.append(dict(kind="invariant broken", exc_type="", message=bad))
+    if not target.startswith("h:") and (_has_complex(list(args)) or _has_complex(list(kwargs.values()))):
+        out.append(dict(kind="complex argument silently cast", exc_type="", message="accepted a complex argument"))
+    if not target.startswith("h:") and not where:  # (a non-finite object is refused by its pickle)
+        p = _pickle_problem(value, snap)
+        if p:
+            out.append(dict(kind="does not pickle", exc_type="", message=p))
+    return out, snap
+
+
+# ---------------------------------------------------------------------------------------------
+# The worker
+# ---------------------------------------------------------------------------------------------
+
+
+class _Abandon(Exception):
+    """A nested call raised: the enclosing call is not made."""
+
+
+_STATS = {"calls": 0}
+
+
+def _marker(text: str) -> None:
+    os.write(2, ("\x1e" + text.replace("\n", " ") + "\n").encode("utf-8", "replace"))
+
+
+def _resolve(x: Any, ctx: dict) -> Any:
+    if is_recipe(x):
+        kind = x[0]
+        if kind == "call":
+            return _execute(x, ctx, top=False)
+        if kind == "np":
+            fn = getattr(np, x[1])
+            return fn(*[_resolve(a, ctx) for a in x[2]])
+        if kind == "file":
+            return crafted_file(x[1])
+        if kind == "fn":
+            return globals()[x[1]]
+    if isinstance(x, list):
+        return [_resolve(v, ctx) for v in x]
+    if type(x) is tuple:
+        return tuple(_resolve(v, ctx) for v in x)
+    if isinstance(x, dict):
+        return {k: _resolve(v, ctx) for k, v in x.items()}
+    return x
+
+
+def _execute(node: tuple, ctx: dict, top: bool) -> Any:
+    _, target, recv, args, kwargs = node
+    good = ctx.get("good", False) if top else ctx.get("good_nested", False)
+    robj = _resolve(recv, ctx) if recv is not None else None
+    a = tuple(_resolve(v, ctx) for v in args)
+    kw = {k: _resolve(v, ctx) for k, v in kwargs.items()}
+    fn = resolve_target(target, robj)
+    name = "pickle:" + target.split(":")[1] if target.startswith("pickle:") else target
+    repro = render(node)
+    _marker(f"CALL {name}\t{repro}")
+    _STATS["calls"] += 1
+    ctx["calls"] = ctx.get("calls", 0) + 1
+    t0 = time.perf_counter()
+    try:
+        value = fn(*a, **kw)
+    except BaseException as e:  # noqa: BLE001  (the rules look at every kind)
+        elapsed = time.perf_counter() - t0
+        _marker("DONE")
+        for f in judge_exception(name, e, a, kw, good and not target.startswith("h:")):
+            ctx["failures"].append(dict(f, function=name, reproducer=repro))
+        if top:
+            ctx["outcome"] = dict(status="raised", exc_type=type(e).__name__,
+                                  exc_mro=[c.__name__ for c in type(e).__mro__], message=str(e),
+                                  elapsed=elapsed, reached=True)
+        else:
+            ctx["nested_raised"] = dict(function=name, exc_type=type(e).__name__, message=str(e))
+        raise _Abandon() from None
+    elapsed = time.perf_counter() - t0
+    _marker("DONE")
+    problems, snap = check_result(name, value, a, kw)
+    for f in problems:
+        ctx["failures"].append(dict(f, function=name, reproducer=repro))
+    if top:
+        ctx["outcome"] = dict(status="ok", elapsed=elapsed, reached=True, snapshot=_trim(snap))
+    return value
+
+
+def _trim(s: Any) -> Any:
+    """A snapshot small enough to send back (big arrays summarised)."""
+    if isinstance(s, np.ndarray) and s.size > 10000:
+        return dict(__type__="<big array>", shape=s.shape, finite=bool(np.isfinite(s).all()) if s.dtype.kind in "fc" else True)
+    if isinstance(s, dict):
+        return {k: _trim(v) for k, v in s.items()}
+    if isinstance(s, list):
+        return [_trim(v) for v in s[:2000]]
+    return s
+
+
+def run_request(recipe: tuple, good: bool) -> dict:
+    ctx: dict = {"failures": [], "good": good, "good_nested": False}
+    try:
+        _execute(recipe, ctx, top=True)
+    except _Abandon:
+        pass
+    except BaseException as e:  # noqa: BLE001  (a resolution problem: a suite bug)
+        ctx["failures"].append(dict(kind="suite error", exc_type=type(e).__name__, message=str(e),
+                                    function=recipe[1], reproducer=render(recipe)))
+    out = ctx.get("outcome") or dict(status="nested raised", reached=False, nested=ctx.get("nested_raised"))
+    out["failures"] = ctx["failures"]
+    out["calls"] = ctx.get("calls", 0)
+    return out
+
+
+def _read_exact(f, n: int) -> bytes:
+    buf = b""
+    while len(buf) < n:
+        chunk = f.read(n - len(buf))
+        if not chunk:
+            raise EOFError
+        buf += chunk
+    return buf
+
+
+def worker_main() -> None:
+    import resource
+
+    cap = int(os.environ.get("SOLARSAIL_FUZZ_MEMORY", MEMORY_CAP_BYTES))
+    resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
+    resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+    out_fd = os.dup(1)
+    os.dup2(2, 1)  # anything the library prints goes to the log, not into the protocol
+    inp = os.fdopen(0, "rb", buffering=0)
+    out = os.fdopen(out_fd, "wb", buffering=0)
+    import warnings
+
+    warnings.simplefilter("ignore")
+    import solarsail  # noqa: F401  (imported before the first call, so its time is not counted)
+
+    param_names("julian_date")
+    out.write(b"R")
+    while True:
+        try:
+            (n,) = struct.unpack("<Q", _read_exact(inp, 8))
+            req_id, recipe, good = pickle.loads(_read_exact(inp, n))
+        except EOFError:
+            return
+        res = run_request(recipe, good)
+        try:
+            data = pickle.dumps((req_id, res))
+        except Exception as e:  # noqa: BLE001
+            res = {k: v for k, v in res.items() if k != "snapshot"}
+            res["snapshot_error"] = repr(e)
+            data = pickle.dumps((req_id, res))
+        out.write(struct.pack("<Q", len(data)) + data)
+
+
+# ---------------------------------------------------------------------------------------------
+# The pool (parent side)
+# ---------------------------------------------------------------------------------------------
+
+
+class _Worker:
+    def __init__(self, log_dir: Path, index: int, mem: int):
+        self.log_path = log_dir / f"worker-{index}.log"
+        self.log = open(self.log_path, "wb")
+        env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1",
+                   RAYON_NUM_THREADS="1", RUST_BACKTRACE="0", SOLARSAIL_FUZZ_MEMORY=str(mem),
+                   PYTHONFAULTHANDLER="")
+        env.pop("PYTHONFAULTHANDLER")
+        code = f"import sys; sys.path.insert(0, {str(HERE)!r}); import fuzz_harness; fuzz_harness.worker_main()"
+        self.proc = subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.PIPE,
+                                     stdout=subprocess.PIPE, stderr=self.log, bufsize=0)
+        self.busy: Optional[tuple] = None  # (req_id, recipe, t0)
+        self.buf = b""
+        self.ready = False
+
+    def send(self, req_id: int, recipe: tuple, good: bool) -> None:
+        data = pickle.dumps((req_id, recipe, good))
+        self.proc.stdin.write(struct.pack("<Q", len(data)) + data)
+        self.busy = (req_id, recipe, time.monotonic())
+
+    def log_tail(self) -> str:
+        try:
+            self.log.flush()
+            data = self.log_path.read_bytes()[-200_000:]
+        except OSError:
+            return ""
+        return data.decode("utf-8", "replace")
+
+    def kill(self) -> None:
+        try:
+            self.proc.kill()
+        except OSError:
+            pass
+        try:
+            self.proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            pass
+        for f in (self.proc.stdin, self.proc.stdout):
+            try:
+                f.close()
+            except OSError:
+                pass
+        self.log.close()
+
+
+def _last_open_call(log: str) -> tuple:
+    """(function, reproducer, stderr after it) of the last call the worker started and did not
+    finish, from its markers."""
+    lines = log.split("\n")
+    for i in range(len(lines) - 1, -1, -1):
+        line = lines[i]
+        if line.startswith("\x1eDONE"):
+            break
+        if line.startswith("\x1eCALL "):
+            name, _, repro = line[6:].partition("\t")
+            rest = "\n".join(x for x in lines[i + 1:] if not x.startswith("\x1e")).strip()
+            return name, repro, rest
+    return "", "", ""
+
+
+def _signal_name(rc: int) -> str:
+    if rc < 0:
+        try:
+            return signal.Signals(-rc).name
+        except ValueError:
+            return f"signal {-rc}"
+    return f"exit status {rc}"
+
+
+class Pool:
+    """Persistent worker processes; :meth:`submit` queues a recipe (its outcome goes to the
+    callback), :meth:`run` runs one and returns its outcome."""
+
+    def __init__(self, workers: int = 2, timeout_s: float = CALL_TIMEOUT_S, mem: int = MEMORY_CAP_BYTES):
+        self.n = max(1, workers)
+        self.timeout_s = timeout_s
+        self.mem = mem
+        self.log_dir = Path(tempfile.mkdtemp(prefix="solarsail-fuzz-logs-"))
+        self.sel = selectors.DefaultSelector()
+        self.workers: list = []
+        self.callbacks: dict = {}
+        self.next_id = 0
+        self.restarts = 0
+        self.spawned = 0
+        for _ in range(self.n):
+            self._spawn()
+
+    def _spawn(self) -> _Worker:
+        w = _Worker(self.log_dir, self.spawned, self.mem)
+        self.spawned += 1
+        self.sel.register(w.proc.stdout, selectors.EVENT_READ, w)
+        self.workers.append(w)
+        return w
+
+    def _replace(self, w: _Worker) -> None:
+        self.sel.unregister(w.proc.stdout)
+        w.kill()
+        self.workers.remove(w)
+        self.restarts += 1
+        self._spawn()
+
+    def _finish(self, w: _Worker, outcome: dict) -> None:
+        req_id = w.busy[0]
+        w.busy = None
+        cb = self.callbacks.pop(req_id)
+        cb(outcome)
+
+    def _died(self, w: _Worker, timed_out: bool) -> None:
+        req_id, recipe, t0 = w.busy
+        if timed_out:
+            w.proc.kill()
+        try:
+            rc = w.proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            rc = -9
+        name, repro, rest = _last_open_call(w.log_tail())
+        if not name:
+            name, repro = recipe[1], render(recipe)
+        if timed_out:
+            f = dict(kind="timeout", exc_type="", message=f"no answer within {self.timeout_s:g} s", function=name,
+                     reproducer=repro)
+        else:
+            lines = [x.strip() for x in rest.splitlines() if x.strip() and not x.strip()[0].isdigit()
+                     and not x.strip().startswith(("at ", "stack backtrace", "note:"))]
+            head = " | ".join(lines[:3])[:400]
+            kind = "out of memory" if "memory allocation" in rest or "MemoryError" in rest else "crash"
+            f = dict(kind=kind, exc_type=_signal_name(rc), message=head or _signal_name(rc), function=name,
+                     reproducer=repro)
+        outcome = dict(status="died", reached=True, elapsed=time.monotonic() - t0, failures=[f], calls=1)
+        self._finish(w, outcome)
+        self._replace(w)
+
+    def _poll(self, timeout: float) -> None:
+        now = time.monotonic()
+        for w in list(self.workers):
+            if w.busy and now - w.busy[2] > self.timeout_s:
+                self._died(w, timed_out=True)
+        deadline = min([w.busy[2] + self.timeout_s for w in self.workers if w.busy] or [now + timeout])
+        wait = max(0.0, min(timeout, deadline - now))
+        for key, _ in self.sel.select(wait):
+            w = key.data
+            try:
+                chunk = os.read(w.proc.stdout.fileno(), 1 << 20)
+            except OSError:
+                chunk = b""
+            if not chunk:
+                if w.busy:
+                    self._died(w, timed_out=False)
+                else:
+                    self._replace(w)
+                continue
+            w.buf += chunk
+            if not w.ready:
+                w.ready = w.buf.startswith(b"R")
+                w.buf = w.buf[1:]
+                if w.busy:  # the clock starts when the worker is ready
+                    w.busy = (w.busy[0], w.busy[1], time.monotonic())
+            while len(w.buf) >= 8:
+                (n,) = struct.unpack("<Q", w.buf[:8])
+                if len(w.buf) < 8 + n:
+                    break
+                _, outcome = pickle.loads(w.buf[8:8 + n])
+                w.buf = w.buf[8 + n:]
+                self._finish(w, outcome)
+
+    def submit(self, recipe: tuple, callback: Callable[[dict], None], good: bool = False) -> None:
+        while True:
+            idle = [w for w in self.workers if w.busy is None]
+            if idle:
+                break
+            self._poll(1.0)
+        w = idle[0]
+        self.next_id += 1
+        self.callbacks[self.next_id] = callback
+        try:
+            w.send(self.next_id, recipe, good)
+        except (BrokenPipeError, OSError):
+            self._died(w, timed_out=False)
+            return
+        if not w.ready:
+            w.busy = (self.next_id, recipe, time.monotonic() + 30.0)  # import time is not the call's
+
+    def drain(self) -> None:
+        while any(w.busy for w in self.workers):
+            self._poll(1.0)
+
+    def run(self, recipe: tuple, good: bool = False) -> dict:
+        box: list = []
+        self.submit(recipe, box.append, good)
+        while not box:
+            self._poll(1.0)
+        return box[0]
+
+    def close(self) -> None:
+        for w in self.workers:
+            try:
+                self.sel.unregister(w.proc.stdout)
+            except (KeyError, ValueError):
+                pass
+            w.kill()
+        self.workers = []
+
+
+# ---------------------------------------------------------------------------------------------
+# Failure classes
+# ---------------------------------------------------------------------------------------------
+
+
+def _normalise(msg: str) -> str:
+    m = re.sub(r"0x[0-9a-fA-F]+", "#", msg)
+    m = re.sub(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|\binf\b|\bnan\b|NaN", "#", m)
+    m = re.sub(r"\[[#,\s.]*\]", "[#]", m)
+    m = re.sub(r"'[^']*'|\"[^\"]*\"", "'…'", m)
+    return m[:70]
+
+
+def failure_key(f: dict) -> tuple:
+    msg = f.get("message", "")
+    if f["kind"] in ("non-finite result", "invariant broken"):
+        head = re.sub(r"\[[^\]]*\]", "[#]", msg.split(" = ")[0].split(" is ")[0].split(" < ")[0])
+    elif f["kind"] in ("timeout", "crash", "out of memory"):
+        head = f.get("exc_type", "")
+    else:
+        head = _normalise(msg)
+    return (f["function"], f["kind"], f.get("exc_type", ""), head)
+
+
+@dataclass
+class FailureBook:
+    """Distinct failure classes, each with its count and its shortest reproducer."""
+
+    classes: dict = field(default_factory=dict)
+
+    def add(self, f: dict) -> None:
+        k = failure_key(f)
+        c = self.classes.get(k)
+        if c is None:
+            self.classes[k] = dict(f, count=1)
+        else:
+            c["count"] += 1
+            if len(f["reproducer"]) < len(c["reproducer"]):
+                c.update({kk: f[kk] for kk in ("reproducer", "message")})
+
+    def __len__(self) -> int:
+        return len(self.classes)
+
+    def table(self, limit: int = 200) -> str:
+        rows = sorted(self.classes.values(), key=lambda c: (c["function"], c["kind"]))
+        out = []
+        for c in rows[:limit]:
+            msg = c.get("message", "").replace("\n", " ")[:160]
+            out.append(f"- {c['function']}: {c['kind']} {c.get('exc_type', '')} x{c['count']}\n"
+                       f"    message: {msg}\n    reproducer: {c['reproducer'][:600]}")
+        if len(rows) > limit:
+            out.append(f"... and {len(rows) - limit} more classes")
+        return "\n".join(out)

@@ -1,0 +1,395 @@
+"""Generated good and bad inputs for every public function and class of solarsail.
+
+Every call runs in a worker process of ``fuzz_harness.Pool`` (RLIMIT_AS 2 GiB, 10 s per call)
+and is held to the rules listed in ``fuzz_harness``: no panic, only ValueError / TypeError /
+OSError, package ValueErrors name the argument in backticks, no non-finite number in a result,
+complex arguments refused, returned objects pickle. The strategy table is
+``fuzz_strategies.ENTRIES``; ``test_every_public_callable_has_a_strategy`` fails when a public
+name has none. The regression tests below pin specific inputs to the correct behaviour (a
+refusal naming the argument, or a finite result). ``scripts/fuzz_python.py`` is the long run.
+
+SOLARSAIL_FUZZ_EXAMPLES sets the examples per table entry (default 115: about 1.1e4 calls).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+
+import numpy as np
+import pytest
+
+import solarsail as ss
+
+import fuzz_harness as h
+from fuzz_harness import call
+from fuzz_strategies import ENTRIES, STUDY_SAIL, run_entry
+
+EXAMPLES = int(os.environ.get("SOLARSAIL_FUZZ_EXAMPLES", "115"))
+AU = ss.AU_M
+TOTALS: dict = {}
+
+
+@pytest.fixture(scope="module")
+def pool():
+    p = h.Pool(workers=2)
+    yield p
+    p.close()
+
+
+def planned_examples(name: str) -> int:
+    return max(20, round(EXAMPLES * ENTRIES[name].weight))
+
+
+# ---------------------------------------------------------------------------------------------
+# the table covers the API
+# ---------------------------------------------------------------------------------------------
+
+
+def _stub_classes_with_init() -> set:
+    import ast
+    from pathlib import Path
+
+    src = (Path(ss.__file__).parent / "_native.pyi").read_text()
+    out = set()
+    for node in ast.parse(src).body:
+        if isinstance(node, ast.ClassDef) and any(isinstance(m, ast.FunctionDef) and m.name == "__init__" for m in node.body):
+            out.add(node.name)
+    return out
+
+
+def _stub_dunders(cls_name: str) -> list:
+    params = h._stub_params()
+    return [k.split(".", 1)[1] for k in params if k.startswith(cls_name + ".") and k.split(".", 1)[1].startswith("__")]
+
+
+def required_entries() -> list:
+    """The table keys the public API needs: each function, each constructible class, each public
+    method of a class (static or not, and the operators the stub declares), and pickle:Class for
+    each class with its own ``__reduce__``."""
+    from collections.abc import Mapping
+
+    with_init = _stub_classes_with_init()
+    need = []
+    for name in ss.__all__:
+        obj = getattr(ss, name)
+        if isinstance(obj, type) and issubclass(obj, BaseException):
+            continue  # the exception classes are raised, not called
+        if not callable(obj):
+            continue  # constants (test_constants_are_finite)
+        if not isinstance(obj, type):
+            need.append(name)
+            continue
+        if issubclass(obj, Mapping):
+            need.append(name)  # a result record: its Mapping methods are the same for all
+            continue
+        if name in with_init:
+            need.append(name)
+        for m, v in vars(obj).items():
+            if m.startswith("_") or not callable(v) and not isinstance(v, (staticmethod, classmethod)):
+                continue
+            need.append(f"{name}.{m}")
+        need += [f"{name}.{m}" for m in _stub_dunders(name) if m not in ("__init__", "__reduce__")]
+        if "__reduce__" in vars(obj):
+            need.append(f"pickle:{name}")
+    return need
+
+
+def test_every_public_callable_has_a_strategy():
+    need = required_entries()
+    assert len(need) > 80  # the enumeration itself works
+    missing = [n for n in need if n not in ENTRIES]
+    assert not missing, f"public callables without a strategy in fuzz_strategies.ENTRIES: {missing}"
+    stale = [n for n in ENTRIES if n not in need]
+    assert not stale, f"strategies for names that are not public callables: {stale}"
+
+
+def test_constants_are_finite():
+    for name in ss.__all__:
+        obj = getattr(ss, name)
+        if isinstance(obj, float):
+            assert math.isfinite(obj) and obj > 0, name
+
+
+def test_ci_run_makes_at_least_ten_thousand_calls():
+    assert sum(planned_examples(n) for n in ENTRIES) >= 10_000
+
+
+# ---------------------------------------------------------------------------------------------
+# generated inputs, one test per table entry
+# ---------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", sorted(ENTRIES))
+def test_generated_inputs(name, pool):
+    e = ENTRIES[name]
+    book = h.FailureBook()
+    rec = run_entry(pool, e, planned_examples(name), book)
+    TOTALS[name] = rec
+    problems = []
+    if len(book):
+        problems.append(f"{len(book)} failure class(es):\n{book.table()}")
+    if rec.cut_short:
+        problems.append(f"stopped after {rec.hard} crashes/timeouts ({rec.submitted} of {planned_examples(name)} calls made)")
+    elif e.must_succeed and rec.good_returned == 0:
+        problems.append("no call with all-valid arguments returned (the valid strategy or the library is wrong)")
+    if rec.submitted and rec.reached < 0.3 * rec.submitted:
+        problems.append(f"only {rec.reached} of {rec.submitted} calls reached {name} (the receivers keep failing)")
+    assert not problems, f"{name}: " + "\n".join(problems)
+
+
+def test_generated_inputs_ran_at_least_ten_thousand_calls():
+    if len(TOTALS) < len(ENTRIES):
+        return  # run alone: the plan is checked by test_ci_run_makes_at_least_ten_thousand_calls
+    made = sum(r.submitted for r in TOTALS.values())
+    cut = [n for n, r in TOTALS.items() if r.cut_short]
+    assert made + sum(planned_examples(n) - TOTALS[n].submitted for n in cut) >= 10_000
+    print(f"\n{made} generated calls ({sum(r.calls for r in TOTALS.values())} with the nested ones); cut short: {cut}")
+
+
+# ---------------------------------------------------------------------------------------------
+# regressions: specific inputs held to the correct behaviour
+# ---------------------------------------------------------------------------------------------
+
+
+def _show(o: dict) -> str:
+    lines = [f"status={o.get('status')} {o.get('exc_type', '')}: {o.get('message', '')[:300]}"]
+    if o.get("nested"):
+        lines.append(f"nested call raised: {o['nested']}")
+    lines += [f"  {f['function']}: {f['kind']} {f.get('exc_type', '')} {f.get('message', '')[:300]}" for f in o.get("failures", [])]
+    return "\n".join(lines)
+
+
+def assert_rules(o: dict, pickles: bool = False) -> None:
+    """No rule broken by the call or the calls building its arguments (objects that do not
+    pickle are left to test_result_objects_pickle unless ``pickles``)."""
+    bad = [f for f in o["failures"] if pickles or f["kind"] != "does not pickle"]
+    assert not bad, _show(o)
+
+
+def assert_refused(o: dict, *names: str) -> None:
+    """An InvalidInputError naming one of ``names`` in backticks."""
+    assert_rules(o)
+    assert o["status"] == "raised" and "InvalidInputError" in o["exc_mro"], _show(o)
+    assert h._named(o["message"], list(names)), f"the message names none of {names}: {o['message']}"
+
+
+def assert_finite_or_refused(o: dict, *names: str) -> None:
+    """A finite result, or an InvalidInputError (naming one of ``names`` if given; from the
+    call or from the call building its receiver)."""
+    assert_rules(o)
+    if o["status"] == "raised":
+        assert "InvalidInputError" in o["exc_mro"], _show(o)
+        if names:
+            assert h._named(o["message"], list(names)), f"the message names none of {names}: {o['message']}"
+    elif o["status"] == "nested raised":
+        assert o["nested"]["exc_type"] == "InvalidInputError", _show(o)
+    else:
+        assert o["status"] == "ok", _show(o)
+
+
+R_LIT = [0.0, 0.0, -1.0]
+
+
+def test_quadrature_with_2_pow_62_radial_nodes_is_refused(pool):
+    assert_refused(pool.run(call("SailTensors.circular_billowed_quadrature", 1.0, 0.1, 2**62, 1)), "nodes_r")
+
+
+def test_quadrature_with_2_pow_31_radial_nodes_is_refused(pool):
+    assert_refused(pool.run(call("SailTensors.circular_billowed_quadrature", 1.0, 0.1, 2**31, 1)), "nodes_r")
+
+
+@pytest.mark.parametrize("method", ["from_stl", "from_obj"])
+def test_mesh_file_dev_zero_is_refused(pool, method):
+    o = pool.run(call(f"SailTensors.{method}", "/dev/zero"))
+    assert_rules(o)  # no hang, no abort
+    assert o["status"] == "raised" and {"SolarsailError", "ValueError"} <= set(o["exc_mro"]), _show(o)
+
+
+def test_heliocentric_run_with_mu_1e300_stops_or_is_refused(pool):
+    o = pool.run(call("heliocentric_run", STUDY_SAIL, mass_kg=80.0, days=30.0, law="max_energy", mu_m3_s2=1e300))
+    assert_finite_or_refused(o, "mu_m3_s2")
+    if o["status"] == "ok":  # a run that ends early (marked stopped), not one that pretends to reach day 30
+        assert o["snapshot"]["summary"]["final_t_s"] < 30 * 86400.0, _show(o)
+
+
+def test_from_mesh_groups_with_1e5_groups_is_fast(pool):
+    o = pool.run(call("h:mesh_groups_call", 100_000))
+    assert_rules(o)
+    assert o["status"] == "ok" and o["elapsed"] < 2.0, f"{o.get('elapsed')} s; " + _show(o)
+
+
+def test_tensor_slice_with_negative_index_is_refused(pool):
+    assert_refused(pool.run(call("SailTensors.slice", "j3", -1, recv=call("SailTensors.four_quadrant", 100.0, 0.04))), "k")
+
+
+def test_force_optics_jacobian_with_negative_part_is_refused(pool):
+    assert_refused(pool.run(call("Sail.force_optics_jacobian", R_LIT, AU, part=-1, recv=STUDY_SAIL)), "part")
+
+
+def test_julian_date_with_negative_month_is_refused(pool):
+    assert_refused(pool.run(call("julian_date", 2000, -1, 1.0)), "month")
+
+
+@pytest.mark.parametrize("sign", [2**31, 2**63], ids=["2**31", "2**63"])
+def test_srp_only_optimum_with_a_huge_sign_is_refused(pool, sign):
+    assert_refused(pool.run(call("srp_only_optimum", [0.6, 0.0, 0.8], sign=sign)), "sign")
+
+
+def test_force_of_a_1e308_m2_plate_is_finite_or_refused(pool):
+    o = pool.run(call("Sail.force", R_LIT, AU, recv=call("Sail", call("SailTensors.flat_plate", 1e308), call("Optics.ideal"))))
+    assert_finite_or_refused(o)
+
+
+def test_quadrant_of_side_3_2e114_has_finite_k2_or_is_refused(pool):
+    assert_finite_or_refused(pool.run(call("h:attribute", call("SailTensors.quadrant", 3.2e114, 0.3), "k2")))
+
+
+def test_distance_partials_at_1e308_m_are_finite_or_refused(pool):
+    assert_finite_or_refused(pool.run(call("Sail.distance_partials", R_LIT, 1e308, recv=STUDY_SAIL)), "distance_m")
+
+
+def test_aero_acceleration_at_speed_1e160_is_finite_or_refused(pool):
+    o = pool.run(call("FlatPlate.aero_acceleration", [1.0, 0.0, 0.0], 1.0, 1e160, recv=call("FlatPlate", 2e-4, 25.79)))
+    assert_finite_or_refused(o, "speed", "density")
+
+
+def test_j2_acceleration_at_1e_100_m_is_finite_or_refused(pool):
+    assert_finite_or_refused(pool.run(call("j2_acceleration", [1e-100, 0.0, 0.0])), "r")
+
+
+def test_centres_of_pressure_of_a_1e308_m2_plate_are_finite_or_refused(pool):
+    o = pool.run(call("SailTensors.centres_of_pressure", recv=call("SailTensors.flat_plate", 1e308)))
+    assert_finite_or_refused(o)
+
+
+def test_heliocentric_run_with_mass_1e_300_is_finite_or_refused(pool):
+    o = pool.run(call("heliocentric_run", STUDY_SAIL, mass_kg=1e-300, days=30.0, law="max_energy"))
+    assert_finite_or_refused(o, "mass_kg")
+
+
+def test_optics_with_b_front_7_and_eps_back_5_is_refused(pool):
+    assert_refused(pool.run(call("Optics", 0.9, 1.0, 7.0, 0.5, 0.05, 5.0)), "b_front", "eps_back")
+
+
+def test_from_arrays_of_negated_tensors_is_refused(pool):
+    t = call("SailTensors.four_quadrant", 100.0, 0.04)
+    names = ["j1", "j2", "j3", "k2", "k3", "l"]
+    o = pool.run(call("SailTensors.from_arrays", *[call("h:negated", t, n) for n in names]))
+    assert_refused(o, *names)
+
+
+FACETS = (0, "regions", 0, "facets")
+
+
+@pytest.mark.parametrize(
+    "base, ops",
+    [
+        pytest.param(call("SailTensors.from_mesh", [[0, 0, 0], [1, 0, 0], [0, 1, 0.2]], [[0, 1, 2]]),
+                     [("set", FACETS + ("areas",), np.array([float("nan")]))], id="nan-facet-area"),
+        pytest.param(call("SailTensors.from_mesh", [[0, 0, 0], [1, 0, 0], [0, 1, 0.2]], [[0, 1, 2]]),
+                     [("set", FACETS + ("areas",), np.array([0.5, 0.5, 0.5]))], id="mismatched-facet-arrays"),
+        pytest.param(call("SailTensors.circular_billowed", 5.0, 0.2),
+                     [("set", (0, "regions", 0, "half_angle"), float("nan"))], id="nan-cone-half-angle"),
+    ],
+)
+def test_crafted_pickle_state_is_refused(pool, base, ops):
+    o = pool.run(call("pickle:SailTensors", base, ops))
+    assert_refused(o, *h.param_names("pickle:SailTensors"))
+
+
+def test_nrlmsise_with_ap_1e4_is_finite_or_refused(pool):
+    o = pool.run(call("Nrlmsise00.density", 172, 29000.0, 400e3, 1.0, -1.2, 150.0, 150.0, 1e4, recv=call("Nrlmsise00")))
+    assert_finite_or_refused(o, "ap")
+    if o["status"] == "ok":
+        assert 0.0 < o["snapshot"] < 1e-6, _show(o)
+
+
+def test_julian_date_of_february_30_is_refused(pool):
+    assert_refused(pool.run(call("julian_date", 2000, 2, 30.0)), "day")
+
+
+def test_exponential_atmosphere_below_sea_level_is_refused(pool):
+    assert_refused(pool.run(call("ExponentialAtmosphere.density", -1000.0, recv=call("ExponentialAtmosphere"))), "altitude_m")
+
+
+def test_j2_acceleration_inside_the_earth_is_refused(pool):
+    assert_refused(pool.run(call("j2_acceleration", [1.0, 0.0, 0.0])), "r")
+
+
+Z = np.array([0.0, 0.0, -1.0 + 0.5j])
+
+
+@pytest.mark.parametrize(
+    "recipe",
+    [
+        pytest.param(call("Sail.force", Z, AU, recv=STUDY_SAIL), id="Sail.force"),
+        pytest.param(call("SolarPressure.pressure", np.array([AU + 1e9j]), recv=call("SolarPressure.point_source")),
+                     id="SolarPressure.pressure"),
+        pytest.param(call("j2_acceleration", np.array([7e6 + 1j, 0.0, 0.0])), id="j2_acceleration"),
+        pytest.param(call("SailTensors.from_mesh", np.array([[0, 0, 0], [1, 0, 0], [0, 1, 1j]]), [[0, 1, 2]]),
+                     id="SailTensors.from_mesh"),
+        pytest.param(call("tnh_frame", np.array([7e6, 0.0, 1j]), [0.0, 7.5e3, 0.0]), id="tnh_frame"),
+    ],
+)
+def test_complex_arrays_are_refused(pool, recipe):
+    o = pool.run(recipe)
+    assert_rules(o)  # among them: "complex argument silently cast"
+    assert o["status"] == "raised" and ("TypeError" in o["exc_mro"] or "InvalidInputError" in o["exc_mro"]), _show(o)
+
+
+@pytest.mark.parametrize(
+    "make",
+    [
+        pytest.param(call("SailTensors.centres_of_pressure", recv=call("SailTensors.four_quadrant", 100.0, 0.04)), id="CentresOfPressure"),
+        pytest.param(call("FlatPlate", 2e-4, 25.79), id="FlatPlate"),
+        pytest.param(call("Nrlmsise00"), id="Nrlmsise00"),
+        pytest.param(call("heliocentric_run", STUDY_SAIL, mass_kg=80.0, days=2.0, law="flat_sail"), id="HeliocentricRun"),
+    ],
+)
+def test_result_objects_pickle(pool, make):
+    o = pool.run(call("h:roundtrip_snapshot", make))
+    assert_rules(o, pickles=True)
+    assert o["status"] == "ok", _show(o)
+    before, after = o["snapshot"]
+    assert h._snap_equal(before, after), f"{before}\n!=\n{after}"
+
+
+# messages
+
+
+def test_quadrature_with_zero_radial_nodes_names_nodes_r(pool):
+    assert_refused(pool.run(call("SailTensors.circular_billowed_quadrature", 1.0, 0.1, 0, 8)), "nodes_r")
+
+
+@pytest.mark.parametrize(
+    "recipe",
+    [
+        pytest.param(call("SailTensors.four_quadrant", 1.0, 5e-324), id="four_quadrant-denormal-billow"),
+        pytest.param(call("SailTensors.circular_billowed", 1e-300, 0.3), id="circular_billowed-tiny-radius"),
+    ],
+)
+def test_shape_errors_do_not_blame_an_internal_surface(pool, recipe):
+    o = pool.run(recipe)
+    assert_finite_or_refused(o, *h.param_names(recipe[1]))
+    assert "`surface" not in o.get("message", ""), _show(o)
+
+
+def test_flat_rectangle_1e200_does_not_blame_centre(pool):
+    o = pool.run(call("SailTensors.flat_rectangle", 1e200, 1e200))
+    assert_finite_or_refused(o, "width_m", "height_m")
+    assert "`centre" not in o.get("message", ""), _show(o)
+
+
+def test_heliocentric_run_from_1e308_m_does_not_blame_atol(pool):
+    o = pool.run(call("heliocentric_run", STUDY_SAIL, mass_kg=80.0, days=30.0, law="max_energy", r0_m=[1e308, 0.0, 0.0],
+                        v0_m_s=[0.0, 29.78e3, 0.0]))
+    assert_finite_or_refused(o, "r0_m")
+    assert "atol" not in o.get("message", ""), _show(o)
+
+
+def test_from_parts_with_a_one_element_part_names_parts(pool):
+    o = pool.run(call("Sail.from_parts", [(call("SailTensors.flat_plate", 1.0),)]))
+    assert_rules(o)
+    assert o["status"] == "raised" and ("InvalidInputError" in o["exc_mro"] or "TypeError" in o["exc_mro"]), _show(o)
+    assert h._named(o["message"], ["parts"]) or "'parts'" in o["message"], _show(o)
