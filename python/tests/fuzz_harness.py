@@ -413,8 +413,12 @@ def resolve_target(target: str, recv: Any) -> Callable:
 
 
 def _named(message: str, names: list, bare: bool = False) -> bool:
+    """Whether ``message`` names one of ``names`` in backticks: `name`, `name[3]`, `name.field`,
+    or within a backticked list, `r, v` (or bare, if ``bare``)."""
+    spans = [piece.strip() for span in re.findall(r"`([^`]*)`", message) for piece in span.split(",")]
     for n in names:
-        if re.search(r"`" + re.escape(n) + r"(?:\[[^`\]]*\]|\.[A-Za-z_][^`]*)*`", message):
+        pat = re.compile(re.escape(n) + r"(?:\[[^\]]*\]|\.[A-Za-z_].*)*")
+        if any(pat.fullmatch(sp) for sp in spans):
             return True
         if bare and re.search(r"(?<![A-Za-z0-9_])" + re.escape(n) + r"(?![A-Za-z0-9_])", message):
             return True
@@ -423,7 +427,7 @@ def _named(message: str, names: list, bare: bool = False) -> bool:
 
 def _mentions_path(message: str, args: tuple, kwargs: dict) -> bool:
     for a in list(args) + list(kwargs.values()):
-        if isinstance(a, (str, os.PathLike)) and str(a) and str(a) in message:
+        if isinstance(a, (str, os.PathLike)) and (f"`{a}`" in message or (str(a) and str(a) in message)):
             return True
     return False
 

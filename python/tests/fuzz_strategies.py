@@ -310,6 +310,7 @@ class Entry:
     joint: Optional[st.SearchStrategy] = None  # draws a dict of valid values for several params
     custom: Optional[st.SearchStrategy] = None  # draws (recipe, all_good) itself
     must_succeed: bool = True  # some all-valid call must return
+    post: Optional[Any] = None  # post(args, kwargs): makes all-valid arguments consistent
 
     @property
     def tgt(self) -> str:
@@ -375,7 +376,7 @@ entry("SailTensors.quadrant", R("side", 0.1, 200), R("billow", 0, 0.2))
 
 def _mesh_good():
     verts = st.integers(3, 8).flatmap(lambda n: array_of((n, 3), -10, 10))
-    return verts.flatmap(lambda v: st.tuples(st.just(v), st.lists(st.lists(st.integers(0, len(v) - 1), min_size=3, max_size=3),
+    return verts.flatmap(lambda v: st.tuples(st.just(v), st.lists(st.lists(st.integers(0, len(v) - 1), min_size=3, max_size=3, unique=True),
                                                                    min_size=1, max_size=6).map(np.array)))
 
 
@@ -388,7 +389,7 @@ entry("SailTensors.from_mesh", joint=_mesh_good().map(lambda vt: {"vertices": vt
       params=[P("vertices", st.just(MESH_V), VERT_BAD), P("triangles", st.just(MESH_T), TRI_BAD)])
 entry("SailTensors.from_mesh_groups",
       joint=_mesh_good().flatmap(lambda vt: st.lists(st.integers(0, 3), min_size=len(vt[1]), max_size=len(vt[1])).map(
-          lambda g: {"vertices": vt[0], "triangles": vt[1], "groups": np.array(g)})),
+          lambda g: {"vertices": vt[0], "triangles": vt[1], "groups": np.unique(g, return_inverse=True)[1].ravel()})),
       params=[P("vertices", st.just(MESH_V), VERT_BAD), P("triangles", st.just(MESH_T), TRI_BAD),
               P("groups", st.just(np.array([0, 1, 0])), st.one_of(bad_array((3,)), st.sampled_from(
                   [np.array([-1, 0, 0]), np.array([2**40, 0, 1]), np.array([0.5, 0, 0]), np.array([0, 1]), lazy("arange", 2_000_000)])))])
@@ -422,17 +423,17 @@ entry("SailTensors.from_arrays",
       joint=good_tensors.map(lambda t: {n: call("h:attribute", t, n) for n, _ in _ARR_NAMES}),
       params=[P(n, array_of(s, -1e3, 1e3), bad_array(s, wrong_shapes=[(3,), (3, 3), (3, 3, 3), (2, 2), (0,)])) for n, s in _ARR_NAMES]
       + [V("reference_point", optional=True)])
-entry("pickle:SailTensors", custom=crafted_tensors_state().map(lambda bo: (call("pickle:SailTensors", bo[0], bo[1]), False)))
+entry("pickle:SailTensors", custom=crafted_tensors_state().map(lambda bo: (call("pickle:SailTensors", bo[0], bo[1]), False)), must_succeed=False)
 entry("pickle:Optics", custom=st.builds(
     lambda i, x: (call("pickle:Optics", call("Optics", 0.9, 1.0, 0.8, 0.5, 0.05, 0.3), [("set", (i,), x)]), False),
-    st.integers(0, 5), bad_real))
+    st.integers(0, 5), bad_real), must_succeed=False)
 entry("pickle:SolarPressure", custom=st.builds(
     lambda k, x: (call("pickle:SolarPressure", call(f"SolarPressure.{k}"), [("set", (0,), x)]), False),
-    st.sampled_from(["point_source", "finite_disk"]), bad_real))
+    st.sampled_from(["point_source", "finite_disk"]), bad_real), must_succeed=False)
 entry("pickle:Sail", custom=st.builds(
     lambda x: (call("pickle:Sail", STUDY_SAIL, [("set", (0,), x)]), False),
     st.sampled_from([[], None, [(1, 2)], [()], "x", [[call("SailTensors.flat_plate", 1.0)]],
-                     [(call("Optics.ideal"), call("SailTensors.flat_plate", 1.0))]])))
+                     [(call("Optics.ideal"), call("SailTensors.flat_plate", 1.0))]])), must_succeed=False)
 
 # --- tensors: methods
 entry("SailTensors.about", V("point", -100, 100), recv=tensors)
@@ -481,6 +482,19 @@ entry("planar_attitude", joint=rotations.flatmap(lambda m: good_real(-1.5, 1.5).
       params=[V("r_hat"), V("theta_hat"), V("h_hat"), R("alpha", -1.5, 1.5)])
 
 # --- heliocentric runs
+
+
+def _consistent_run(args: list, kwargs: dict) -> None:
+    """alpha only with the fixed law (and always with it); r0_m and v0_m_s together."""
+    if kwargs.get("law") == "fixed":
+        kwargs.setdefault("alpha", 0.3)
+    else:
+        kwargs.pop("alpha", None)
+    if ("r0_m" in kwargs) != ("v0_m_s" in kwargs):
+        kwargs.pop("r0_m", None)
+        kwargs.pop("v0_m_s", None)
+
+
 LAWS = ["max_energy", "max_energy_3d", "flat_sail", "fixed"]
 entry("heliocentric_run",
       joint=helio_state.map(lambda s: {"r0_m": s[0], "v0_m_s": s[1]}),
@@ -492,8 +506,8 @@ entry("heliocentric_run",
               P("v0_m_s", good_vec(), bad_array((3,)), optional=True, keyword=True),
               P("sample_days", good_real(0.05, 1.0), bad_real, optional=True, keyword=True),
               P("validity", st.sampled_from(["unchecked", "facet_sum", "error"]), bad_choice, optional=True, keyword=True)],
-      weight=0.6)
-RUNS = st.builds(lambda law, d: call("heliocentric_run", STUDY_SAIL, mass_kg=80.0, days=d, law=law, alpha=0.5),
+      weight=0.6, post=_consistent_run)
+RUNS = st.builds(lambda law, d: call("heliocentric_run", STUDY_SAIL, mass_kg=80.0, days=d, law=law, alpha=0.5 if law == "fixed" else None),
                  st.sampled_from(LAWS), _floats(0.05, 2.0))
 entry("HeliocentricRun.__len__", recv=RUNS, weight=0.3)
 
@@ -619,8 +633,8 @@ def draw_call(data: Any, e: Entry) -> tuple:
             v = joint[p.name]
         else:
             v = data.draw(p.good)
-        if p.keyword or (p.optional and (omitted or data.draw(st.booleans()))):
-            kwargs[p.name] = v
+        if p.keyword or kwargs or (p.optional and (omitted or data.draw(st.booleans()))):
+            kwargs[p.name] = v  # (after one keyword argument, the rest are keywords too)
         else:
             args.append(v)
     recv = None
@@ -630,8 +644,8 @@ def draw_call(data: Any, e: Entry) -> tuple:
                          if recv_bad and e.bad_recv is not None else e.recv)
         if recv_bad and e.bad_recv is None:
             bad_set.discard(len(e.params))
-    if e.name.startswith("heliocentric_run") and kwargs.get("law") == "fixed" and "alpha" not in kwargs and not bad_set:
-        kwargs["alpha"] = 0.3
+    if e.post is not None and not bad_set:
+        e.post(args, kwargs)
     return call(e.tgt, *args, recv=recv, **kwargs), not bad_set
 
 

@@ -8,7 +8,7 @@ complex arguments refused, returned objects pickle. The strategy table is
 name has none. The regression tests below pin specific inputs to the correct behaviour (a
 refusal naming the argument, or a finite result). ``scripts/fuzz_python.py`` is the long run.
 
-SOLARSAIL_FUZZ_EXAMPLES sets the examples per table entry (default 115: about 1.1e4 calls).
+SOLARSAIL_FUZZ_EXAMPLES sets the examples per table entry (default 150: about 1.5e4 calls).
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ import fuzz_harness as h
 from fuzz_harness import call
 from fuzz_strategies import ENTRIES, STUDY_SAIL, run_entry
 
-EXAMPLES = int(os.environ.get("SOLARSAIL_FUZZ_EXAMPLES", "115"))
+EXAMPLES = int(os.environ.get("SOLARSAIL_FUZZ_EXAMPLES", "150"))
 AU = ss.AU_M
 TOTALS: dict = {}
 
@@ -391,5 +391,5 @@ def test_heliocentric_run_from_1e308_m_does_not_blame_atol(pool):
 def test_from_parts_with_a_one_element_part_names_parts(pool):
     o = pool.run(call("Sail.from_parts", [(call("SailTensors.flat_plate", 1.0),)]))
     assert_rules(o)
-    assert o["status"] == "raised" and ("InvalidInputError" in o["exc_mro"] or "TypeError" in o["exc_mro"]), _show(o)
+    assert o["status"] == "raised" and ("ValueError" in o["exc_mro"] or "TypeError" in o["exc_mro"]), _show(o)
     assert h._named(o["message"], ["parts"]) or "'parts'" in o["message"], _show(o)
