@@ -325,7 +325,52 @@ def tangents_nan(u, v):
     return np.stack([n, n, n], -1), np.stack([n, n, n], -1)
 
 
+# misbehaving calls, for the tests of the harness itself
+def selftest_abort() -> None:
+    os.abort()
+
+
+def selftest_segfault() -> None:
+    import ctypes
+
+    ctypes.string_at(0)
+
+
+def selftest_sleep(seconds: float) -> None:
+    time.sleep(seconds)
+
+
+class SelftestPanic(BaseException):
+    """Stands for pyo3's PanicException (a BaseException, not an Exception)."""
+
+
+def selftest_panic() -> None:
+    raise SelftestPanic("explicit panic")
+
+
+def selftest_allocate(n_bytes: int) -> int:
+    return len(bytearray(n_bytes))
+
+
+def selftest_value(x: Any) -> Any:
+    return x
+
+
+def selftest_raise(kind: str, message: str) -> None:
+    import solarsail as ss
+
+    raise {"invalid": ss.InvalidInputError, "value": ValueError, "runtime": RuntimeError, "type": TypeError,
+           "overflow": OverflowError}[kind](message)
+
+
 HELPERS = {
+    "selftest_abort": selftest_abort,
+    "selftest_segfault": selftest_segfault,
+    "selftest_sleep": selftest_sleep,
+    "selftest_panic": selftest_panic,
+    "selftest_allocate": selftest_allocate,
+    "selftest_value": selftest_value,
+    "selftest_raise": selftest_raise,
     "rebuild": rebuild,
     "reduce_of": reduce_of,
     "roundtrip_snapshot": roundtrip_snapshot,
@@ -507,6 +552,8 @@ def snapshot(x: Any, depth: int = 0) -> Any:
         return x
     if isinstance(x, np.ndarray):
         return x if x.dtype != object else [snapshot(v, depth + 1) for v in x.ravel()[:1000]]
+    if isinstance(x, dict):
+        return {str(k): snapshot(v, depth + 1) for k, v in list(x.items())[:1000]}
     if isinstance(x, Mapping):
         return {"__type__": type(x).__name__, **{str(k): snapshot(x[k], depth + 1) for k in x.keys()}}
     if isinstance(x, (list, tuple)):

@@ -393,3 +393,130 @@ def test_from_parts_with_a_one_element_part_names_parts(pool):
     assert_rules(o)
     assert o["status"] == "raised" and ("ValueError" in o["exc_mro"] or "TypeError" in o["exc_mro"]), _show(o)
     assert h._named(o["message"], ["parts"]) or "'parts'" in o["message"], _show(o)
+
+
+# ---------------------------------------------------------------------------------------------
+# the instrument itself: each kind of misbehaviour is caught and named
+# ---------------------------------------------------------------------------------------------
+
+
+def _kinds(o: dict) -> list:
+    return [(f["function"], f["kind"]) for f in o["failures"]]
+
+
+@pytest.mark.parametrize("helper, signal_name", [("selftest_abort", "SIGABRT"), ("selftest_segfault", "SIGSEGV")])
+def test_harness_names_a_dying_call_and_replaces_the_worker(pool, helper, signal_name):
+    o = pool.run(call(f"h:{helper}"))
+    assert o["status"] == "died" and _kinds(o) == [(f"h:{helper}", "crash")], _show(o)
+    assert o["failures"][0]["exc_type"] == signal_name
+    assert o["failures"][0]["reproducer"] == f"fuzz_harness.{helper}()"
+    again = pool.run(call("julian_date", 2000, 1, 1.5))
+    assert again["status"] == "ok" and again["snapshot"] == 2451545.0, _show(again)
+
+
+def test_harness_names_the_nested_call_that_dies(pool):
+    o = pool.run(call("Sail.force", R_LIT, AU, recv=call("Sail", call("h:selftest_abort"), call("Optics.ideal"))))
+    assert _kinds(o) == [("h:selftest_abort", "crash")], _show(o)
+
+
+def test_harness_names_a_hang():
+    p = h.Pool(workers=1, timeout_s=1.0)
+    try:
+        o = p.run(call("h:selftest_sleep", 30.0))
+        assert _kinds(o) == [("h:selftest_sleep", "timeout")], _show(o)
+        assert o["failures"][0]["reproducer"] == "fuzz_harness.selftest_sleep(30.0)"
+        assert p.run(call("h:selftest_sleep", 0.0))["status"] == "ok"
+    finally:
+        p.close()
+
+
+def test_harness_caps_memory(pool):
+    o = pool.run(call("h:selftest_allocate", 3 << 30))  # over RLIMIT_AS = 2 GiB
+    assert _kinds(o) == [("h:selftest_allocate", "wrong exception type")] and o["exc_type"] == "MemoryError", _show(o)
+    assert pool.run(call("h:selftest_allocate", 100 << 20))["status"] == "ok"
+
+
+def test_harness_names_a_panic(pool):
+    o = pool.run(call("h:selftest_panic"))
+    assert _kinds(o) == [("h:selftest_panic", "panic")], _show(o)
+
+
+@pytest.mark.parametrize(
+    "value, where",
+    [
+        (float("nan"), "result = nan"),
+        ([1.0, (2.0, float("inf"))], "result[1][1] = inf"),
+        (np.array([[0.0, 1.0], [np.nan, 2.0]]), "result[1, 0]"),
+        (ss.KeplerianRates(a=1.0, e=0.0, i=0.0, raan=None, argp=None, true_anomaly=None, mean_anomaly=None,
+                           argument_of_latitude=None, perigee_radius=float("-inf")), "result.perigee_radius"),
+        ({"x": np.array([1.0, np.inf])}, "result['x'][1]"),
+    ],
+)
+def test_harness_finds_non_finite_numbers(pool, value, where):
+    o = pool.run(call("h:selftest_value", value))
+    assert _kinds(o) == [("h:selftest_value", "non-finite result")], _show(o)
+    assert o["failures"][0]["message"].startswith(where), o["failures"][0]["message"]
+
+
+def test_harness_accepts_finite_results_and_none(pool):
+    value = ss.KeplerianRates(a=1.0, e=0.0, i=0.0, raan=None, argp=None, true_anomaly=None, mean_anomaly=None,
+                              argument_of_latitude=None, perigee_radius=2.0)
+    o = pool.run(call("h:selftest_value", [value, np.zeros(3), 5, "text", None]))
+    assert o["status"] == "ok" and not o["failures"], _show(o)
+
+
+def test_harness_walks_returned_objects(pool):
+    o = pool.run(call("SailTensors.quadrant", 3.2e114, 0.3))  # k2 is NaN today; a fix may refuse it
+    if o["status"] == "ok":
+        assert o["snapshot"]["__type__"] == "SailTensors" and "k2" in o["snapshot"] and "area_m2" in o["snapshot"]
+
+
+@pytest.mark.parametrize(
+    "kind, message, names, violation",
+    [
+        ("invalid", "invalid `r_hat[3]`: expected a unit vector", ["r_hat", "distance_m"], None),
+        ("invalid", "invalid `r, v`: expected non-parallel vectors", ["r", "v", "mu"], None),
+        ("invalid", "invalid `surface`: expected a regular surface", ["side", "billow"], "message names no argument"),
+        ("invalid", "invalid `f, g`: expected an ellipse", ["r", "v", "mu"], "message names no argument"),
+        ("invalid", "invalid r_hat: no backticks", ["r_hat"], "message names no argument"),
+        ("invalid", "invalid `nodes_u`: expected at least 1 node", ["nodes_r"], "message names no argument"),
+        ("value", "a plain ValueError from numpy", ["x"], None),
+        ("type", "wrong type", ["x"], None),
+        ("runtime", "numerical failure", ["x"], "wrong exception type"),
+        ("overflow", "can't convert negative int to unsigned", ["x"], "wrong exception type"),
+    ],
+)
+def test_harness_exception_rules(kind, message, names, violation):
+    import solarsail as _ss
+
+    exc = {"invalid": _ss.InvalidInputError, "value": ValueError, "runtime": RuntimeError, "type": TypeError,
+           "overflow": OverflowError}[kind](message)
+    h._PARAMS = dict(h._stub_params(), _selftest=names)
+    try:
+        got = h.judge_exception("_selftest", exc, (), {}, good=False)
+    finally:
+        h._PARAMS = None
+    assert [f["kind"] for f in got] == ([violation] if violation else []), got
+
+
+def test_harness_flags_type_errors_for_valid_argument_types():
+    got = h.judge_exception("julian_date", TypeError("x"), (), {}, good=True)
+    assert [f["kind"] for f in got] == ["TypeError on valid argument types"]
+
+
+def test_harness_flags_a_silently_cast_complex_argument(pool):
+    o = pool.run(call("ExponentialAtmosphere.density", np.array(1000.0 + 0j), recv=call("ExponentialAtmosphere")))
+    assert not o["failures"], _show(o)  # a zero imaginary part is a real number
+    o = pool.run(call("ExponentialAtmosphere.density", np.array(1000.0 + 5j), recv=call("ExponentialAtmosphere")))
+    if o["status"] == "ok":
+        assert _kinds(o) == [("ExponentialAtmosphere.density", "complex argument silently cast")], _show(o)
+
+
+def test_reproducers_are_python():
+    r = call("Sail.force", np.array([0.0, float("nan"), -1.0]), AU, validity="facet_sum",
+             recv=call("Sail", call("SailTensors.from_obj", ("file", "valid_obj")), call("Optics.ideal")))
+    src = h.render(r)
+    assert src == ("ss.Sail(ss.SailTensors.from_obj(fuzz_harness.crafted_file('valid_obj')), ss.Optics.ideal())"
+                   f".force(np.array([0.0, float('nan'), -1.0], dtype='float64'), {AU!r}, validity='facet_sum')")
+    with pytest.raises(ss.InvalidInputError, match="`r_hat`"):  # the reproducer makes the same call
+        eval(src, {"np": np, "ss": ss, "fuzz_harness": h})
