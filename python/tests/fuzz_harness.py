@@ -98,6 +98,8 @@ def _render(x: Any) -> str:
             inner = ", ".join(parts)
             if target.startswith("h:"):
                 return f"fuzz_harness.{target[2:]}({inner})"
+            if target.startswith("pickle:"):  # the pickle of the base object, fields changed, unpickled
+                return f"fuzz_harness.rebuild({inner})"
             if recv is not None:
                 return f"{_render(recv)}.{target.split('.', 1)[1]}({inner})"
             return f"ss.{target}({inner})"

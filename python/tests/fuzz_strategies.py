@@ -423,7 +423,19 @@ entry("SailTensors.from_arrays",
       joint=good_tensors.map(lambda t: {n: call("h:attribute", t, n) for n, _ in _ARR_NAMES}),
       params=[P(n, array_of(s, -1e3, 1e3), bad_array(s, wrong_shapes=[(3,), (3, 3), (3, 3, 3), (2, 2), (0,)])) for n, s in _ARR_NAMES]
       + [V("reference_point", optional=True)])
-entry("pickle:SailTensors", custom=crafted_tensors_state().map(lambda bo: (call("pickle:SailTensors", bo[0], bo[1]), False)), must_succeed=False)
+def _probe(t: tuple, how: str) -> tuple:
+    """The rebuilt tensors ``t`` alone, or used: a crafted state that is accepted must not give
+    non-finite forces or lit tests."""
+    if how == "alone":
+        return t
+    if how == "is_lit":
+        return call("SailTensors.back_lit_count", np.array([[0.0, 0.0, -1.0], [0.3, 0.0, -0.95]]), recv=t)
+    return call("Sail.force", [0.2, 0.0, -0.98], AU, validity=how, recv=call("Sail", t, call("Optics.ideal")))
+
+
+entry("pickle:SailTensors", custom=st.builds(
+    lambda bo, how: (_probe(call("pickle:SailTensors", bo[0], bo[1]), how), False),
+    crafted_tensors_state(), st.sampled_from(["alone", "is_lit", "facet_sum", "unchecked"])), must_succeed=False)
 entry("pickle:Optics", custom=st.builds(
     lambda i, x: (call("pickle:Optics", call("Optics", 0.9, 1.0, 0.8, 0.5, 0.05, 0.3), [("set", (i,), x)]), False),
     st.integers(0, 5), bad_real), must_succeed=False)

@@ -512,6 +512,12 @@ def test_harness_flags_a_silently_cast_complex_argument(pool):
         assert _kinds(o) == [("ExponentialAtmosphere.density", "complex argument silently cast")], _show(o)
 
 
+def test_crafted_pickle_reproducers_are_python():
+    r = call("pickle:Optics", call("Optics.ideal"), [("set", (0,), 0.5)])
+    assert h.render(r) == "fuzz_harness.rebuild(ss.Optics.ideal(), [('set', (0,), 0.5)])"
+    assert eval(h.render(r), {"np": np, "ss": ss, "fuzz_harness": h}).rho == 0.5
+
+
 def test_reproducers_are_python():
     r = call("Sail.force", np.array([0.0, float("nan"), -1.0]), AU, validity="facet_sum",
              recv=call("Sail", call("SailTensors.from_obj", ("file", "valid_obj")), call("Optics.ideal")))
