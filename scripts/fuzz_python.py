@@ -35,7 +35,7 @@ def write_report(path: Path, book: h.FailureBook, stats: dict, made: int, starte
         f"{made} calls (seed {args.seed}, {args.workers} workers, {args.timeout:g} s per call, "
         f"RLIMIT_AS {args.memory_gib:g} GiB) in {time.time() - started:.0f} s; {len(rows)} distinct failure classes.",
         "",
-        "Reproducers assume `import numpy as np, solarsail as ss` and `fuzz_harness` from python/tests on sys.path.",
+        "Reproducers assume `import numpy as np, solarsail as ss` and `fuzz_harness` from python/hardening on sys.path.",
         "",
         "| function | kind | exception | count | message head |",
         "| --- | --- | --- | ---: | --- |",
