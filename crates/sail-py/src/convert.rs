@@ -90,20 +90,6 @@ pub fn tensor3(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Tensor3> {
     Ok(t)
 }
 
-/// Distances: a scalar (broadcast to `n`) or an array of length `n`.
-pub fn distances(obj: &Bound<'_, PyAny>, n: usize, name: &str) -> PyResult<Vec<f64>> {
-    let a = f64_array(obj, name)?;
-    match a.ndim() {
-        0 => Ok(vec![a[IxDyn(&[])]; n]),
-        1 if a.len() == n => Ok(a.iter().copied().collect()),
-        _ => Err(invalid(
-            name,
-            &format!("a scalar or an array of length {n}"),
-            format!("shape {:?}", a.shape()),
-        )),
-    }
-}
-
 /// Vertex indices: an (M, 3) array of non-negative integers (integer or integral float dtype).
 pub fn triangles(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<[usize; 3]>> {
     let a = f64_array(obj, name)?;
@@ -189,15 +175,6 @@ pub fn t3_out<'py>(py: Python<'py>, t: &Tensor3) -> Bound<'py, PyAny> {
         .into_any()
 }
 
-/// Returns a scalar for single input, else a 1-d array.
-pub fn scalars_out<'py>(py: Python<'py>, v: Vec<f64>, single: bool) -> PyResult<Bound<'py, PyAny>> {
-    if single {
-        Ok(pyo3::types::PyFloat::new(py, v[0]).into_any())
-    } else {
-        Ok(Array1::from_vec(v).into_pyarray(py).into_any())
-    }
-}
-
 /// numpy array of any shape from a flat row-major buffer.
 pub fn array_out<'py>(
     py: Python<'py>,
@@ -207,24 +184,6 @@ pub fn array_out<'py>(
     let a = ArrayD::from_shape_vec(IxDyn(shape), data)
         .map_err(|e| invalid("output", "a consistent shape", e))?;
     Ok(a.into_pyarray(py).into_any())
-}
-
-/// Stacks per-row outputs of `shape` into (shape) for single input, (N, shape) otherwise.
-pub fn stacked_out<'py>(
-    py: Python<'py>,
-    shape: &[usize],
-    rows: Vec<Vec<f64>>,
-    single: bool,
-) -> PyResult<Bound<'py, PyAny>> {
-    let n = rows.len();
-    let data: Vec<f64> = rows.into_iter().flatten().collect();
-    if single {
-        array_out(py, shape, data)
-    } else {
-        let mut s = vec![n];
-        s.extend_from_slice(shape);
-        array_out(py, &s, data)
-    }
 }
 
 /// The validity policy from its Python name.

@@ -1,6 +1,7 @@
 //! `solarsail._native`: the Python binding of `sail-core`. It only converts between numpy and
 //! the core types and maps errors; all computation is in `sail-core`.
 
+mod batch;
 mod convert;
 mod errors;
 mod guidance;
@@ -39,5 +40,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("R_SUN_M", sail_core::R_SUN_M)?;
     m.add("P_1AU_N_M2", sail_core::P_1AU_N_M2)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    // batches of this many rows or more run in parallel (read by the tests; not in __all__)
+    m.setattr("_PARALLEL_ROWS", batch::PARALLEL_ROWS)?;
     Ok(())
 }

@@ -1,6 +1,6 @@
 //! `Optics` and `SolarPressure`.
 
-use crate::convert::{f64_array, scalars_out};
+use crate::batch;
 use crate::errors::IntoPy;
 use pyo3::prelude::*;
 use sail_core as core;
@@ -186,24 +186,16 @@ impl SolarPressure {
 }
 
 impl SolarPressure {
+    /// `f(distance)` for every element of `distance_m`, in its shape.
     fn map<'py>(
         &self,
         py: Python<'py>,
         distance_m: &Bound<'py, PyAny>,
-        f: impl Fn(f64) -> core::Result<f64>,
+        f: impl Fn(f64) -> core::Result<f64> + Sync,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let a = f64_array(distance_m, "distance_m")?;
-        let single = a.ndim() == 0;
-        let out = a
-            .iter()
-            .map(|&r| f(r))
-            .collect::<core::Result<Vec<f64>>>()
-            .py()?;
-        if !single && a.ndim() != 1 {
-            let arr = numpy::ndarray::ArrayD::from_shape_vec(a.raw_dim(), out)
-                .map_err(|e| crate::errors::invalid("distance_m", "an array", e))?;
-            return Ok(numpy::IntoPyArray::into_pyarray(arr, py).into_any());
-        }
-        scalars_out(py, out, single)
+        let (d, shape) = batch::scalars_any(distance_m, "distance_m")?;
+        Ok(batch::rows(&[&d])?
+            .run(py, |i| f(d.at(i)))?
+            .scalars_shaped(py, &shape, |x| *x))
     }
 }

@@ -1,9 +1,8 @@
 //! `Sail`: force, moment, moment about a point, centre-of-pressure line, batches.
 
-use crate::convert::{
-    array_out, distances, mat_out, stacked_out, vec_out, vecs_out, vector, vectors,
-};
-use crate::errors::{row_error, IntoPy};
+use crate::batch::{self, Out};
+use crate::convert::{array_out, mat_out, vec_out, vector};
+use crate::errors::IntoPy;
 use crate::optics::{Optics, SolarPressure};
 use crate::tensors::SailTensors;
 use pyo3::prelude::*;
@@ -18,9 +17,6 @@ type Four<'py> = (
     Bound<'py, PyAny>,
 );
 
-/// Batches at least this long are evaluated with the GIL released.
-const DETACH_ABOVE: usize = 256;
-
 /// A sail: parts (tensors with their optics) and a solar pressure model.
 #[pyclass(module = "solarsail._native", name = "Sail", frozen, from_py_object)]
 #[derive(Clone)]
@@ -29,30 +25,18 @@ pub struct Sail {
 }
 
 impl Sail {
-    /// Evaluates `f` for every (r_hat, distance) pair, releasing the GIL for long batches.
-    fn batch<'py, T: Send>(
+    /// `f(sail, r_hat, distance)` for every row of the broadcast (r_hat, distance_m).
+    fn batch<T: Copy + Send>(
         &self,
-        py: Python<'py>,
-        r_hat: &Bound<'py, PyAny>,
-        distance_m: &Bound<'py, PyAny>,
-        f: impl Fn(&core::Sail, &Vec3, f64) -> core::Result<T> + Send + Sync,
-    ) -> PyResult<(Vec<T>, bool)> {
-        let (rs, single) = vectors(r_hat, "r_hat")?;
-        let ds = distances(distance_m, rs.len(), "distance_m")?;
+        py: Python<'_>,
+        r_hat: &Bound<'_, PyAny>,
+        distance_m: &Bound<'_, PyAny>,
+        f: impl Fn(&core::Sail, &Vec3, f64) -> core::Result<T> + Sync,
+    ) -> PyResult<Out<T>> {
+        let r = batch::vectors(r_hat, "r_hat")?;
+        let d = batch::scalars(distance_m, "distance_m")?;
         let sail = &self.inner;
-        let run = || -> core::Result<Vec<T>> {
-            rs.iter()
-                .zip(&ds)
-                .enumerate()
-                .map(|(i, (r, d))| f(sail, r, *d).map_err(|e| row_error(e, i, single)))
-                .collect()
-        };
-        let out = if rs.len() >= DETACH_ABOVE {
-            py.detach(run)
-        } else {
-            run()
-        };
-        Ok((out.py()?, single))
+        batch::rows(&[&r, &d])?.run(py, |i| f(sail, &r.at(i), d.at(i)))
     }
 }
 
@@ -142,10 +126,10 @@ impl Sail {
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let v = crate::convert::validity(validity)?;
-        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
+        let out = self.batch(py, r_hat, distance_m, |s, r, d| {
             Ok(s.evaluate(r, d, v)?.force)
         })?;
-        Ok(vecs_out(py, &out, single))
+        Ok(out.vectors(py, |f| *f))
     }
 
     /// Moment in N m about the reference point (eq 17).
@@ -158,10 +142,10 @@ impl Sail {
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let v = crate::convert::validity(validity)?;
-        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
+        let out = self.batch(py, r_hat, distance_m, |s, r, d| {
             Ok(s.evaluate(r, d, v)?.moment)
         })?;
-        Ok(vecs_out(py, &out, single))
+        Ok(out.vectors(py, |m| *m))
     }
 
     /// (force, moment) in one evaluation.
@@ -174,10 +158,8 @@ impl Sail {
         validity: &str,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
         let v = crate::convert::validity(validity)?;
-        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| s.evaluate(r, d, v))?;
-        let f: Vec<Vec3> = out.iter().map(|x| x.force).collect();
-        let m: Vec<Vec3> = out.iter().map(|x| x.moment).collect();
-        Ok((vecs_out(py, &f, single), vecs_out(py, &m, single)))
+        let out = self.batch(py, r_hat, distance_m, |s, r, d| s.evaluate(r, d, v))?;
+        Ok((out.vectors(py, |x| x.force), out.vectors(py, |x| x.moment)))
     }
 
     /// Moment about `point` (body frame): M - (point - R0) x F (eq 24).
@@ -192,9 +174,8 @@ impl Sail {
     ) -> PyResult<Bound<'py, PyAny>> {
         let v = crate::convert::validity(validity)?;
         let p = vector(point, "point")?;
-        let (out, single) =
-            self.batch(py, r_hat, distance_m, |s, r, d| s.moment_about(r, d, &p, v))?;
-        Ok(vecs_out(py, &out, single))
+        let out = self.batch(py, r_hat, distance_m, |s, r, d| s.moment_about(r, d, &p, v))?;
+        Ok(out.vectors(py, |m| *m))
     }
 
     /// The centre-of-pressure line (eq 26): (point, unit direction), each (3,) or (N, 3).
@@ -207,12 +188,10 @@ impl Sail {
         validity: &str,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
         let v = crate::convert::validity(validity)?;
-        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
+        let out = self.batch(py, r_hat, distance_m, |s, r, d| {
             s.centre_of_pressure_line(r, d, v)
         })?;
-        let p: Vec<Vec3> = out.iter().map(|x| x.0).collect();
-        let u: Vec<Vec3> = out.iter().map(|x| x.1).collect();
-        Ok((vecs_out(py, &p, single), vecs_out(py, &u, single)))
+        Ok((out.vectors(py, |x| x.0), out.vectors(py, |x| x.1)))
     }
 
     /// dF/dr_hat in N, projected by (I - r r^T) (eq 75, corrected): (3, 3) or (N, 3, 3).
@@ -225,10 +204,10 @@ impl Sail {
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let v = crate::convert::validity(validity)?;
-        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
-            Ok(mat_rows(&s.direction_jacobians(r, d, v)?.force))
+        let out = self.batch(py, r_hat, distance_m, |s, r, d| {
+            Ok(s.direction_jacobians(r, d, v)?.force)
         })?;
-        stacked_out(py, &[3, 3], out, single)
+        Ok(out.arrays(py, &[3, 3], mat_rows))
     }
 
     /// dM/dr_hat in N m, projected (eq 77, corrected): (3, 3) or (N, 3, 3).
@@ -241,10 +220,10 @@ impl Sail {
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let v = crate::convert::validity(validity)?;
-        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
-            Ok(mat_rows(&s.direction_jacobians(r, d, v)?.moment))
+        let out = self.batch(py, r_hat, distance_m, |s, r, d| {
+            Ok(s.direction_jacobians(r, d, v)?.moment)
         })?;
-        stacked_out(py, &[3, 3], out, single)
+        Ok(out.arrays(py, &[3, 3], mat_rows))
     }
 
     /// dF/d(rho, s, b_front, b_back, eps_front, eps_back) of part `part`: (3, 6) or (N, 3, 6).
@@ -258,10 +237,10 @@ impl Sail {
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let v = crate::convert::validity(validity)?;
-        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
-            Ok(rows36(&s.optics_jacobians(r, d, part, v)?.0))
+        let out = self.batch(py, r_hat, distance_m, |s, r, d| {
+            Ok(s.optics_jacobians(r, d, part, v)?.0)
         })?;
-        stacked_out(py, &[3, 6], out, single)
+        Ok(out.arrays(py, &[3, 6], rows36))
     }
 
     /// dM/d(rho, s, b_front, b_back, eps_front, eps_back) of part `part`: (3, 6) or (N, 3, 6).
@@ -275,10 +254,10 @@ impl Sail {
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let v = crate::convert::validity(validity)?;
-        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
-            Ok(rows36(&s.optics_jacobians(r, d, part, v)?.1))
+        let out = self.batch(py, r_hat, distance_m, |s, r, d| {
+            Ok(s.optics_jacobians(r, d, part, v)?.1)
         })?;
-        stacked_out(py, &[3, 6], out, single)
+        Ok(out.arrays(py, &[3, 6], rows36))
     }
 
     /// (dF/dalpha, dF/ddelta, dM/dalpha, dM/ddelta), each (3,), at the eq 73 angles.
@@ -318,12 +297,10 @@ impl Sail {
         validity: &str,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
         let v = crate::convert::validity(validity)?;
-        let (out, single) = self.batch(py, r_hat, distance_m, |s, r, d| {
+        let out = self.batch(py, r_hat, distance_m, |s, r, d| {
             s.distance_partials(r, d, v)
         })?;
-        let f: Vec<Vec3> = out.iter().map(|x| x.0).collect();
-        let m: Vec<Vec3> = out.iter().map(|x| x.1).collect();
-        Ok((vecs_out(py, &f, single), vecs_out(py, &m, single)))
+        Ok((out.vectors(py, |x| x.0), out.vectors(py, |x| x.1)))
     }
 
     /// Tensor-coefficient partials of part `part` (eqs 81-83): a TensorPartials of arrays d_j1
@@ -450,14 +427,12 @@ impl Sail {
     }
 }
 
-fn mat_rows(m: &sail_core::Mat3) -> Vec<f64> {
-    (0..3)
-        .flat_map(|i| (0..3).map(move |j| m[(i, j)]))
-        .collect()
+/// A 3×3 matrix, row-major.
+fn mat_rows(m: &sail_core::Mat3) -> [f64; 9] {
+    std::array::from_fn(|k| m[(k / 3, k % 3)])
 }
 
-fn rows36(m: &sail_core::partials::OpticsJacobian) -> Vec<f64> {
-    (0..3)
-        .flat_map(|i| (0..6).map(move |j| m[(i, j)]))
-        .collect()
+/// A 3×6 optics Jacobian, row-major.
+fn rows36(m: &sail_core::partials::OpticsJacobian) -> [f64; 18] {
+    std::array::from_fn(|k| m[(k / 6, k % 6)])
 }

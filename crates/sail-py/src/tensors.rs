@@ -1,5 +1,6 @@
 //! `SailTensors` and `CentresOfPressure`.
 
+use crate::batch;
 use crate::convert::{
     labels, mat_out, matrix, t3_out, tensor3, triangles, vec_out, vecs_out, vector, vectors,
 };
@@ -272,19 +273,11 @@ impl SailTensors {
         py: Python<'py>,
         r_hat: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (rs, single) = vectors(r_hat, "r_hat")?;
-        let counts = rs
-            .iter()
-            .map(|r| self.inner.back_lit_count(r))
-            .collect::<core::Result<Vec<_>>>()
-            .py()?;
-        if single {
-            return Ok(counts[0].into_pyobject(py)?.into_any());
-        }
-        Ok(
-            numpy::IntoPyArray::into_pyarray(numpy::ndarray::Array1::from_vec(counts), py)
-                .into_any(),
-        )
+        let r = batch::vectors(r_hat, "r_hat")?;
+        let t = &self.inner;
+        batch::rows(&[&r])?
+            .run(py, |i| t.back_lit_count(&r.at(i)))?
+            .counts(py, |c| *c)
     }
 
     /// True where the tensor model is valid (no back-lit facet) for r_hat (3,) or (N, 3).
@@ -293,16 +286,11 @@ impl SailTensors {
         py: Python<'py>,
         r_hat: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (rs, single) = vectors(r_hat, "r_hat")?;
-        let lit = rs
-            .iter()
-            .map(|r| self.inner.is_lit(r))
-            .collect::<core::Result<Vec<_>>>()
-            .py()?;
-        if single {
-            return Ok(pyo3::types::PyBool::new(py, lit[0]).to_owned().into_any());
-        }
-        Ok(numpy::IntoPyArray::into_pyarray(numpy::ndarray::Array1::from_vec(lit), py).into_any())
+        let r = batch::vectors(r_hat, "r_hat")?;
+        let t = &self.inner;
+        Ok(batch::rows(&[&r])?
+            .run(py, |i| t.is_lit(&r.at(i)))?
+            .bools(py, |l| *l))
     }
 
     /// The generalized centres of pressure R_L, R_K2, R_K3 (section II) with fit residuals.

@@ -26,18 +26,10 @@ impl ExponentialAtmosphere {
         py: Python<'py>,
         altitude_m: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (h, single) = scalars(altitude_m, "altitude_m")?;
-        let out = h
-            .iter()
-            .enumerate()
-            .map(|(i, x)| {
-                l::ExponentialAtmosphere
-                    .density(*x)
-                    .map_err(|e| row_error(e, i, single))
-            })
-            .collect::<core::Result<Vec<_>>>()
-            .py()?;
-        scalars_out(py, out, single)
+        let h = batch::scalars(altitude_m, "altitude_m")?;
+        Ok(batch::rows(&[&h])?
+            .run(py, |i| l::ExponentialAtmosphere.density(h.at(i)))?
+            .scalars(py, |x| *x))
     }
 
     /// Scale height in m of the table row used at altitude_m.
@@ -46,18 +38,10 @@ impl ExponentialAtmosphere {
         py: Python<'py>,
         altitude_m: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (h, single) = scalars(altitude_m, "altitude_m")?;
-        let out = h
-            .iter()
-            .enumerate()
-            .map(|(i, x)| {
-                l::ExponentialAtmosphere
-                    .scale_height(*x)
-                    .map_err(|e| row_error(e, i, single))
-            })
-            .collect::<core::Result<Vec<_>>>()
-            .py()?;
-        scalars_out(py, out, single)
+        let h = batch::scalars(altitude_m, "altitude_m")?;
+        Ok(batch::rows(&[&h])?
+            .run(py, |i| l::ExponentialAtmosphere.scale_height(h.at(i)))?
+            .scalars(py, |x| *x))
     }
 
     /// The rows (h0 km, rho0 kg/m^3, H km), shape (28, 3).
@@ -84,17 +68,12 @@ pub(super) fn paper_sun_direction<'py>(
     period_s: f64,
     obliquity: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let (t, single) = scalars(t_s, "t_s")?;
-    let out = t
-        .iter()
-        .enumerate()
-        .map(|(i, x)| {
-            l::sun::paper_sun_direction(*x, lambda0, period_s, obliquity)
-                .map_err(|e| row_error(e, i, single))
-        })
-        .collect::<core::Result<Vec<_>>>()
-        .py()?;
-    Ok(vecs_out(py, &out, single))
+    let t = batch::scalars(t_s, "t_s")?;
+    Ok(batch::rows(&[&t])?
+        .run(py, |i| {
+            l::sun::paper_sun_direction(t.at(i), lambda0, period_s, obliquity)
+        })?
+        .vectors(py, |u| *u))
 }
 
 /// Low-precision solar position (Astronomical Almanac, ~0.01 deg): (unit direction, distance m),
@@ -124,7 +103,10 @@ pub(super) fn shadow_cylindrical<'py>(
     body_radius_m: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
     let s = vector(sun_direction, "sun_direction")?;
-    per_position(py, r, |x| l::shadow::cylindrical(x, &s, body_radius_m))
+    let r = batch::vectors(r, "r")?;
+    Ok(batch::rows(&[&r])?
+        .run(py, |i| l::shadow::cylindrical(&r.at(i), &s, body_radius_m))?
+        .scalars(py, |x| *x))
 }
 
 /// Conical Earth shadow with penumbra: the visible fraction of the solar disk (0 to 1).
@@ -138,9 +120,12 @@ pub(super) fn shadow_conical<'py>(
     sun_radius_m: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
     let s = vector(sun_position, "sun_position")?;
-    per_position(py, r, |x| {
-        l::shadow::conical(x, &s, body_radius_m, sun_radius_m)
-    })
+    let r = batch::vectors(r, "r")?;
+    Ok(batch::rows(&[&r])?
+        .run(py, |i| {
+            l::shadow::conical(&r.at(i), &s, body_radius_m, sun_radius_m)
+        })?
+        .scalars(py, |x| *x))
 }
 
 /// NRLMSISE-00 (through the `nrlmsise00` crate), SI units, local solar time from UT and longitude.
@@ -154,6 +139,7 @@ impl Nrlmsise00 {
     #[allow(clippy::too_many_arguments)]
     fn rows(
         &self,
+        py: Python<'_>,
         day_of_year: u32,
         seconds_ut: &Bound<'_, PyAny>,
         altitude_m: &Bound<'_, PyAny>,
@@ -163,26 +149,11 @@ impl Nrlmsise00 {
         f107_previous_day: f64,
         ap: &Bound<'_, PyAny>,
         local_solar_time_h: Option<f64>,
-    ) -> PyResult<(Vec<l::msis::MsisOutput>, bool)> {
-        let args = [
-            scalars(seconds_ut, "seconds_ut")?,
-            scalars(altitude_m, "altitude_m")?,
-            scalars(latitude_rad, "latitude_rad")?,
-            scalars(longitude_rad, "longitude_rad")?,
-        ];
-        let names = ["seconds_ut", "altitude_m", "latitude_rad", "longitude_rad"];
-        let single = args.iter().all(|a| a.1);
-        let n = args
-            .iter()
-            .filter(|a| !a.1)
-            .map(|a| a.0.len())
-            .max()
-            .unwrap_or(1);
-        let cols = args
-            .into_iter()
-            .zip(names)
-            .map(|((v, s), name)| fit(v, s, n, name))
-            .collect::<PyResult<Vec<_>>>()?;
+    ) -> PyResult<batch::Out<l::msis::MsisOutput>> {
+        let t = batch::scalars(seconds_ut, "seconds_ut")?;
+        let h = batch::scalars(altitude_m, "altitude_m")?;
+        let lat = batch::scalars(latitude_rad, "latitude_rad")?;
+        let lon = batch::scalars(longitude_rad, "longitude_rad")?;
         let apv = f64_array(ap, "ap")?;
         let ap = match apv.shape() {
             [] => l::msis::Ap::Daily(apv.iter().copied().next().unwrap_or(f64::NAN)),
@@ -201,25 +172,20 @@ impl Nrlmsise00 {
                 ))
             }
         };
-        let out = (0..n)
-            .map(|i| {
-                self.inner
-                    .evaluate(&l::msis::MsisInput {
-                        day_of_year,
-                        seconds_ut: cols[0][i],
-                        altitude_m: cols[1][i],
-                        latitude_rad: cols[2][i],
-                        longitude_rad: cols[3][i],
-                        f107_average,
-                        f107_previous_day,
-                        ap,
-                        local_solar_time_h,
-                    })
-                    .map_err(|e| row_error(e, i, single))
+        let model = &self.inner;
+        batch::rows(&[&t, &h, &lat, &lon])?.run(py, |i| {
+            model.evaluate(&l::msis::MsisInput {
+                day_of_year,
+                seconds_ut: t.at(i),
+                altitude_m: h.at(i),
+                latitude_rad: lat.at(i),
+                longitude_rad: lon.at(i),
+                f107_average,
+                f107_previous_day,
+                ap,
+                local_solar_time_h,
             })
-            .collect::<core::Result<Vec<_>>>()
-            .py()?;
-        Ok((out, single))
+        })
     }
 }
 
@@ -249,7 +215,8 @@ impl Nrlmsise00 {
         ap: &Bound<'py, PyAny>,
         local_solar_time_h: Option<f64>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (out, single) = self.rows(
+        let out = self.rows(
+            py,
             day_of_year,
             seconds_ut,
             altitude_m,
@@ -260,7 +227,7 @@ impl Nrlmsise00 {
             ap,
             local_solar_time_h,
         )?;
-        scalars_out(py, out.iter().map(|o| o.density).collect(), single)
+        Ok(out.scalars(py, |o| o.density))
     }
 
     /// Everything the model returns, as an Nrlmsise00Output of numbers or arrays: density,
@@ -281,7 +248,8 @@ impl Nrlmsise00 {
         ap: &Bound<'py, PyAny>,
         local_solar_time_h: Option<f64>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (out, single) = self.rows(
+        let out = self.rows(
+            py,
             day_of_year,
             seconds_ut,
             altitude_m,
@@ -293,38 +261,20 @@ impl Nrlmsise00 {
             local_solar_time_h,
         )?;
         let d = PyDict::new(py);
-        d.set_item(
-            "density",
-            scalars_out(py, out.iter().map(|o| o.density).collect(), single)?,
-        )?;
+        d.set_item("density", out.scalars(py, |o| o.density))?;
         d.set_item(
             "density_without_anomalous_oxygen",
-            scalars_out(
-                py,
-                out.iter()
-                    .map(|o| o.density_without_anomalous_oxygen)
-                    .collect(),
-                single,
-            )?,
+            out.scalars(py, |o| o.density_without_anomalous_oxygen),
         )?;
-        d.set_item(
-            "temperature",
-            scalars_out(py, out.iter().map(|o| o.temperature).collect(), single)?,
-        )?;
+        d.set_item("temperature", out.scalars(py, |o| o.temperature))?;
         d.set_item(
             "exospheric_temperature",
-            scalars_out(
-                py,
-                out.iter().map(|o| o.exospheric_temperature).collect(),
-                single,
-            )?,
+            out.scalars(py, |o| o.exospheric_temperature),
         )?;
-        let nd = Array2::from_shape_fn((out.len(), 8), |(i, j)| out[i].number_densities[j]);
-        if single {
-            d.set_item("number_densities", nd.row(0).to_owned().into_pyarray(py))?;
-        } else {
-            d.set_item("number_densities", nd.into_pyarray(py))?;
-        }
+        d.set_item(
+            "number_densities",
+            out.arrays(py, &[8], |o| o.number_densities),
+        )?;
         crate::results::record(py, "Nrlmsise00Output", &d)
     }
 

@@ -6,8 +6,9 @@ mod environment;
 mod orbit;
 mod plate;
 
-use crate::convert::{f64_array, scalars_out, vec_out, vecs_out, vector, vectors};
-use crate::errors::{invalid, row_error, IntoPy};
+use crate::batch;
+use crate::convert::{f64_array, vec_out, vector};
+use crate::errors::{invalid, IntoPy};
 use crate::tensors::SailTensors;
 use numpy::ndarray::Array2;
 use numpy::IntoPyArray;
@@ -16,66 +17,6 @@ use pyo3::types::PyDict;
 use sail_core as core;
 use sail_core::leo as l;
 use sail_core::{SailError, Vec3};
-
-/// Vectors (3,) or (N, 3) from several arguments broadcast to a common length.
-fn broadcast_vectors(
-    args: &[(&Bound<'_, PyAny>, &str)],
-) -> PyResult<(Vec<Vec<Vec3>>, usize, bool)> {
-    let parsed = args
-        .iter()
-        .map(|(o, n)| vectors(o, n))
-        .collect::<PyResult<Vec<_>>>()?;
-    let n = parsed
-        .iter()
-        .filter(|(_, s)| !*s)
-        .map(|(v, _)| v.len())
-        .max()
-        .unwrap_or(1);
-    let single = parsed.iter().all(|(_, s)| *s);
-    let mut out = Vec::new();
-    for ((v, s), (_, name)) in parsed.into_iter().zip(args) {
-        if s {
-            out.push(vec![v[0]; n]);
-        } else if v.len() == n {
-            out.push(v);
-        } else {
-            return Err(invalid(
-                name,
-                &format!("shape (3,) or ({n}, 3) to match the other arguments"),
-                format!("({}, 3)", v.len()),
-            ));
-        }
-    }
-    Ok((out, n, single))
-}
-
-/// Scalars (a number or a length-`n` array, or any length when `n` is free).
-fn scalars(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(Vec<f64>, bool)> {
-    let a = f64_array(obj, name)?;
-    match a.ndim() {
-        0 => Ok((vec![a.iter().copied().next().unwrap_or(f64::NAN)], true)),
-        1 => Ok((a.iter().copied().collect(), false)),
-        _ => Err(invalid(
-            name,
-            "a number or a 1-d array",
-            format!("shape {:?}", a.shape()),
-        )),
-    }
-}
-
-fn fit(v: Vec<f64>, single: bool, n: usize, name: &str) -> PyResult<Vec<f64>> {
-    if single {
-        Ok(vec![v[0]; n])
-    } else if v.len() == n {
-        Ok(v)
-    } else {
-        Err(invalid(
-            name,
-            &format!("a number or an array of length {n}"),
-            format!("length {}", v.len()),
-        ))
-    }
-}
 
 /// Core argument names `normal`/`sun` are the Python `normal_tnh`/`sun_tnh`.
 fn rename(e: SailError) -> SailError {
@@ -102,40 +43,10 @@ fn rename(e: SailError) -> SailError {
     }
 }
 
-fn map_sun<'py>(
-    py: Python<'py>,
-    sun_tnh: &Bound<'py, PyAny>,
-    f: impl Fn(&Vec3) -> core::Result<Vec3>,
-) -> PyResult<Bound<'py, PyAny>> {
-    let (s, single) = vectors(sun_tnh, "sun_tnh")?;
-    let out = s
-        .iter()
-        .enumerate()
-        .map(|(i, v)| f(v).map_err(|e| rename(row_error(e, i, single))))
-        .collect::<core::Result<Vec<_>>>()
-        .py()?;
-    Ok(vecs_out(py, &out, single))
-}
-
 fn mat_cols<'py>(py: Python<'py>, cols: [Vec3; 3]) -> Bound<'py, PyAny> {
     Array2::from_shape_fn((3, 3), |(i, j)| cols[j][i])
         .into_pyarray(py)
         .into_any()
-}
-
-fn per_position<'py>(
-    py: Python<'py>,
-    r: &Bound<'py, PyAny>,
-    f: impl Fn(&Vec3) -> core::Result<f64>,
-) -> PyResult<Bound<'py, PyAny>> {
-    let (rs, single) = vectors(r, "r")?;
-    let out = rs
-        .iter()
-        .enumerate()
-        .map(|(i, x)| f(x).map_err(|e| row_error(e, i, single)))
-        .collect::<core::Result<Vec<_>>>()
-        .py()?;
-    scalars_out(py, out, single)
 }
 
 /// Registers the LEO classes, functions and constants.

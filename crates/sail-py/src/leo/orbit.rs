@@ -268,14 +268,8 @@ pub(super) fn j2_acceleration<'py>(
     radius_m: f64,
     j2: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let (rs, single) = vectors(r, "r")?;
-    let out = rs
-        .iter()
-        .enumerate()
-        .map(|(i, x)| {
-            l::j2::j2_acceleration(x, mu, radius_m, j2).map_err(|e| row_error(e, i, single))
-        })
-        .collect::<core::Result<Vec<_>>>()
-        .py()?;
-    Ok(vecs_out(py, &out, single))
+    let r = batch::vectors(r, "r")?;
+    Ok(batch::rows(&[&r])?
+        .run(py, |i| l::j2::j2_acceleration(&r.at(i), mu, radius_m, j2))?
+        .vectors(py, |a| *a))
 }

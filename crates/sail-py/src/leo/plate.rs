@@ -71,17 +71,14 @@ impl FlatPlate {
         normal_tnh: &Bound<'py, PyAny>,
         sun_tnh: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (v, n, single) =
-            broadcast_vectors(&[(normal_tnh, "normal_tnh"), (sun_tnh, "sun_tnh")])?;
-        let out = (0..n)
-            .map(|i| {
-                self.inner
-                    .srp_acceleration(&v[0][i], &v[1][i])
-                    .map_err(|e| rename(row_error(e, i, single)))
-            })
-            .collect::<core::Result<Vec<_>>>()
-            .py()?;
-        Ok(vecs_out(py, &out, single))
+        let n = batch::vectors(normal_tnh, "normal_tnh")?;
+        let s = batch::vectors(sun_tnh, "sun_tnh")?;
+        let p = &self.inner;
+        Ok(batch::rows(&[&n, &s])?
+            .run(py, |i| {
+                p.srp_acceleration(&n.at(i), &s.at(i)).map_err(rename)
+            })?
+            .vectors(py, |a| *a))
     }
 
     /// Aerodynamic acceleration in m/s^2, t,n,h, flow along t (eqs 4-10).
@@ -92,38 +89,16 @@ impl FlatPlate {
         density: &Bound<'py, PyAny>,
         speed: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (ns, s1) = vectors(normal_tnh, "normal_tnh")?;
-        let (rho, s2) = scalars(density, "density")?;
-        let (sp, s3) = scalars(speed, "speed")?;
-        let single = s1 && s2 && s3;
-        let n = [
-            (!s1).then_some(ns.len()),
-            (!s2).then_some(rho.len()),
-            (!s3).then_some(sp.len()),
-        ]
-        .into_iter()
-        .flatten()
-        .max()
-        .unwrap_or(1);
-        let ns = if s1 { vec![ns[0]; n] } else { ns };
-        if ns.len() != n {
-            return Err(invalid(
-                "normal_tnh",
-                &format!("shape (3,) or ({n}, 3)"),
-                ns.len(),
-            ));
-        }
-        let rho = fit(rho, s2, n, "density")?;
-        let sp = fit(sp, s3, n, "speed")?;
-        let out = (0..n)
-            .map(|i| {
-                self.inner
-                    .aero_acceleration(&ns[i], rho[i], sp[i])
-                    .map_err(|e| rename(row_error(e, i, single)))
-            })
-            .collect::<core::Result<Vec<_>>>()
-            .py()?;
-        Ok(vecs_out(py, &out, single))
+        let n = batch::vectors(normal_tnh, "normal_tnh")?;
+        let rho = batch::scalars(density, "density")?;
+        let v = batch::scalars(speed, "speed")?;
+        let p = &self.inner;
+        Ok(batch::rows(&[&n, &rho, &v])?
+            .run(py, |i| {
+                p.aero_acceleration(&n.at(i), rho.at(i), v.at(i))
+                    .map_err(rename)
+            })?
+            .vectors(py, |a| *a))
     }
 
     /// Aerodynamic acceleration for a velocity relative to the atmosphere (m/s, same frame as
@@ -135,17 +110,15 @@ impl FlatPlate {
         density: f64,
         velocity: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (v, n, single) =
-            broadcast_vectors(&[(normal_tnh, "normal_tnh"), (velocity, "velocity")])?;
-        let out = (0..n)
-            .map(|i| {
-                self.inner
-                    .aero_acceleration_relative(&v[0][i], density, &v[1][i])
-                    .map_err(|e| rename(row_error(e, i, single)))
-            })
-            .collect::<core::Result<Vec<_>>>()
-            .py()?;
-        Ok(vecs_out(py, &out, single))
+        let n = batch::vectors(normal_tnh, "normal_tnh")?;
+        let w = batch::vectors(velocity, "velocity")?;
+        let p = &self.inner;
+        Ok(batch::rows(&[&n, &w])?
+            .run(py, |i| {
+                p.aero_acceleration_relative(&n.at(i), density, &w.at(i))
+                    .map_err(rename)
+            })?
+            .vectors(py, |a| *a))
     }
 
     /// The total a_aero + a_SRP (eq 2), m/s^2, t,n,h.
@@ -157,17 +130,15 @@ impl FlatPlate {
         density: f64,
         speed: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (v, n, single) =
-            broadcast_vectors(&[(normal_tnh, "normal_tnh"), (sun_tnh, "sun_tnh")])?;
-        let out = (0..n)
-            .map(|i| {
-                self.inner
-                    .acceleration(&v[0][i], &v[1][i], density, speed)
-                    .map_err(|e| rename(row_error(e, i, single)))
-            })
-            .collect::<core::Result<Vec<_>>>()
-            .py()?;
-        Ok(vecs_out(py, &out, single))
+        let n = batch::vectors(normal_tnh, "normal_tnh")?;
+        let s = batch::vectors(sun_tnh, "sun_tnh")?;
+        let p = &self.inner;
+        Ok(batch::rows(&[&n, &s])?
+            .run(py, |i| {
+                p.acceleration(&n.at(i), &s.at(i), density, speed)
+                    .map_err(rename)
+            })?
+            .vectors(py, |a| *a))
     }
 
     fn __repr__(&self) -> String {
@@ -188,7 +159,12 @@ pub(super) fn srp_only_optimum<'py>(
     sign: i64,
 ) -> PyResult<Bound<'py, PyAny>> {
     let ext = l::optima::Extremum::from_sign("sign", sign).py()?;
-    map_sun(py, sun_tnh, |s| l::optima::srp_only_optimum(s, ext))
+    let s = batch::vectors(sun_tnh, "sun_tnh")?;
+    Ok(batch::rows(&[&s])?
+        .run(py, |i| {
+            l::optima::srp_only_optimum(&s.at(i), ext).map_err(rename)
+        })?
+        .vectors(py, |n| *n))
 }
 
 /// The no-drag solution: unit normal perpendicular to t maximising sign*a_h (section IV).
@@ -200,7 +176,12 @@ pub(super) fn no_drag_solution<'py>(
     sign: i64,
 ) -> PyResult<Bound<'py, PyAny>> {
     let ext = l::optima::Extremum::from_sign("sign", sign).py()?;
-    map_sun(py, sun_tnh, |s| l::optima::no_drag_solution(s, ext))
+    let s = batch::vectors(sun_tnh, "sun_tnh")?;
+    Ok(batch::rows(&[&s])?
+        .run(py, |i| {
+            l::optima::no_drag_solution(&s.at(i), ext).map_err(rename)
+        })?
+        .vectors(py, |n| *n))
 }
 
 /// (alpha_n, beta_n) [rad] maximising sign*a_h under the atmosphere alone (eqs 30, 51; chi by atan2).
@@ -231,19 +212,13 @@ pub(super) fn normal_from_angles<'py>(
     alpha: &Bound<'py, PyAny>,
     beta: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let (a, s1) = scalars(alpha, "alpha")?;
-    let (b, s2) = scalars(beta, "beta")?;
-    let single = s1 && s2;
-    let n = if s1 { b.len() } else { a.len() };
-    let a = fit(a, s1, n, "alpha")?;
-    let b = fit(b, s2, n, "beta")?;
-    let out = (0..n)
-        .map(|i| {
-            core::orbit::frames::unit_from_angles(a[i], b[i]).map_err(|e| row_error(e, i, single))
-        })
-        .collect::<core::Result<Vec<_>>>()
-        .py()?;
-    Ok(vecs_out(py, &out, single))
+    let a = batch::scalars(alpha, "alpha")?;
+    let b = batch::scalars(beta, "beta")?;
+    Ok(batch::rows(&[&a, &b])?
+        .run(py, |i| {
+            core::orbit::frames::unit_from_angles(a.at(i), b.at(i))
+        })?
+        .vectors(py, |n| *n))
 }
 
 /// (alpha, beta) [rad] of unit vector(s) in t,n,h (inverse of eq 3; alpha in [0, 2 pi)).
@@ -252,17 +227,9 @@ pub(super) fn angles_from_normal<'py>(
     py: Python<'py>,
     v: &Bound<'py, PyAny>,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-    let (vs, single) = vectors(v, "v")?;
-    let out = vs
-        .iter()
-        .enumerate()
-        .map(|(i, x)| core::orbit::frames::angles_from_unit(x).map_err(|e| row_error(e, i, single)))
-        .collect::<core::Result<Vec<_>>>()
-        .py()?;
-    Ok((
-        scalars_out(py, out.iter().map(|x| x.0).collect(), single)?,
-        scalars_out(py, out.iter().map(|x| x.1).collect(), single)?,
-    ))
+    let u = batch::vectors(v, "v")?;
+    let out = batch::rows(&[&u])?.run(py, |i| core::orbit::frames::angles_from_unit(&u.at(i)))?;
+    Ok((out.scalars(py, |x| x.0), out.scalars(py, |x| x.1)))
 }
 
 /// Free-molecular (force N, moment N m about the reference point) of a tensor sail moving at
@@ -282,24 +249,10 @@ pub(super) fn aero_force_moment<'py>(
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
     let model = l::TensorAero::new(gas(sigma_n, sigma_t, vb_over_v)?);
     let pol = crate::convert::validity(validity)?;
-    let (vs, single) = vectors(velocity, "velocity")?;
-    let (rho, s2) = scalars(density, "density")?;
-    let rho = fit(rho, s2, vs.len(), "density")?;
+    let w = batch::vectors(velocity, "velocity")?;
+    let rho = batch::scalars(density, "density")?;
     let t = &tensors.inner;
-    let out = py
-        .detach(|| {
-            vs.iter()
-                .zip(&rho)
-                .enumerate()
-                .map(|(i, (v, d))| {
-                    model
-                        .force_moment(t, v, *d, pol)
-                        .map_err(|e| row_error(e, i, single))
-                })
-                .collect::<core::Result<Vec<_>>>()
-        })
-        .py()?;
-    let f: Vec<Vec3> = out.iter().map(|x| x.force).collect();
-    let m: Vec<Vec3> = out.iter().map(|x| x.moment).collect();
-    Ok((vecs_out(py, &f, single), vecs_out(py, &m, single)))
+    let out =
+        batch::rows(&[&w, &rho])?.run(py, |i| model.force_moment(t, &w.at(i), rho.at(i), pol))?;
+    Ok((out.vectors(py, |x| x.force), out.vectors(py, |x| x.moment)))
 }

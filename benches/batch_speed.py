@@ -1,0 +1,112 @@
+"""Batched calls from Python against the native single-thread evaluation.
+
+- Sail.force_and_moment over 10^6 Sun directions in one call, per direction, with 1 and
+  with 2 rayon threads (RAYON_NUM_THREADS, set in a fresh interpreter for each count);
+- beside it the native single-thread time of `Sail::evaluate` (validity checked) on the same
+  sail, from `cargo bench -p sail-core --bench tensors -- sail_evaluate_checked`;
+- the cost per row of a small batch against the parallel threshold, for the cheapest and a
+  typical row (`--threshold`), which is how `batch::PARALLEL_ROWS` was chosen.
+
+    python benches/batch_speed.py                  # runs the cargo bench too (about 20 s)
+    python benches/batch_speed.py --native-ns 55   # or give the native time per direction
+    python benches/batch_speed.py --threshold      # per-row cost around the threshold
+
+Nothing is asserted; the goal is 2-thread Python time <= 0.6 x native single-thread time.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import pathlib
+import re
+import subprocess
+import sys
+import timeit
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+N = 1_000_000
+
+# The Rust bench's sail: four_quadrant(100, 0.04) with these optics, default pressure.
+SETUP = """
+import numpy as np
+import solarsail as ss
+opt = ss.Optics(rho=0.9, s=1.0, b_front=0.8, b_back=0.5, eps_front=0.05, eps_back=0.3)
+sail = ss.Sail(ss.SailTensors.four_quadrant(100.0, 0.04), opt)
+rng = np.random.default_rng(1)
+n = {n}
+r = ss.sun_direction(rng.uniform(0.0, 1.0, n), rng.uniform(0.0, 2 * np.pi, n))
+"""
+
+MEASURE = SETUP + """
+import timeit
+sail.force_and_moment(r, ss.AU_M)  # warm: pages of the outputs, the thread pool
+best = min(timeit.repeat(lambda: sail.force_and_moment(r, ss.AU_M), number=1, repeat={repeat}))
+print(best / n)
+"""
+
+
+def python_per_direction(threads: int, n: int = N, repeat: int = 7) -> float:
+    env = dict(os.environ, RAYON_NUM_THREADS=str(threads))
+    code = MEASURE.format(n=n, repeat=repeat)
+    out = subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True, text=True)
+    return float(out.stdout.strip())
+
+
+def native_per_direction() -> float:
+    """Criterion's estimate for sail_evaluate_checked, in seconds."""
+    cmd = ["cargo", "bench", "-p", "sail-core", "--bench", "tensors", "--", "sail_evaluate_checked",
+           "--warm-up-time", "1", "--measurement-time", "3"]
+    out = subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, text=True).stdout
+    m = re.search(r"sail_evaluate_checked\s+time:\s+\[\S+ \S+ (\S+) (\S+) \S+ \S+\]", out)
+    if not m:
+        raise RuntimeError("no sail_evaluate_checked estimate in:\n" + out)
+    scale = {"ps": 1e-12, "ns": 1e-9, "µs": 1e-6, "us": 1e-6, "ms": 1e-3, "s": 1.0}[m.group(2)]
+    return float(m.group(1)) * scale
+
+
+def threshold_table() -> None:
+    """Per-row time of batches around the parallel threshold (the default pool)."""
+    import numpy as np
+    import solarsail as ss
+
+    ns = [256, 512, 768, 1023, 1024, 1536, 2048, 4096]
+    cases = {
+        "j2_acceleration (cheapest row)": lambda k: (lambda r=np.tile([7e6, 1e5, 2e5], (k, 1)): ss.j2_acceleration(r)),
+        "ExponentialAtmosphere.density": lambda k: (
+            lambda h=np.linspace(2e5, 8e5, k), a=ss.ExponentialAtmosphere(): a.density(h)),
+        "Sail.force_and_moment": lambda k: (
+            lambda s=ss.Sail(ss.SailTensors.four_quadrant(100.0, 0.04), ss.Optics.ideal()),
+            r=ss.sun_direction(np.linspace(0, 1, k), 0.3): s.force_and_moment(r, ss.AU_M)),
+    }
+    print(f"parallel from {ss._native._PARALLEL_ROWS} rows; time per row in ns")
+    print(f"{'rows':>6} " + " ".join(f"{c[:30]:>31}" for c in cases))
+    for k in ns:
+        cells = []
+        for make in cases.values():
+            f = make(k)
+            number = max(1, 200_000 // k)
+            cells.append(min(timeit.repeat(f, number=number, repeat=7)) / number / k * 1e9)
+        print(f"{k:>6} " + " ".join(f"{c:31.1f}" for c in cells))
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--native-ns", type=float, help="native Sail::evaluate time per direction, ns")
+    ap.add_argument("--threshold", action="store_true", help="only the table around the threshold")
+    args = ap.parse_args()
+    if args.threshold:
+        threshold_table()
+        return
+    one = python_per_direction(1)
+    two = python_per_direction(2)
+    native = args.native_ns * 1e-9 if args.native_ns else native_per_direction()
+    print(f"Sail.force_and_moment, {N:.0e} Sun directions in one call, per direction:")
+    print(f"  Python, 1 thread     {one * 1e9:8.1f} ns   {one / native:5.2f} x native")
+    print(f"  Python, 2 threads    {two * 1e9:8.1f} ns   {two / native:5.2f} x native")
+    print(f"  native Sail::evaluate (checked), 1 thread {native * 1e9:8.1f} ns")
+    print(f"  speed-up 1 -> 2 threads: {one / two:.2f}x; goal 2 threads <= 0.60 x native")
+
+
+if __name__ == "__main__":
+    main()
