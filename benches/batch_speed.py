@@ -35,7 +35,10 @@ opt = ss.Optics(rho=0.9, s=1.0, b_front=0.8, b_back=0.5, eps_front=0.05, eps_bac
 sail = ss.Sail(ss.SailTensors.four_quadrant(100.0, 0.04), opt)
 rng = np.random.default_rng(1)
 n = {n}
-r = ss.sun_direction(rng.uniform(0.0, 1.0, n), rng.uniform(0.0, 2 * np.pi, n))
+if {spread}:  # n distinct directions over the lit range, alpha < 1 rad
+    r = ss.sun_direction(rng.uniform(0.0, 1.0, n), rng.uniform(0.0, 2 * np.pi, n))
+else:  # the Rust bench's direction, n times
+    r = np.tile(ss.sun_direction(0.3, 0.2), (n, 1))
 """
 
 MEASURE = SETUP + """
@@ -46,9 +49,9 @@ print(best / n)
 """
 
 
-def python_per_direction(threads: int, n: int = N, repeat: int = 7) -> float:
+def python_per_direction(threads: int, spread: bool, n: int = N, repeat: int = 15) -> float:
     env = dict(os.environ, RAYON_NUM_THREADS=str(threads))
-    code = MEASURE.format(n=n, repeat=repeat)
+    code = MEASURE.format(n=n, repeat=repeat, spread=spread)
     out = subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True, text=True)
     return float(out.stdout.strip())
 
@@ -70,7 +73,7 @@ def threshold_table() -> None:
     import numpy as np
     import solarsail as ss
 
-    ns = [256, 512, 768, 1023, 1024, 1536, 2048, 4096]
+    ns = [256, 511, 512, 1024, 2047, 2048, 4096, 16384]
     cases = {
         "j2_acceleration (cheapest row)": lambda k: (lambda r=np.tile([7e6, 1e5, 2e5], (k, 1)): ss.j2_acceleration(r)),
         "ExponentialAtmosphere.density": lambda k: (
@@ -79,14 +82,15 @@ def threshold_table() -> None:
             lambda s=ss.Sail(ss.SailTensors.four_quadrant(100.0, 0.04), ss.Optics.ideal()),
             r=ss.sun_direction(np.linspace(0, 1, k), 0.3): s.force_and_moment(r, ss.AU_M)),
     }
-    print(f"parallel from {ss._native._PARALLEL_ROWS} rows; time per row in ns")
+    print(f"parallel from {ss._native._PARALLEL_ROWS} rows (Sail methods: from 512); time per row in ns")
     print(f"{'rows':>6} " + " ".join(f"{c[:30]:>31}" for c in cases))
     for k in ns:
         cells = []
         for make in cases.values():
             f = make(k)
-            number = max(1, 200_000 // k)
-            cells.append(min(timeit.repeat(f, number=number, repeat=7)) / number / k * 1e9)
+            number = max(1, 20_000 // k)
+            # the minimum of many short runs: the machine is shared, the best run is the least disturbed
+            cells.append(min(timeit.repeat(f, number=number, repeat=200)) / number / k * 1e9)
         print(f"{k:>6} " + " ".join(f"{c:31.1f}" for c in cells))
 
 
@@ -98,14 +102,16 @@ def main() -> None:
     if args.threshold:
         threshold_table()
         return
-    one = python_per_direction(1)
-    two = python_per_direction(2)
     native = args.native_ns * 1e-9 if args.native_ns else native_per_direction()
-    print(f"Sail.force_and_moment, {N:.0e} Sun directions in one call, per direction:")
-    print(f"  Python, 1 thread     {one * 1e9:8.1f} ns   {one / native:5.2f} x native")
-    print(f"  Python, 2 threads    {two * 1e9:8.1f} ns   {two / native:5.2f} x native")
-    print(f"  native Sail::evaluate (checked), 1 thread {native * 1e9:8.1f} ns")
-    print(f"  speed-up 1 -> 2 threads: {one / two:.2f}x; goal 2 threads <= 0.60 x native")
+    print(f"Sail.force_and_moment, {N:.0e} Sun directions in one call, time per direction")
+    print(f"native Sail::evaluate (checked), 1 thread, criterion: {native * 1e9:.1f} ns")
+    for spread, label in ((False, "the bench's direction 10^6 times"), (True, "10^6 directions, alpha < 1 rad")):
+        one = python_per_direction(1, spread)
+        two = python_per_direction(2, spread)
+        print(f"{label}:")
+        print(f"  Python, 1 thread   {one * 1e9:7.1f} ns  {one / native:5.2f} x native")
+        print(f"  Python, 2 threads  {two * 1e9:7.1f} ns  {two / native:5.2f} x native  (1 -> 2 threads: {one / two:.2f}x)")
+    print("goal: 2 threads <= 0.60 x native")
 
 
 if __name__ == "__main__":

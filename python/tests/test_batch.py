@@ -14,8 +14,8 @@ import pytest
 import solarsail as ss
 import solarsail._native as native
 
-PAR = native._PARALLEL_ROWS
-N = 3 * PAR + 17  # several parallel chunks, the last one short
+PAR = native._PARALLEL_ROWS  # the larger of the two thresholds (cheap rows, costly rows)
+N = PAR + 600  # parallel for every method, in several chunks, the last one short
 RNG = np.random.default_rng(20240607)
 
 OPTICS = ss.Optics(rho=0.9, s=1.0, b_front=0.8, b_back=0.5, eps_front=0.05, eps_back=0.3)
@@ -146,7 +146,7 @@ def test_error_names_the_row(name, k):
 def test_first_failing_row_is_reported(name):
     call, _, arg, _ = CASES[name]
     # bad rows in four chunks, computed by either thread: the lowest one is reported
-    args = with_bad_rows(name, [N - 2, 2 * PAR + 1, PAR + 700, 400])
+    args = with_bad_rows(name, [N - 2, PAR + 300, 1100, 400])
     for _ in range(5):
         with pytest.raises(ss.InvalidInputError, match=rf"`{arg}\[400\]`"):
             call(*args)
@@ -202,7 +202,7 @@ SCRIPT = textwrap.dedent(
         for k, a in enumerate(t.parts(call(*arrays))):
             out[f"{{name}}:{{k}}"] = np.asarray(a)
     r = t.R_HAT.copy()
-    for k in (t.N - 2, t.PAR + 9, 2 * t.PAR + 3):
+    for k in (t.N - 2, t.PAR + 9, 900):
         r[k] = 0.0
     try:
         t.SAIL.force(r, t.DIST)
@@ -230,7 +230,7 @@ def test_one_thread_and_two_threads_give_the_same_bits(tmp_path):
     assert one.keys() == two.keys() and len(one) > len(THREAD_CASES)
     for k in one:
         assert one[k].dtype == two[k].dtype and np.array_equal(one[k], two[k]), k
-    assert f"r_hat[{PAR + 9}]" in str(one["error"])
+    assert "r_hat[900]" in str(one["error"]) and str(one["error"]) == str(two["error"])
     # and the same as in this process, on the default pool
     for name in THREAD_CASES:
         call, arrays, _, _ = CASES[name]

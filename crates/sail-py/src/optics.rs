@@ -196,6 +196,6 @@ impl SolarPressure {
         let (d, shape) = batch::scalars_any(distance_m, "distance_m")?;
         Ok(batch::rows(&[&d])?
             .run(py, |i| f(d.at(i)))?
-            .scalars_shaped(py, &shape, |x| *x))
+            .scalars_shaped(py, &shape))
     }
 }

@@ -26,17 +26,19 @@ pub struct Sail {
 
 impl Sail {
     /// `f(sail, r_hat, distance)` for every row of the broadcast (r_hat, distance_m).
-    fn batch<T: Copy + Send>(
+    fn batch<R: batch::Row>(
         &self,
         py: Python<'_>,
         r_hat: &Bound<'_, PyAny>,
         distance_m: &Bound<'_, PyAny>,
-        f: impl Fn(&core::Sail, &Vec3, f64) -> core::Result<T> + Sync,
-    ) -> PyResult<Out<T>> {
+        f: impl Fn(&core::Sail, &Vec3, f64) -> core::Result<R> + Sync,
+    ) -> PyResult<Out<R::Store>> {
         let r = batch::vectors(r_hat, "r_hat")?;
         let d = batch::scalars(distance_m, "distance_m")?;
         let sail = &self.inner;
-        batch::rows(&[&r, &d])?.run(py, |i| f(sail, &r.at(i), d.at(i)))
+        batch::rows(&[&r, &d])?
+            .costly()
+            .run(py, |i| f(sail, &r.at(i), d.at(i)))
     }
 }
 
@@ -129,7 +131,7 @@ impl Sail {
         let out = self.batch(py, r_hat, distance_m, |s, r, d| {
             Ok(s.evaluate(r, d, v)?.force)
         })?;
-        Ok(out.vectors(py, |f| *f))
+        Ok(out.vectors(py))
     }
 
     /// Moment in N m about the reference point (eq 17).
@@ -145,7 +147,7 @@ impl Sail {
         let out = self.batch(py, r_hat, distance_m, |s, r, d| {
             Ok(s.evaluate(r, d, v)?.moment)
         })?;
-        Ok(out.vectors(py, |m| *m))
+        Ok(out.vectors(py))
     }
 
     /// (force, moment) in one evaluation.
@@ -158,8 +160,11 @@ impl Sail {
         validity: &str,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
         let v = crate::convert::validity(validity)?;
-        let out = self.batch(py, r_hat, distance_m, |s, r, d| s.evaluate(r, d, v))?;
-        Ok((out.vectors(py, |x| x.force), out.vectors(py, |x| x.moment)))
+        let out = self.batch(py, r_hat, distance_m, |s, r, d| {
+            s.evaluate(r, d, v).map(|x| (x.force, x.moment))
+        })?;
+        let (f, m) = out.split();
+        Ok((f.vectors(py), m.vectors(py)))
     }
 
     /// Moment about `point` (body frame): M - (point - R0) x F (eq 24).
@@ -175,7 +180,7 @@ impl Sail {
         let v = crate::convert::validity(validity)?;
         let p = vector(point, "point")?;
         let out = self.batch(py, r_hat, distance_m, |s, r, d| s.moment_about(r, d, &p, v))?;
-        Ok(out.vectors(py, |m| *m))
+        Ok(out.vectors(py))
     }
 
     /// The centre-of-pressure line (eq 26): (point, unit direction), each (3,) or (N, 3).
@@ -191,7 +196,8 @@ impl Sail {
         let out = self.batch(py, r_hat, distance_m, |s, r, d| {
             s.centre_of_pressure_line(r, d, v)
         })?;
-        Ok((out.vectors(py, |x| x.0), out.vectors(py, |x| x.1)))
+        let (a, b) = out.split();
+        Ok((a.vectors(py), b.vectors(py)))
     }
 
     /// dF/dr_hat in N, projected by (I - r r^T) (eq 75, corrected): (3, 3) or (N, 3, 3).
@@ -205,9 +211,9 @@ impl Sail {
     ) -> PyResult<Bound<'py, PyAny>> {
         let v = crate::convert::validity(validity)?;
         let out = self.batch(py, r_hat, distance_m, |s, r, d| {
-            Ok(s.direction_jacobians(r, d, v)?.force)
+            Ok(mat_rows(&s.direction_jacobians(r, d, v)?.force))
         })?;
-        Ok(out.arrays(py, &[3, 3], mat_rows))
+        Ok(out.arrays(py, &[3, 3]))
     }
 
     /// dM/dr_hat in N m, projected (eq 77, corrected): (3, 3) or (N, 3, 3).
@@ -221,9 +227,9 @@ impl Sail {
     ) -> PyResult<Bound<'py, PyAny>> {
         let v = crate::convert::validity(validity)?;
         let out = self.batch(py, r_hat, distance_m, |s, r, d| {
-            Ok(s.direction_jacobians(r, d, v)?.moment)
+            Ok(mat_rows(&s.direction_jacobians(r, d, v)?.moment))
         })?;
-        Ok(out.arrays(py, &[3, 3], mat_rows))
+        Ok(out.arrays(py, &[3, 3]))
     }
 
     /// dF/d(rho, s, b_front, b_back, eps_front, eps_back) of part `part`: (3, 6) or (N, 3, 6).
@@ -238,9 +244,9 @@ impl Sail {
     ) -> PyResult<Bound<'py, PyAny>> {
         let v = crate::convert::validity(validity)?;
         let out = self.batch(py, r_hat, distance_m, |s, r, d| {
-            Ok(s.optics_jacobians(r, d, part, v)?.0)
+            Ok(rows36(&s.optics_jacobians(r, d, part, v)?.0))
         })?;
-        Ok(out.arrays(py, &[3, 6], rows36))
+        Ok(out.arrays(py, &[3, 6]))
     }
 
     /// dM/d(rho, s, b_front, b_back, eps_front, eps_back) of part `part`: (3, 6) or (N, 3, 6).
@@ -255,9 +261,9 @@ impl Sail {
     ) -> PyResult<Bound<'py, PyAny>> {
         let v = crate::convert::validity(validity)?;
         let out = self.batch(py, r_hat, distance_m, |s, r, d| {
-            Ok(s.optics_jacobians(r, d, part, v)?.1)
+            Ok(rows36(&s.optics_jacobians(r, d, part, v)?.1))
         })?;
-        Ok(out.arrays(py, &[3, 6], rows36))
+        Ok(out.arrays(py, &[3, 6]))
     }
 
     /// (dF/dalpha, dF/ddelta, dM/dalpha, dM/ddelta), each (3,), at the eq 73 angles.
@@ -300,7 +306,8 @@ impl Sail {
         let out = self.batch(py, r_hat, distance_m, |s, r, d| {
             s.distance_partials(r, d, v)
         })?;
-        Ok((out.vectors(py, |x| x.0), out.vectors(py, |x| x.1)))
+        let (a, b) = out.split();
+        Ok((a.vectors(py), b.vectors(py)))
     }
 
     /// Tensor-coefficient partials of part `part` (eqs 81-83): a TensorPartials of arrays d_j1

@@ -275,9 +275,11 @@ impl SailTensors {
     ) -> PyResult<Bound<'py, PyAny>> {
         let r = batch::vectors(r_hat, "r_hat")?;
         let t = &self.inner;
+        // a mesh's check visits every facet
         batch::rows(&[&r])?
+            .costly()
             .run(py, |i| t.back_lit_count(&r.at(i)))?
-            .counts(py, |c| *c)
+            .counts(py)
     }
 
     /// True where the tensor model is valid (no back-lit facet) for r_hat (3,) or (N, 3).
@@ -289,8 +291,9 @@ impl SailTensors {
         let r = batch::vectors(r_hat, "r_hat")?;
         let t = &self.inner;
         Ok(batch::rows(&[&r])?
+            .costly()
             .run(py, |i| t.is_lit(&r.at(i)))?
-            .bools(py, |l| *l))
+            .bools(py))
     }
 
     /// The generalized centres of pressure R_L, R_K2, R_K3 (section II) with fit residuals.

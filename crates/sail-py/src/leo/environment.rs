@@ -29,7 +29,7 @@ impl ExponentialAtmosphere {
         let h = batch::scalars(altitude_m, "altitude_m")?;
         Ok(batch::rows(&[&h])?
             .run(py, |i| l::ExponentialAtmosphere.density(h.at(i)))?
-            .scalars(py, |x| *x))
+            .scalars(py))
     }
 
     /// Scale height in m of the table row used at altitude_m.
@@ -41,7 +41,7 @@ impl ExponentialAtmosphere {
         let h = batch::scalars(altitude_m, "altitude_m")?;
         Ok(batch::rows(&[&h])?
             .run(py, |i| l::ExponentialAtmosphere.scale_height(h.at(i)))?
-            .scalars(py, |x| *x))
+            .scalars(py))
     }
 
     /// The rows (h0 km, rho0 kg/m^3, H km), shape (28, 3).
@@ -73,7 +73,7 @@ pub(super) fn paper_sun_direction<'py>(
         .run(py, |i| {
             l::sun::paper_sun_direction(t.at(i), lambda0, period_s, obliquity)
         })?
-        .vectors(py, |u| *u))
+        .vectors(py))
 }
 
 /// Low-precision solar position (Astronomical Almanac, ~0.01 deg): (unit direction, distance m),
@@ -106,7 +106,7 @@ pub(super) fn shadow_cylindrical<'py>(
     let r = batch::vectors(r, "r")?;
     Ok(batch::rows(&[&r])?
         .run(py, |i| l::shadow::cylindrical(&r.at(i), &s, body_radius_m))?
-        .scalars(py, |x| *x))
+        .scalars(py))
 }
 
 /// Conical Earth shadow with penumbra: the visible fraction of the solar disk (0 to 1).
@@ -125,7 +125,7 @@ pub(super) fn shadow_conical<'py>(
         .run(py, |i| {
             l::shadow::conical(&r.at(i), &s, body_radius_m, sun_radius_m)
         })?
-        .scalars(py, |x| *x))
+        .scalars(py))
 }
 
 /// NRLMSISE-00 (through the `nrlmsise00` crate), SI units, local solar time from UT and longitude.
@@ -149,7 +149,7 @@ impl Nrlmsise00 {
         f107_previous_day: f64,
         ap: &Bound<'_, PyAny>,
         local_solar_time_h: Option<f64>,
-    ) -> PyResult<batch::Out<l::msis::MsisOutput>> {
+    ) -> PyResult<batch::Out<Vec<l::msis::MsisOutput>>> {
         let t = batch::scalars(seconds_ut, "seconds_ut")?;
         let h = batch::scalars(altitude_m, "altitude_m")?;
         let lat = batch::scalars(latitude_rad, "latitude_rad")?;
@@ -173,7 +173,7 @@ impl Nrlmsise00 {
             }
         };
         let model = &self.inner;
-        batch::rows(&[&t, &h, &lat, &lon])?.run(py, |i| {
+        batch::rows(&[&t, &h, &lat, &lon])?.costly().run(py, |i| {
             model.evaluate(&l::msis::MsisInput {
                 day_of_year,
                 seconds_ut: t.at(i),
@@ -227,7 +227,7 @@ impl Nrlmsise00 {
             ap,
             local_solar_time_h,
         )?;
-        Ok(out.scalars(py, |o| o.density))
+        Ok(out.scalars_of(py, |o| o.density))
     }
 
     /// Everything the model returns, as an Nrlmsise00Output of numbers or arrays: density,
@@ -261,19 +261,19 @@ impl Nrlmsise00 {
             local_solar_time_h,
         )?;
         let d = PyDict::new(py);
-        d.set_item("density", out.scalars(py, |o| o.density))?;
+        d.set_item("density", out.scalars_of(py, |o| o.density))?;
         d.set_item(
             "density_without_anomalous_oxygen",
-            out.scalars(py, |o| o.density_without_anomalous_oxygen),
+            out.scalars_of(py, |o| o.density_without_anomalous_oxygen),
         )?;
-        d.set_item("temperature", out.scalars(py, |o| o.temperature))?;
+        d.set_item("temperature", out.scalars_of(py, |o| o.temperature))?;
         d.set_item(
             "exospheric_temperature",
-            out.scalars(py, |o| o.exospheric_temperature),
+            out.scalars_of(py, |o| o.exospheric_temperature),
         )?;
         d.set_item(
             "number_densities",
-            out.arrays(py, &[8], |o| o.number_densities),
+            out.arrays_of(py, |o| o.number_densities),
         )?;
         crate::results::record(py, "Nrlmsise00Output", &d)
     }

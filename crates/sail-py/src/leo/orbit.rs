@@ -271,5 +271,5 @@ pub(super) fn j2_acceleration<'py>(
     let r = batch::vectors(r, "r")?;
     Ok(batch::rows(&[&r])?
         .run(py, |i| l::j2::j2_acceleration(&r.at(i), mu, radius_m, j2))?
-        .vectors(py, |a| *a))
+        .vectors(py))
 }

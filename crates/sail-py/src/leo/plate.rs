@@ -78,7 +78,7 @@ impl FlatPlate {
             .run(py, |i| {
                 p.srp_acceleration(&n.at(i), &s.at(i)).map_err(rename)
             })?
-            .vectors(py, |a| *a))
+            .vectors(py))
     }
 
     /// Aerodynamic acceleration in m/s^2, t,n,h, flow along t (eqs 4-10).
@@ -98,7 +98,7 @@ impl FlatPlate {
                 p.aero_acceleration(&n.at(i), rho.at(i), v.at(i))
                     .map_err(rename)
             })?
-            .vectors(py, |a| *a))
+            .vectors(py))
     }
 
     /// Aerodynamic acceleration for a velocity relative to the atmosphere (m/s, same frame as
@@ -118,7 +118,7 @@ impl FlatPlate {
                 p.aero_acceleration_relative(&n.at(i), density, &w.at(i))
                     .map_err(rename)
             })?
-            .vectors(py, |a| *a))
+            .vectors(py))
     }
 
     /// The total a_aero + a_SRP (eq 2), m/s^2, t,n,h.
@@ -138,7 +138,7 @@ impl FlatPlate {
                 p.acceleration(&n.at(i), &s.at(i), density, speed)
                     .map_err(rename)
             })?
-            .vectors(py, |a| *a))
+            .vectors(py))
     }
 
     fn __repr__(&self) -> String {
@@ -164,7 +164,7 @@ pub(super) fn srp_only_optimum<'py>(
         .run(py, |i| {
             l::optima::srp_only_optimum(&s.at(i), ext).map_err(rename)
         })?
-        .vectors(py, |n| *n))
+        .vectors(py))
 }
 
 /// The no-drag solution: unit normal perpendicular to t maximising sign*a_h (section IV).
@@ -181,7 +181,7 @@ pub(super) fn no_drag_solution<'py>(
         .run(py, |i| {
             l::optima::no_drag_solution(&s.at(i), ext).map_err(rename)
         })?
-        .vectors(py, |n| *n))
+        .vectors(py))
 }
 
 /// (alpha_n, beta_n) [rad] maximising sign*a_h under the atmosphere alone (eqs 30, 51; chi by atan2).
@@ -218,7 +218,7 @@ pub(super) fn normal_from_angles<'py>(
         .run(py, |i| {
             core::orbit::frames::unit_from_angles(a.at(i), b.at(i))
         })?
-        .vectors(py, |n| *n))
+        .vectors(py))
 }
 
 /// (alpha, beta) [rad] of unit vector(s) in t,n,h (inverse of eq 3; alpha in [0, 2 pi)).
@@ -229,7 +229,8 @@ pub(super) fn angles_from_normal<'py>(
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
     let u = batch::vectors(v, "v")?;
     let out = batch::rows(&[&u])?.run(py, |i| core::orbit::frames::angles_from_unit(&u.at(i)))?;
-    Ok((out.scalars(py, |x| x.0), out.scalars(py, |x| x.1)))
+    let (alpha, beta) = out.split();
+    Ok((alpha.scalars(py), beta.scalars(py)))
 }
 
 /// Free-molecular (force N, moment N m about the reference point) of a tensor sail moving at
@@ -252,7 +253,11 @@ pub(super) fn aero_force_moment<'py>(
     let w = batch::vectors(velocity, "velocity")?;
     let rho = batch::scalars(density, "density")?;
     let t = &tensors.inner;
-    let out =
-        batch::rows(&[&w, &rho])?.run(py, |i| model.force_moment(t, &w.at(i), rho.at(i), pol))?;
-    Ok((out.vectors(py, |x| x.force), out.vectors(py, |x| x.moment)))
+    let out = batch::rows(&[&w, &rho])?.costly().run(py, |i| {
+        model
+            .force_moment(t, &w.at(i), rho.at(i), pol)
+            .map(|x| (x.force, x.moment))
+    })?;
+    let (f, m) = out.split();
+    Ok((f.vectors(py), m.vectors(py)))
 }
