@@ -12,8 +12,9 @@
 //!    the plain name); the error reported is the one of the first failing row in index order.
 //!    Batches of [`DETACH_ROWS`] rows or more run with the GIL released, and batches of
 //!    [`PARALLEL_ROWS`] or more ([`PARALLEL_COSTLY_ROWS`] for rows marked [`Rows::costly`])
-//!    run on rayon's global pool (its size follows `RAYON_NUM_THREADS`). Each row is computed by the same code whichever thread runs it and
-//!    is stored at its row index, so parallel and serial results are bit-identical.
+//!    run on rayon's global pool (its size follows `RAYON_NUM_THREADS`). Each row is
+//!    computed by the same code whichever thread runs it and is stored at its row index, so
+//!    parallel and serial results are bit-identical.
 //! 4. A row is one value per output array ([`Cell`]: a number, a `Vec3`, `[f64; K]`, a bool, a
 //!    count, a record) or a pair of them; each output array's values are written straight
 //!    into the buffer that numpy then owns, and [`Out`] hands them over in the input's form.
@@ -58,31 +59,33 @@ pub const DETACH_ROWS: usize = 256;
 /// of the batch early.
 const CHUNK_ROWS: usize = 256;
 
-/// Buffers of at least this many bytes are marked for transparent huge pages (see [`buffer`]).
-const HUGE_PAGE_BYTES: usize = 4 << 20;
-
-/// An empty vector with room for `n` values. A large one is marked for transparent huge pages
-/// before it is first written, as numpy does for its own arrays: on a virtual machine the
-/// first touch of a 4 KiB page costs about 5 µs, some 30 ns per row of three numbers (more
-/// than many rows take to evaluate), and a 2 MiB page costs as much for 512 times the memory.
+/// An empty vector with room for `n` values, a large one on transparent huge pages.
 fn buffer<T>(n: usize) -> Vec<T> {
     let v = Vec::with_capacity(n);
-    let bytes = n * std::mem::size_of::<T>();
     #[cfg(target_os = "linux")]
-    if bytes >= HUGE_PAGE_BYTES {
-        let page = 4096;
-        let start = (v.as_ptr() as usize).div_ceil(page) * page;
-        let end = (v.as_ptr() as usize + bytes) / page * page;
-        // SAFETY: the range lies inside the allocation just made; the advice changes how the
-        // kernel backs the pages, never their contents. A refusal (another page size, THP
-        // disabled) only leaves the default.
-        unsafe {
-            libc::madvise(start as *mut libc::c_void, end - start, libc::MADV_HUGEPAGE);
-        }
-    }
-    #[cfg(not(target_os = "linux"))]
-    let _ = bytes;
+    advise_huge_pages(v.as_ptr() as usize, n * std::mem::size_of::<T>());
     v
+}
+
+/// Marks a large buffer for transparent huge pages before it is first written, as numpy
+/// does for its own arrays: on a virtual machine the first touch of a 4 KiB page costs about
+/// 5 µs, some 30 ns per row of three numbers (more than many rows take to evaluate), and a
+/// 2 MiB page costs as much for 512 times the memory.
+#[cfg(target_os = "linux")]
+fn advise_huge_pages(addr: usize, bytes: usize) {
+    const FROM_BYTES: usize = 4 << 20;
+    const PAGE: usize = 4096;
+    if bytes < FROM_BYTES {
+        return;
+    }
+    let start = addr.div_ceil(PAGE) * PAGE;
+    let end = (addr + bytes) / PAGE * PAGE;
+    // SAFETY: the range lies inside an allocation of the caller; the advice changes how the
+    // kernel backs the pages, never their contents. A refusal (another page size, huge
+    // pages disabled) only leaves the default.
+    unsafe {
+        libc::madvise(start as *mut libc::c_void, end - start, libc::MADV_HUGEPAGE);
+    }
 }
 
 /// The form of an argument, for the message of a length mismatch.
