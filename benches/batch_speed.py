@@ -42,18 +42,25 @@ else:  # the Rust bench's direction, n times
 """
 
 MEASURE = SETUP + """
-import timeit
-sail.force_and_moment(r, ss.AU_M)  # warm: pages of the outputs, the thread pool
-best = min(timeit.repeat(lambda: sail.force_and_moment(r, ss.AU_M), number=1, repeat={repeat}))
-print(best / n)
+import time
+sail.force_and_moment(r, ss.AU_M)  # warm: the thread pool, the allocator
+best, cpu = float("inf"), 0.0
+for _ in range({repeat}):
+    w, c = time.perf_counter(), time.process_time()
+    sail.force_and_moment(r, ss.AU_M)
+    best = min(best, time.perf_counter() - w)
+    cpu += time.process_time() - c
+print(best / n, cpu / {repeat} / n)
 """
 
 
-def python_per_direction(threads: int, spread: bool, n: int = N, repeat: int = 15) -> float:
+def python_per_direction(threads: int, spread: bool, n: int = N, repeat: int = 25) -> tuple[float, float]:
+    """(best wall time, mean CPU time of all threads) per direction, s."""
     env = dict(os.environ, RAYON_NUM_THREADS=str(threads))
     code = MEASURE.format(n=n, repeat=repeat, spread=spread)
     out = subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True, text=True)
-    return float(out.stdout.strip())
+    wall, cpu = out.stdout.split()
+    return float(wall), float(cpu)
 
 
 def native_per_direction() -> float:
@@ -106,11 +113,14 @@ def main() -> None:
     print(f"Sail.force_and_moment, {N:.0e} Sun directions in one call, time per direction")
     print(f"native Sail::evaluate (checked), 1 thread, criterion: {native * 1e9:.1f} ns")
     for spread, label in ((False, "the bench's direction 10^6 times"), (True, "10^6 directions, alpha < 1 rad")):
-        one = python_per_direction(1, spread)
-        two = python_per_direction(2, spread)
+        (one, cpu1), (two, cpu2) = python_per_direction(1, spread), python_per_direction(2, spread)
         print(f"{label}:")
-        print(f"  Python, 1 thread   {one * 1e9:7.1f} ns  {one / native:5.2f} x native")
-        print(f"  Python, 2 threads  {two * 1e9:7.1f} ns  {two / native:5.2f} x native  (1 -> 2 threads: {one / two:.2f}x)")
+        print(f"  Python, 1 thread   {one * 1e9:7.1f} ns  {one / native:5.2f} x native   (CPU {cpu1 * 1e9:6.1f} ns)")
+        print(f"  Python, 2 threads  {two * 1e9:7.1f} ns  {two / native:5.2f} x native   (CPU {cpu2 * 1e9:6.1f} ns,"
+              f" both threads; 1 -> 2 threads: {one / two:.2f}x)")
+    load = os.getloadavg()[0]
+    print(f"load average {load:.1f} on {os.cpu_count()} cores; on a shared machine the wall times of 2 threads"
+          " show a speed-up only when no other process competes for the cores")
     print("goal: 2 threads <= 0.60 x native")
 
 

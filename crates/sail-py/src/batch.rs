@@ -55,8 +55,8 @@ pub const PARALLEL_COSTLY_ROWS: usize = 512;
 pub const DETACH_ROWS: usize = 256;
 
 /// Rows per parallel task: large enough that scheduling (~0.1 µs a task) is negligible,
-/// small enough that both threads stay busy until the end and that a failure stops the rest
-/// of the batch early.
+/// small enough that the threads stay busy until the end, also when one of them is held up
+/// by other processes, and that a failure stops the rest of the batch early.
 const CHUNK_ROWS: usize = 256;
 
 /// An empty vector with room for `n` values, a large one on transparent huge pages.
@@ -434,8 +434,11 @@ where
 {
     // The lowest failing row seen so far: rows after it need not be computed.
     let first_failure = AtomicUsize::new(usize::MAX);
+    // One chunk per rayon task at most: a thread that the OS sets aside holds back one chunk,
+    // not a share of the batch.
     let chunks: Vec<Chunk> = slots
         .enumerate()
+        .with_max_len(1)
         .map(|(c, mut s)| {
             let start = c * CHUNK_ROWS;
             for k in 0..CHUNK_ROWS.min(n - start) {
