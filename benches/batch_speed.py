@@ -10,6 +10,7 @@
     python benches/batch_speed.py                  # runs the cargo bench too (about 20 s)
     python benches/batch_speed.py --native-ns 55   # or give the native time per direction
     python benches/batch_speed.py --threshold      # per-row cost around the threshold
+    python benches/batch_speed.py --seconds 60     # longer runs, on a busy machine
 
 Nothing is asserted; the goal is 2-thread Python time <= 0.6 x native single-thread time.
 """
@@ -44,20 +45,22 @@ else:  # the Rust bench's direction, n times
 MEASURE = SETUP + """
 import time
 sail.force_and_moment(r, ss.AU_M)  # warm: the thread pool, the allocator
-best, cpu = float("inf"), 0.0
-for _ in range({repeat}):
+# calls for `seconds`: on a shared machine the best call is the one least held up by others
+best, cpu, calls, end = float("inf"), 0.0, 0, time.time() + {seconds}
+while calls < 5 or time.time() < end:
     w, c = time.perf_counter(), time.process_time()
     sail.force_and_moment(r, ss.AU_M)
     best = min(best, time.perf_counter() - w)
     cpu += time.process_time() - c
-print(best / n, cpu / {repeat} / n)
+    calls += 1
+print(best / n, cpu / calls / n)
 """
 
 
-def python_per_direction(threads: int, spread: bool, n: int = N, repeat: int = 25) -> tuple[float, float]:
+def python_per_direction(threads: int, spread: bool, seconds: float, n: int = N) -> tuple[float, float]:
     """(best wall time, mean CPU time of all threads) per direction, s."""
     env = dict(os.environ, RAYON_NUM_THREADS=str(threads))
-    code = MEASURE.format(n=n, repeat=repeat, spread=spread)
+    code = MEASURE.format(n=n, seconds=seconds, spread=spread)
     out = subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True, text=True)
     wall, cpu = out.stdout.split()
     return float(wall), float(cpu)
@@ -105,6 +108,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--native-ns", type=float, help="native Sail::evaluate time per direction, ns")
     ap.add_argument("--threshold", action="store_true", help="only the table around the threshold")
+    ap.add_argument("--seconds", type=float, default=10.0, help="time spent on each measurement")
     args = ap.parse_args()
     if args.threshold:
         threshold_table()
@@ -113,7 +117,8 @@ def main() -> None:
     print(f"Sail.force_and_moment, {N:.0e} Sun directions in one call, time per direction")
     print(f"native Sail::evaluate (checked), 1 thread, criterion: {native * 1e9:.1f} ns")
     for spread, label in ((False, "the bench's direction 10^6 times"), (True, "10^6 directions, alpha < 1 rad")):
-        (one, cpu1), (two, cpu2) = python_per_direction(1, spread), python_per_direction(2, spread)
+        one, cpu1 = python_per_direction(1, spread, args.seconds)
+        two, cpu2 = python_per_direction(2, spread, args.seconds)
         print(f"{label}:")
         print(f"  Python, 1 thread   {one * 1e9:7.1f} ns  {one / native:5.2f} x native   (CPU {cpu1 * 1e9:6.1f} ns)")
         print(f"  Python, 2 threads  {two * 1e9:7.1f} ns  {two / native:5.2f} x native   (CPU {cpu2 * 1e9:6.1f} ns,"
