@@ -313,7 +313,12 @@ impl NormalBound {
                 }
                 NormalBound::cone(axis.normalize(), half_angle + ANGLE_SLACK)
             }
-            NormalSet::Finite { normals, .. } => {
+            NormalSet::Finite {
+                normals,
+                bound_axis,
+                bound_half_angle,
+                ..
+            } => {
                 if normals.is_empty() {
                     return NormalBound::empty();
                 }
@@ -326,10 +331,16 @@ impl NormalBound {
                     return NormalBound::unbounded();
                 }
                 let axis = sum / len;
-                let half = normals
-                    .iter()
-                    .map(|n| angle_between(&axis, n))
-                    .fold(0.0_f64, f64::max);
+                // the set's own bounding cone is this one (same axis, same angles) when it was
+                // made by `NormalSet::finite`; anything else is measured again
+                let half = if *bound_axis == axis && bound_half_angle.is_finite() {
+                    *bound_half_angle
+                } else {
+                    normals
+                        .iter()
+                        .map(|n| angle_between(&axis, n))
+                        .fold(0.0_f64, f64::max)
+                };
                 NormalBound::cone(axis, half + ANGLE_SLACK)
             }
         }

@@ -354,11 +354,12 @@ fn integrator_runs_are_reproduced_bit_for_bit() {
             r#"t = 4976.007025245594, y0 = 11652226.458839374, stats = Stats { accepted: 38, rejected: 0, failed: 12, evaluations: 480 }, events = 0, samples = 0, steps = 0"#,
         ),
         (
-            // heliocentric: the orbit frame (r̂, θ̂, ĥ) is normalised by `orbit::Rth`, whose
-            // rounding differs from the former per-law normalisation in the last bits; the
-            // step sequence and counters are the same.
-            0xb600_5412_f1b8_a384,
-            r#"Summary { law: "flat_sail_max_energy", final_t_s: 5184000.0, final_a_au: 1.1617009406764816, final_e: 0.16423515800566732, final_energy_km2_s2: -381.8228239500925, initial_energy_km2_s2: -443.56393375457316, final_r_au: 1.070622270962135, stats: Stats { accepted: 13, rejected: 0, failed: 0, evaluations: 197 } }"#,
+            // heliocentric: the orbit frame (r̂, θ̂, ĥ) is normalised by `orbit::Rth` and e is
+            // the length of the eccentricity vector, whose rounding differs in the last bits
+            // from the former per-law normalisation and element route; the step sequence and
+            // counters are the same.
+            0x4a51_0d26_7971_c417,
+            r#"Summary { law: "flat_sail_max_energy", final_t_s: 5184000.0, final_a_au: 1.1617009406764816, final_e: 0.1642351580056674, final_energy_km2_s2: -381.8228239500925, initial_energy_km2_s2: -443.56393375457316, final_r_au: 1.070622270962135, stats: Stats { accepted: 13, rejected: 0, failed: 0, evaluations: 197 } }"#,
         ),
     ];
     let expected_errors: [&str; 6] = [

@@ -114,8 +114,7 @@ pub struct TensorAero {
 fn flow(density: f64, velocity: &Vec3) -> Result<(f64, Vec3)> {
     check::density("density", density)?;
     finite_vec("velocity", velocity)?;
-    check::speed("velocity", crate::math::norm_scaled(velocity))?;
-    let v = velocity.norm();
+    let v = check::speed("velocity", velocity.norm())?;
     if v.is_nan() || v <= 0.0 {
         return Err(SailError::invalid(
             "velocity",

@@ -80,7 +80,7 @@ impl FlatPlate {
         check_density(density)?;
         let n = check::unit("normal", normal)?;
         finite_vec("velocity", velocity)?;
-        let v = check::speed("velocity", crate::math::norm_scaled(velocity))?;
+        let v = check::speed("velocity", velocity.norm())?;
         if v == 0.0 {
             return Ok(Vec3::zeros());
         }

@@ -5,7 +5,7 @@ use super::sail_force::SailForce;
 use crate::check;
 use crate::error::{Result, SailError};
 use crate::math::Vec3;
-use crate::orbit::{Keplerian, OrbitState};
+use crate::orbit::OrbitState;
 use crate::pressure::AU_M;
 use crate::propagation::{integrate, Dynamics, IntegratorOptions, Output, PointMassGravity, Stats};
 use crate::sail::{Sail, Validity};
@@ -111,15 +111,16 @@ pub struct HeliocentricRun {
 }
 
 fn sample(t_s: f64, y: &[f64], mu: f64) -> Result<Sample> {
+    // a and e are invariants of the state: no element angles are needed for a sample
     let s = OrbitState::from_slice(y)?;
-    let el = Keplerian::from_state(&s, mu)?;
+    let energy = s.specific_energy(mu);
     Ok(Sample {
         t_s,
         r_m: s.r_m,
         v_m_s: s.v_m_s,
-        a_m: el.a_m,
-        e: el.e,
-        energy_j_kg: s.specific_energy(mu),
+        a_m: -mu / (2.0 * energy),
+        e: s.eccentricity_vector(mu).norm(),
+        energy_j_kg: energy,
     })
 }
 

@@ -136,7 +136,7 @@ impl Keplerian {
         let mu = check::mu(mu_m3_s2)?;
         let w = state.orbit_normal()?;
         if 1.0 + w.z > DEGENERATE {
-            return Equinoctial::from_state(state, mu)?.to_keplerian();
+            return Equinoctial::from_checked(state, mu, &w).to_keplerian();
         }
         // retrograde equatorial: i = π, Ω = 0, ω and f measured from +x in the plane
         let (r, v) = (&state.r_m, &state.v_m_s);
@@ -275,31 +275,36 @@ impl Equinoctial {
     pub fn from_state(state: &OrbitState, mu_m3_s2: f64) -> Result<Self> {
         let mu = check::mu(mu_m3_s2)?;
         let w = state.orbit_normal()?;
-        let (r, v) = (&state.r_m, &state.v_m_s);
-        let hv = r.cross(v);
-        let hn = hv.norm();
-        let denom = 1.0 + w.z;
-        if denom <= DEGENERATE {
+        if 1.0 + w.z <= DEGENERATE {
             return Err(SailError::invalid(
                 "r, v",
                 "an orbit with inclination < π (retrograde equatorial orbits are singular)",
                 [w.x, w.y, w.z],
             ));
         }
+        Ok(Equinoctial::from_checked(state, mu, &w))
+    }
+
+    /// The elements of a checked state with unit orbit normal `w` (1 + w_z > 0) and μ.
+    fn from_checked(state: &OrbitState, mu: f64, w: &Vec3) -> Self {
+        let (r, v) = (&state.r_m, &state.v_m_s);
+        let hv = r.cross(v);
+        let hn = hv.norm();
+        let denom = 1.0 + w.z;
         let k = w.x / denom;
         let h = -w.y / denom;
         let s2 = 1.0 + h * h + k * k;
         let fhat = Vec3::new(1.0 - k * k + h * h, 2.0 * h * k, -2.0 * k) / s2;
         let ghat = Vec3::new(2.0 * h * k, 1.0 + k * k - h * h, 2.0 * h) / s2;
         let ecc = v.cross(&hv) / mu - r / r.norm();
-        Ok(Equinoctial {
+        Equinoctial {
             p_m: hn * hn / mu,
             f: ecc.dot(&fhat),
             g: ecc.dot(&ghat),
             h,
             k,
             l_rad: wrap_angle(r.dot(&ghat).atan2(r.dot(&fhat))),
-        })
+        }
     }
 
     /// The state about a body with parameter `mu_m3_s2`.

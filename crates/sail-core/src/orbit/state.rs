@@ -83,6 +83,13 @@ impl OrbitState {
         0.5 * self.v_m_s.norm_squared() - mu_m3_s2 / self.r_m.norm()
     }
 
+    /// The eccentricity vector ((v² − μ/r) r − (r·v) v)/μ (no checks): its length is e, its
+    /// direction the pericentre.
+    pub fn eccentricity_vector(&self, mu_m3_s2: f64) -> Vec3 {
+        let (r, v) = (&self.r_m, &self.v_m_s);
+        ((v.norm_squared() - mu_m3_s2 / r.norm()) * r - r.dot(v) * v) / mu_m3_s2
+    }
+
     /// A circular orbit of radius `radius_m` in the x–y plane, prograde about +z, starting on
     /// +x.
     ///
