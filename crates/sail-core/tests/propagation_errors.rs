@@ -56,6 +56,12 @@ fn bad_arguments_are_named() {
         Vec3::new(0.0, f64::INFINITY, 0.0),
     ));
     assert_eq!(invalid_name(run(&c)), "initial.v_m_s");
+    let mut c = base.clone();
+    c.initial = Some(OrbitState::new(
+        Vec3::new(AU_M, 0.0, 0.0),
+        Vec3::new(0.0, f64::NAN, 0.0),
+    ));
+    assert_eq!(invalid_name(run(&c)), "initial.v_m_s");
 
     // The integrator's own arguments.
     let k = Kepler::new(MU_EARTH, 1.0e7, 0.1);

@@ -22,8 +22,12 @@ pub fn skew(v: &Vec3) -> Mat3 {
     Mat3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
 }
 
-/// Euclidean norm without under- or overflow of the squares (scaled by the largest component).
+/// Euclidean norm without under- or overflow of the squares (scaled by the largest component);
+/// NaN if a component is NaN.
 pub fn norm_scaled(v: &Vec3) -> f64 {
+    if v.iter().any(|x| x.is_nan()) {
+        return f64::NAN;
+    }
     let m = v.amax();
     if m == 0.0 || !m.is_finite() {
         return m;

@@ -153,6 +153,8 @@ pub fn heliocentric_run(
     let law_name = sail_force.law().name().to_string();
     let s0 = match c.initial {
         Some(s) => {
+            check::finite_vec("initial.r_m", &s.r_m)?;
+            check::finite_vec("initial.v_m_s", &s.v_m_s)?;
             check::distance("initial.r_m", crate::math::norm_scaled(&s.r_m))?;
             check::speed("initial.v_m_s", crate::math::norm_scaled(&s.v_m_s))?;
             s
