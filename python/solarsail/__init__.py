@@ -38,6 +38,9 @@ def sun_direction(alpha, delta=0.0):
 
     Scalars give shape (3,); arrays broadcast and give shape (N, 3).
     """
+    for name, x in (("alpha", alpha), ("delta", delta)):
+        if np.iscomplexobj(x):
+            raise InvalidInputError(f"invalid `{name}`: expected real angles in radians, got complex numbers")
     a = np.asarray(alpha, dtype=float)
     d = np.asarray(delta, dtype=float)
     if not (np.all(np.isfinite(a)) and np.all(np.isfinite(d))):

@@ -156,3 +156,19 @@ def test_bad_shape_parameters():
         ss.Sail(ss.SailTensors.flat_plate(1.0), ss.Optics.ideal()).force([0, 0, -1], ss.AU_M, validity="maybe")
     with pytest.raises(ss.InvalidInputError, match="p_1au_n_m2"):
         ss.SolarPressure.finite_disk(-1.0)
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda s: s.force(np.array([0, 0, -1], dtype=complex), ss.AU_M),
+        lambda s: s.force(np.array([0, 0, -1 + 1e-3j]), ss.AU_M),
+        lambda s: s.force([0.0, 0.0, -1.0], np.array(ss.AU_M, dtype=complex)),
+        lambda s: ss.sun_direction(0.1 + 0.2j),
+        lambda s: ss.j2_acceleration(np.array([7e6, 0, 0], dtype=np.complex64)),
+    ],
+)
+def test_complex_input_is_refused_not_cast(call, optics):
+    sail = ss.Sail(ss.SailTensors.flat_plate(100.0), optics)
+    with pytest.raises(ss.InvalidInputError, match="complex"):
+        call(sail)

@@ -18,9 +18,18 @@ pub fn f64_array(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<ArrayD<f64>> {
     }
     let py = obj.py();
     let np = py.import("numpy")?;
-    let arr = np
-        .getattr("asarray")?
-        .call1((obj, "float64"))
+    let asarray = np.getattr("asarray")?;
+    // numpy casts complex to float64 by dropping the imaginary part (with a warning only):
+    // refuse complex input instead
+    let raw = asarray
+        .call1((obj,))
+        .map_err(|e| invalid(name, "an array-like of numbers", e))?;
+    let kind: String = raw.getattr("dtype")?.getattr("kind")?.extract()?;
+    if kind == "c" {
+        return Err(invalid(name, "real numbers", "complex numbers"));
+    }
+    let arr = asarray
+        .call1((raw, "float64"))
         .map_err(|e| invalid(name, "an array-like of numbers", e))?;
     let arr = arr
         .cast_into::<PyArrayDyn<f64>>()
