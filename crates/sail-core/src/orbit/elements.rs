@@ -94,7 +94,8 @@ impl Keplerian {
         check::finite("raan_rad", raan_rad)?;
         check::finite("argp_rad", argp_rad)?;
         check::finite("true_anomaly_rad", true_anomaly_rad)?;
-        if 1.0 + e * true_anomaly_rad.cos() <= 0.0 {
+        // only a hyperbola has asymptotes (for e < 1, 1 + e cos f ≥ 1 − e > 0)
+        if !elliptic && 1.0 + e * true_anomaly_rad.cos() <= 0.0 {
             return Err(SailError::invalid(
                 "true_anomaly_rad",
                 "a true anomaly on the conic (1 + e cos f > 0)",
