@@ -8,9 +8,18 @@
 
 use crate::math::{Scalar, Vec3};
 use crate::optics::Optics;
-use crate::sail::ForceMoment;
 use crate::surface::{FacetSet, LIT_TOLERANCE};
 use crate::tensors::SailTensors;
+
+/// Force and moment together, N and N·m (moment about each part's reference point, which the
+/// constructors require to be shared).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForceMoment {
+    /// Force, N, body frame.
+    pub force: Vec3,
+    /// Moment about the reference point ([`crate::Sail::reference_point`]), N·m, body frame.
+    pub moment: Vec3,
+}
 
 /// The optical coefficients (a2, a3, 2ρs) from (ρ, s, B_f, B_b, ε_f, ε_b) (eqs 1–2).
 pub fn coefficients<T: Scalar>(rho: T, s: T, b_f: T, b_b: T, e_f: T, e_b: T) -> (T, T, T) {

@@ -4,6 +4,7 @@
 
 use crate::check;
 use crate::error::{Result, SailError};
+pub use crate::evaluation::ForceMoment;
 use crate::evaluation::{facet_sum, tensor_force_moment};
 use crate::math::Vec3;
 use crate::optics::Optics;
@@ -33,16 +34,6 @@ pub enum Validity {
     FacetSum,
     /// Evaluate the tensor model without checking (the paper's formulas as they are).
     Unchecked,
-}
-
-/// Force and moment together, N and N·m (moment about each part's reference point, which the
-/// constructors require to be shared).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ForceMoment {
-    /// Force, N, body frame.
-    pub force: Vec3,
-    /// Moment about [`Sail::reference_point`], N·m, body frame.
-    pub moment: Vec3,
 }
 
 /// A sail made of parts sharing one body frame and one moment reference point.
