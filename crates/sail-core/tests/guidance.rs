@@ -403,3 +403,16 @@ fn stationary_points_over_the_sphere() {
     assert_eq!(maxima.len(), 1, "{pts:?}");
     assert!(maxima[0].alpha < 1e-6);
 }
+
+#[test]
+fn max_dot_attitude_ends_when_d_is_along_the_sun_line() {
+    // once walked on for ever: with d along the Sun line only the force's radial part counts,
+    // which is flat near the optimum, and rounding noise kept "improving" it
+    let sail = Sail::new(flat_plate(0.001).unwrap(), Optics::ideal()).unwrap();
+    let d = Vec3::new(0.0, 0.0, -0.182_714_545_856_543_34);
+    let s = Vec3::new(0.0, 0.0, 0.789_607_697_781_765_4);
+    let a = max_dot_attitude(&sail, &d, &s, 1.495_978_707e10).unwrap();
+    assert!(a.value_n.is_finite() && a.r_hat_body.iter().all(|x| x.is_finite()));
+    // pushing against the Sun line is impossible: the best is no push (the sail edge-on)
+    assert!(a.value_n <= 1e-18, "{}", a.value_n);
+}

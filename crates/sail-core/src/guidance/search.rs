@@ -222,7 +222,11 @@ pub(super) fn polar_grid(
 /// attitude is excluded. Starts from the best point of a [`polar_grid`] (5° rings up to 85°,
 /// 10° spokes), then refines by compass search: move to the first of the 8 neighbours at step
 /// h (along the axes and the diagonals) that improves f, halve h when none does, stop below
-/// h = 1e-12. Returns (x, y, f(x, y)).
+/// h = 1e-12 (or after [`MAX_COMPASS_MOVES`] iterations; a move must gain more than 4 ulps of
+/// f). Returns (x, y, f(x, y)).
+/// Most iterations of the compass search (each a move or a halving of the step).
+pub const MAX_COMPASS_MOVES: usize = 20_000;
+
 pub(super) fn maximize_sphere(f: impl Fn(f64, f64) -> Result<f64>) -> Result<(f64, f64, f64)> {
     let mut best = (0.0, 0.0, f64::NEG_INFINITY);
     for (x, y) in polar_grid(5.0_f64.to_radians(), 17, 36) {
@@ -233,7 +237,12 @@ pub(super) fn maximize_sphere(f: impl Fn(f64, f64) -> Result<f64>) -> Result<(f6
     }
     let (mut x, mut y, mut v) = best;
     let mut h = 0.05 * (1.0 + x.hypot(y));
-    while h > 1e-12 {
+    // a move must gain more than rounding (else f's last-bit noise could walk on for ever),
+    // and the walk is bounded in any case
+    let mut moves = 0;
+    while h > 1e-12 && moves < MAX_COMPASS_MOVES {
+        moves += 1;
+        let gain = 4.0 * f64::EPSILON * v.abs();
         let mut moved = false;
         for (dx, dy) in [
             (1, 0),
@@ -247,7 +256,7 @@ pub(super) fn maximize_sphere(f: impl Fn(f64, f64) -> Result<f64>) -> Result<(f6
         ] {
             let (u, w) = (x + dx as f64 * h, y + dy as f64 * h);
             let fu = f(u, w)?;
-            if fu > v {
+            if fu > v + gain {
                 (x, y, v) = (u, w, fu);
                 moved = true;
                 break;
