@@ -194,17 +194,14 @@ impl Sail {
             .iter()
             .enumerate()
             .map(|(i, r)| {
-                self.evaluate(r, distance_m, validity).map_err(|e| match e {
-                    SailError::InvalidArgument {
-                        name,
-                        expected,
-                        got,
-                    } if name == "r_hat" => SailError::InvalidArgument {
-                        name: format!("r_hat[{i}]"),
-                        expected,
-                        got,
-                    },
-                    other => other,
+                self.evaluate(r, distance_m, validity).map_err(|e| {
+                    e.renamed(|name| {
+                        if name == "r_hat" {
+                            format!("r_hat[{i}]")
+                        } else {
+                            name
+                        }
+                    })
                 })
             })
             .collect()

@@ -87,8 +87,7 @@ impl Optics {
     }
     /// Pickle support: the core's JSON document of the optics.
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
-        let state = slf.get().inner.to_json().py()?;
-        Ok((slf.get_type().getattr("_from_state")?, (state,)))
+        crate::pickle::reduce(slf.as_any(), slf.get().inner.to_json().py()?)
     }
 
     /// Rebuilds optics from the state of `__reduce__`, checked by the core.
@@ -175,8 +174,7 @@ impl SolarPressure {
 
     /// Pickle support: the core's JSON document of the pressure model.
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
-        let state = slf.get().inner.to_json().py()?;
-        Ok((slf.get_type().getattr("_from_state")?, (state,)))
+        crate::pickle::reduce(slf.as_any(), slf.get().inner.to_json().py()?)
     }
 
     /// Rebuilds a pressure model from the state of `__reduce__`, checked by the core.

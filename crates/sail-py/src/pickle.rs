@@ -25,3 +25,11 @@ pub fn state_text(state: &Bound<'_, PyAny>) -> PyResult<String> {
         format!("a {ty}"),
     ))
 }
+
+/// `(Class._from_state, (json,))` for an instance `obj` whose state is the core's `json`.
+pub fn reduce<'py>(
+    obj: &Bound<'py, PyAny>,
+    json: String,
+) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+    Ok((obj.get_type().getattr("_from_state")?, (json,)))
+}

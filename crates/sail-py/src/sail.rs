@@ -407,8 +407,7 @@ impl Sail {
 
     /// Pickle support: the core's JSON document of the sail (parts and pressure model).
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
-        let state = slf.get().inner.to_json().py()?;
-        Ok((slf.get_type().getattr("_from_state")?, (state,)))
+        crate::pickle::reduce(slf.as_any(), slf.get().inner.to_json().py()?)
     }
 
     /// Rebuilds a sail from the state of `__reduce__`, checked by the core.

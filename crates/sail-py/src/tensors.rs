@@ -339,8 +339,7 @@ impl SailTensors {
 
     /// Pickle support: the core's JSON document of the tensors (with regions and facets).
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
-        let state = slf.get().inner.to_json().py()?;
-        Ok((slf.get_type().getattr("_from_state")?, (state,)))
+        crate::pickle::reduce(slf.as_any(), slf.get().inner.to_json().py()?)
     }
 
     /// Rebuilds tensors from the state of `__reduce__`, checked by the core.

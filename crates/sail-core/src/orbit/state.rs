@@ -40,23 +40,6 @@ impl OrbitState {
         [r.x, r.y, r.z, v.x, v.y, v.z]
     }
 
-    /// Checks that every component is finite and r ≠ 0.
-    ///
-    /// # Errors
-    /// [`SailError::InvalidArgument`] naming `name`.
-    pub fn validate(&self, name: &str) -> Result<()> {
-        let a = self.to_array();
-        if a.iter().all(|x| x.is_finite()) && self.r_m.norm() > 0.0 {
-            Ok(())
-        } else {
-            Err(SailError::invalid(
-                name,
-                "a finite state [r, v] with r ≠ 0",
-                a,
-            ))
-        }
-    }
-
     /// The unit orbit normal (r × v)/|r × v|.
     ///
     /// # Errors
