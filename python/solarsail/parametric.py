@@ -16,6 +16,49 @@ from ._native import InvalidInputError, SailTensors
 
 Surface = Callable[[np.ndarray, np.ndarray], np.ndarray]
 
+#: Gauss-Legendre nodes per parameter and in all (the core's quadrature bounds).
+MAX_NODES_PER_AXIS = 4096
+MAX_NODES = 1 << 22
+#: Largest coordinate of a surface point, m, and the accepted total areas, m² (the core's
+#: bounds on sail geometry).
+MAX_COORDINATE_M = 1e7
+AREA_RANGE_M2 = (1e-12, 1e14)
+
+
+def _range(r, name: str) -> Tuple[float, float]:
+    """A finite parameter range (lo, hi) with hi > lo."""
+    try:
+        lo, hi = (float(x) for x in r)
+    except (TypeError, ValueError):
+        raise InvalidInputError(f"invalid `{name}`: expected a pair of numbers (lo, hi), got {r!r}") from None
+    if not (np.isfinite([lo, hi]).all() and hi > lo):
+        raise InvalidInputError(f"invalid `{name}`: expected a finite range with hi > lo, got {r!r}")
+    return lo, hi
+
+
+def _nodes(n, name: str) -> int:
+    """A node count: an integer (Python or numpy) in [1, MAX_NODES_PER_AXIS]."""
+    import operator
+
+    try:
+        k = operator.index(n)
+    except TypeError:
+        raise TypeError(f"`{name}` must be an integer, got {type(n).__name__}") from None
+    if not 1 <= k <= MAX_NODES_PER_AXIS:
+        raise InvalidInputError(f"invalid `{name}`: expected 1 to {MAX_NODES_PER_AXIS} nodes, got {k}")
+    return k
+
+
+def _points(x, m: int, name: str) -> np.ndarray:
+    """The (m, 3) finite array a user's callable returned."""
+    try:
+        a = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInputError(f"invalid `{name}`: expected an ({m}, 3) array of numbers") from None
+    if a.shape != (m, 3) or not np.isfinite(a).all():
+        raise InvalidInputError(f"invalid `{name}`: expected finite ({m}, 3) points, got shape {a.shape}")
+    return a
+
 
 def _fd(point: Surface, u: np.ndarray, v: np.ndarray, hu: float, hv: float):
     """Fourth-order central differences of x(u, v): error ~ h^4 x^(5), rounding ~ eps/h."""
@@ -44,26 +87,41 @@ def parametric_tensors(
     Raises :class:`InvalidInputError` for empty ranges, too few nodes, or a surface that
     returns the wrong shape, non-finite points or a zero area element.
     """
-    (u0, u1), (v0, v1) = (map(float, u_range), map(float, v_range))
-    if not (np.isfinite([u0, u1, v0, v1]).all() and u1 > u0 and v1 > v0):
-        raise InvalidInputError(f"invalid `u_range`/`v_range`: expected finite ranges with hi > lo, got {u_range}, {v_range}")
-    if int(nodes_u) < 1 or int(nodes_v) < 1:
-        raise InvalidInputError(f"invalid `nodes_u`/`nodes_v`: expected >= 1, got {nodes_u}, {nodes_v}")
-    xu_, wu = np.polynomial.legendre.leggauss(int(nodes_u))
-    xv_, wv = np.polynomial.legendre.leggauss(int(nodes_v))
+    (u0, u1), (v0, v1) = _range(u_range, "u_range"), _range(v_range, "v_range")
+    nu, nv = _nodes(nodes_u, "nodes_u"), _nodes(nodes_v, "nodes_v")
+    if nu * nv > MAX_NODES:
+        raise InvalidInputError(
+            f"invalid `nodes_u, nodes_v`: expected at most {MAX_NODES} nodes in all, got {nu} x {nv}"
+        )
+    xu_, wu = np.polynomial.legendre.leggauss(nu)
+    xv_, wv = np.polynomial.legendre.leggauss(nv)
     u = u0 + 0.5 * (u1 - u0) * (xu_ + 1)
     v = v0 + 0.5 * (v1 - v0) * (xv_ + 1)
     uu, vv = (a.ravel() for a in np.meshgrid(u, v, indexing="ij"))
     w = np.outer(wu, wv).ravel() * 0.25 * (u1 - u0) * (v1 - v0)
-    pts = np.asarray(point(uu, vv), dtype=float)
-    if pts.shape != (uu.size, 3) or not np.isfinite(pts).all():
-        raise InvalidInputError(f"invalid `point`: expected finite (M, 3) points, got shape {pts.shape}")
-    if tangents is None:
-        xu, xv = _fd(point, uu, vv, 1e-3 * (u1 - u0), 1e-3 * (v1 - v0))
-    else:
-        xu, xv = (np.asarray(t, dtype=float) for t in tangents(uu, vv))
-    c = np.cross(xu, xv)
-    jac = np.linalg.norm(c, axis=1)
-    if not (np.isfinite(jac).all() and (jac > 0).all()):
+    with np.errstate(all="ignore"):
+        pts = _points(point(uu, vv), uu.size, "point")
+        if tangents is None:
+            xu, xv = _fd(point, uu, vv, 1e-3 * (u1 - u0), 1e-3 * (v1 - v0))
+        else:
+            got = tangents(uu, vv)
+            if not (isinstance(got, (tuple, list)) and len(got) == 2):
+                raise InvalidInputError("invalid `tangents`: expected a pair (dx/du, dx/dv) of (M, 3) arrays")
+            xu, xv = (_points(t, uu.size, "tangents") for t in got)
+        c = np.cross(xu, xv)
+        jac = np.linalg.norm(c, axis=1)
+        area = w * jac
+    if not (np.isfinite(jac).all() and (jac > 0).all() and np.isfinite(area).all()):
         raise InvalidInputError("invalid `point`: the area element is zero or not finite at a quadrature node")
-    return SailTensors.from_facets(c / jac[:, None], w * jac, pts, exact=False)
+    if np.abs(pts).max() > MAX_COORDINATE_M:
+        raise InvalidInputError(
+            f"invalid `point`: expected points with coordinates within ±{MAX_COORDINATE_M:g} m, "
+            f"got {np.abs(pts).max():g}"
+        )
+    total = float(area.sum())
+    if not (AREA_RANGE_M2[0] <= total <= AREA_RANGE_M2[1]):
+        raise InvalidInputError(
+            f"invalid `point`: expected a surface of area in [{AREA_RANGE_M2[0]:g}, {AREA_RANGE_M2[1]:g}] m², "
+            f"got {total:g}"
+        )
+    return SailTensors.from_facets(c / jac[:, None], area, pts, exact=False)

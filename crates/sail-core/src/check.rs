@@ -13,11 +13,17 @@
 //! | gravitational parameter μ | (0, 1e22] m³/s² ([`MAX_MU_M3_S2`]) | [`mu`] |
 //! | optical ρ, s, B_f, B_b, ε_f, ε_b | [0, 1] each, ε_f + ε_b > 0 | [`crate::Optics::new`] |
 //! | sail lengths (sides, radii, vertex coordinates) | [1e-6, 1e7] m ([`LENGTH_RANGE_M`]) | [`length`] |
+//! | points of the body frame (vertices, reference points, offsets) | coordinates within ±1e7 m | [`coordinates`] |
 //! | sail areas | [1e-12, 1e14] m² ([`AREA_RANGE_M2`]) | [`area`] |
 //! | distance from the Sun | above the solar radius, ≤ 1e14 m | [`crate::SolarPressure::pressure`] |
 //! | orbit radii of initial states | [1e3, 1e14] m ([`DISTANCE_RANGE_M`]) | [`distance`] |
 //! | speeds (flow, initial states) | [0, 1e6] m/s ([`MAX_SPEED_M_S`]) | [`speed`] |
+//! | orbit states given to element conversions and Gauss' equations | \|r\| ≤ 1e14 m, \|v\| ≤ 1e6 m/s | [`position`], [`velocity`] |
+//! | perturbing accelerations (Gauss' equations) | \|a\| ≤ 1e4 m/s² ([`MAX_ACCELERATION_M_S2`]) | [`acceleration`] |
+//! | rotation rate of the atmosphere | \|ω\| ≤ 1 rad/s ([`MAX_ANGULAR_RATE_RAD_S`]) | [`angular_rate`] |
 //! | air density | [0, 1e3] kg/m³ ([`MAX_DENSITY_KG_M3`]) | [`density`] |
+//! | tensors given as arrays or read from a state | the identities of a surface (J2 symmetric PSD with trace = area, J3 symmetric, J3_ijj = J1_i, tr K2 = 0, …) | [`crate::SailTensors::check_invariants`] |
+//! | facets | unit normals, areas > 0 summing into the area range, centroids as points | [`crate::SailTensors::from_facets`] |
 //! | quadrature nodes | 1 to 4096 per parameter, ≤ 2²² in all; ≤ 10⁵ edge samples | [`crate::shapes::parametric::check_quadrature`] |
 //! | parametric mesh cells | ≤ 2²² | [`crate::shapes::parametric::mesh`] |
 //! | mesh files | regular files of ≤ 1 GiB | [`crate::shapes::TriangleMesh::from_obj`], [`crate::shapes::TriangleMesh::from_stl`] |
@@ -177,6 +183,10 @@ pub const DISTANCE_RANGE_M: (f64, f64) = (1e3, 1e14);
 pub const MAX_SPEED_M_S: f64 = 1e6;
 /// The largest accepted air density, kg/m³ (about 800 times sea level).
 pub const MAX_DENSITY_KG_M3: f64 = 1e3;
+/// The largest accepted perturbing acceleration, m/s² (about 1000 g).
+pub const MAX_ACCELERATION_M_S2: f64 = 1e4;
+/// The largest accepted rotation rate of a central body, rad/s (a turn in 6.3 s).
+pub const MAX_ANGULAR_RATE_RAD_S: f64 = 1.0;
 
 fn within(name: &str, value: f64, (lo, hi): (f64, f64), unit: &str) -> Result<f64> {
     if value.is_finite() && (lo..=hi).contains(&value) {
@@ -243,6 +253,70 @@ pub fn mass(name: &str, mass_kg: f64) -> Result<f64> {
             name,
             format!("a mass in [{lo:e}, {hi:e}] kg"),
             mass_kg,
+        ))
+    }
+}
+
+/// A point of a sail's body frame (a vertex, a reference point, an offset) named `name`: every
+/// coordinate finite and within ±[`LENGTH_RANGE_M`]'s upper end.
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn coordinates(name: &str, p_m: &Vec3) -> Result<Vec3> {
+    let hi = LENGTH_RANGE_M.1;
+    if p_m.iter().all(|x| x.is_finite() && x.abs() <= hi) {
+        Ok(*p_m)
+    } else {
+        Err(SailError::invalid(
+            name,
+            format!("finite coordinates within ±{hi:e} m"),
+            [p_m.x, p_m.y, p_m.z],
+        ))
+    }
+}
+
+/// A perturbing acceleration named `name`: finite, |a| ≤ [`MAX_ACCELERATION_M_S2`].
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn acceleration(name: &str, a_m_s2: &Vec3) -> Result<Vec3> {
+    bounded_vec(name, a_m_s2, MAX_ACCELERATION_M_S2, "m/s²")
+}
+
+/// A rotation rate named `name` (either sense), |ω| ≤ [`MAX_ANGULAR_RATE_RAD_S`].
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn angular_rate(name: &str, omega_rad_s: f64) -> Result<f64> {
+    let hi = MAX_ANGULAR_RATE_RAD_S;
+    within(name, omega_rad_s, (-hi, hi), "rad/s")
+}
+
+/// An orbit state's position named `name`: finite, |r| ≤ the largest of [`DISTANCE_RANGE_M`].
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn position(name: &str, r_m: &Vec3) -> Result<Vec3> {
+    bounded_vec(name, r_m, DISTANCE_RANGE_M.1, "m")
+}
+
+/// An orbit state's velocity named `name`: finite, |v| ≤ [`MAX_SPEED_M_S`].
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `name` otherwise.
+pub fn velocity(name: &str, v_m_s: &Vec3) -> Result<Vec3> {
+    bounded_vec(name, v_m_s, MAX_SPEED_M_S, "m/s")
+}
+
+fn bounded_vec(name: &str, v: &Vec3, hi: f64, unit: &str) -> Result<Vec3> {
+    let n = v.norm();
+    if v.iter().all(|x| x.is_finite()) && n <= hi {
+        Ok(*v)
+    } else {
+        Err(SailError::invalid(
+            name,
+            format!("a finite vector of length ≤ {hi:e} {unit}"),
+            [v.x, v.y, v.z],
         ))
     }
 }

@@ -307,7 +307,15 @@ impl Sail {
         crate::check::finite("alpha", alpha)?;
         crate::check::finite("delta", delta)?;
         let r = sun_direction(alpha, delta);
-        let j = self.direction_jacobians(&r, distance_m, validity)?;
+        let j = self
+            .direction_jacobians(&r, distance_m, validity)
+            .map_err(|e| match e {
+                e @ SailError::NotLit { .. } => SailError::During {
+                    context: format!("at `alpha` = {alpha}, `delta` = {delta}"),
+                    source: Box::new(e),
+                },
+                e => e,
+            })?;
         let (da, dd) = sun_direction_partials(alpha, delta);
         Ok([j.force * da, j.force * dd, j.moment * da, j.moment * dd])
     }

@@ -330,6 +330,7 @@ impl SailTensorsState {
             self.reference_point,
             regions,
         )
+        .and_then(|t| t.check_invariants().map(|()| t))
         .map_err(|e| within(p, e))
     }
 }

@@ -70,6 +70,22 @@ pub fn planar_body_to_inertial(r_hat: &Vec3, theta_hat: &Vec3, h_hat: &Vec3, alp
     Mat3::from_columns(&[*r_hat, *h_hat, *theta_hat]) * t
 }
 
+/// [`planar_body_to_inertial`] for a caller's frame: checks that (`r_hat`, `theta_hat`,
+/// `h_hat`) is a right-handed orthonormal triad (to [`check::ROTATION_TOLERANCE`]) and that
+/// `alpha` is finite.
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `r_hat, theta_hat, h_hat` for a triad that is not
+/// right-handed and orthonormal, or `alpha` if not finite.
+pub fn planar_attitude(r_hat: &Vec3, theta_hat: &Vec3, h_hat: &Vec3, alpha: f64) -> Result<Mat3> {
+    check::rotation(
+        "r_hat, theta_hat, h_hat",
+        &Mat3::from_columns(&[*r_hat, *theta_hat, *h_hat]),
+    )?;
+    check::finite("alpha", alpha)?;
+    Ok(planar_body_to_inertial(r_hat, theta_hat, h_hat, alpha))
+}
+
 /// A fixed sun-line angle in the orbit plane.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FixedSunAngle {

@@ -40,7 +40,9 @@ impl FacetSet {
     }
 
     /// `Ok` when the arrays have equal, non-zero lengths and every normal is finite and unit
-    /// (to `unit_tolerance`), every area finite and > 0, every centroid finite; errors name
+    /// (to `unit_tolerance`), every area finite and > 0 with a sum in
+    /// [`crate::check::AREA_RANGE_M2`], every centroid within [`crate::check::coordinates`];
+    /// errors name
     /// `name` and the entry, e.g. `facets.areas[3]`.
     pub(crate) fn check(&self, name: &str, unit_tolerance: f64) -> Result<()> {
         let n = self.normals.len();
@@ -65,20 +67,24 @@ impl FacetSet {
                     [nrm.x, nrm.y, nrm.z],
                 ));
             }
-            if !(a.is_finite() && *a > 0.0) {
+            let max_area = crate::check::AREA_RANGE_M2.1;
+            if !(a.is_finite() && *a > 0.0 && *a <= max_area) {
                 return Err(SailError::invalid(
                     format!("{name}.areas[{idx}]"),
-                    "a finite area > 0",
+                    format!("a finite area in (0, {max_area:e}] m²"),
                     a,
                 ));
             }
-            if !c.iter().all(|v| v.is_finite()) {
-                return Err(SailError::invalid(
-                    format!("{name}.centroids[{idx}]"),
-                    "a finite point",
-                    [c.x, c.y, c.z],
-                ));
-            }
+            crate::check::coordinates(&format!("{name}.centroids[{idx}]"), c)?;
+        }
+        let total: f64 = self.areas.iter().sum();
+        let (lo, hi) = crate::check::AREA_RANGE_M2;
+        if !(lo..=hi).contains(&total) {
+            return Err(SailError::invalid(
+                format!("{name}.areas"),
+                format!("areas whose sum is in [{lo:e}, {hi:e}] m²"),
+                total,
+            ));
         }
         Ok(())
     }

@@ -221,7 +221,14 @@ fn tensor_aero_of_a_billowed_mesh_equals_its_facet_sum() {
             reference.force * rho * speed * speed,
             reference.moment * rho * speed * speed,
         );
-        match model.force_moment(&t, &vel, rho, Validity::Error) {
+        let got = model.force_moment(&t, &vel, rho, Validity::Error);
+        if let Err(e) = &got {
+            assert!(
+                e.to_string().contains("`velocity`"),
+                "names the velocity: {e}"
+            );
+        }
+        match got.map_err(|e| e.root().clone()) {
             Ok(fm) => {
                 checked[0] += 1;
                 assert!((fm.force - fref).norm() <= 1e-11 * fref.norm() + 1e-30);

@@ -3,9 +3,7 @@
 
 use sail_core::math::rot_z;
 use sail_core::state::SCHEMA_VERSION;
-use sail_core::{
-    shapes, Mat3, Optics, Sail, SailError, SailPart, SailTensors, SolarPressure, Tensor3, Vec3,
-};
+use sail_core::{shapes, Optics, Sail, SailError, SailPart, SailTensors, SolarPressure, Vec3};
 use serde_json::{json, Value};
 
 fn film() -> Optics {
@@ -43,20 +41,14 @@ fn tensors_examples() -> Vec<(&'static str, SailTensors)> {
                 .about(&Vec3::new(1.0 / 3.0, 0.0, -0.1))
                 .unwrap(),
         ),
-        (
-            "no regions",
-            SailTensors::from_parts(
-                Vec3::new(0.0, 0.0, 1.0),
-                Mat3::identity() * 0.1,
-                Tensor3::zeros(),
-                Mat3::zeros(),
-                Tensor3::zeros(),
-                Mat3::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0) * 1e-7,
-                Vec3::new(0.5, 0.25, 0.0),
-                Vec::new(),
-            )
-            .unwrap(),
-        ),
+        ("no regions", {
+            // tensors from elsewhere: a billowed quadrant's, rebuilt from its arrays
+            let q = shapes::quadrant(1.0 / 3.0, 0.07)
+                .unwrap()
+                .about(&Vec3::new(0.5, 0.25, 0.0))
+                .unwrap();
+            SailTensors::from_arrays(q.j1, q.j2, q.j3, q.k2, q.k3, q.l, q.reference_point).unwrap()
+        }),
     ]
 }
 

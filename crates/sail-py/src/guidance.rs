@@ -153,7 +153,7 @@ fn planar_attitude<'py>(
     );
     Ok(mat_out(
         py,
-        &sail_core::steering::planar_body_to_inertial(&r, &t, &h, alpha),
+        &sail_core::steering::planar_attitude(&r, &t, &h, alpha).py()?,
     ))
 }
 

@@ -42,6 +42,42 @@ impl Sail {
     }
 }
 
+/// The parts of `Sail.from_parts`: an iterable of (SailTensors, Optics) pairs; a pair of
+/// another length is an `InvalidInputError`, another type a `TypeError`, each naming `parts[i]`.
+fn sail_parts(parts: &Bound<'_, PyAny>) -> PyResult<Vec<core::SailPart>> {
+    use pyo3::exceptions::PyTypeError;
+    let items = parts.try_iter().map_err(|_| {
+        PyTypeError::new_err("`parts` must be an iterable of (SailTensors, Optics) pairs")
+    })?;
+    let mut out = Vec::new();
+    for (i, item) in items.enumerate() {
+        let item = item?;
+        let wrong_type = || {
+            PyTypeError::new_err(format!(
+                "`parts[{i}]` must be a (SailTensors, Optics) pair, got {}",
+                item.get_type()
+                    .name()
+                    .map_or_else(|_| "?".to_string(), |n| n.to_string())
+            ))
+        };
+        let n = item.len().map_err(|_| wrong_type())?;
+        if n != 2 {
+            return Err(crate::errors::invalid(
+                &format!("parts[{i}]"),
+                "a (SailTensors, Optics) pair",
+                format!("a sequence of length {n}"),
+            ));
+        }
+        let t: PyRef<'_, SailTensors> = item.get_item(0)?.extract().map_err(|_| wrong_type())?;
+        let o: PyRef<'_, Optics> = item.get_item(1)?.extract().map_err(|_| wrong_type())?;
+        out.push(core::SailPart {
+            tensors: t.inner.clone(),
+            optics: o.inner,
+        });
+    }
+    Ok(out)
+}
+
 #[pymethods]
 impl Sail {
     /// A one-part sail; pressure defaults to the point source (4.56e-6 N/m^2 at 1 AU).
@@ -64,17 +100,8 @@ impl Sail {
     /// A sail of several parts: a list of (SailTensors, Optics) pairs (optics groups).
     #[staticmethod]
     #[pyo3(signature = (parts, pressure = None))]
-    fn from_parts(
-        parts: Vec<(SailTensors, Optics)>,
-        pressure: Option<&SolarPressure>,
-    ) -> PyResult<Self> {
-        let parts = parts
-            .into_iter()
-            .map(|(t, o)| core::SailPart {
-                tensors: t.inner,
-                optics: o.inner,
-            })
-            .collect();
+    fn from_parts(parts: &Bound<'_, PyAny>, pressure: Option<&SolarPressure>) -> PyResult<Self> {
+        let parts = sail_parts(parts)?;
         let p = pressure.map_or_else(core::SolarPressure::default, |p| p.inner);
         Ok(Sail {
             inner: core::Sail::from_parts(parts, p).py()?,

@@ -95,7 +95,19 @@ impl SailTensors {
             centroids: c,
             exact,
         };
-        Ok(wrap(core::SailTensors::from_facets(f).py()?))
+        // the core names the set `facets` and its arrays `facets.normals[i]`, …: the Python
+        // arguments are the arrays themselves
+        Ok(wrap(
+            core::SailTensors::from_facets(f)
+                .map_err(|e| {
+                    e.renamed(|n| match n.strip_prefix("facets.") {
+                        Some(rest) => rest.to_string(),
+                        None if n == "facets" => "normals, areas, centroids".to_string(),
+                        None => n,
+                    })
+                })
+                .py()?,
+        ))
     }
 
     /// Tensors assembled from arrays (no facet or normal data: the validity check passes).
@@ -116,7 +128,7 @@ impl SailTensors {
             .transpose()?
             .unwrap_or_else(Vec3::zeros);
         Ok(wrap(
-            core::SailTensors::from_parts(
+            core::SailTensors::from_arrays(
                 vector(j1, "j1")?,
                 matrix(j2, "j2")?,
                 tensor3(j3, "j3")?,
@@ -124,7 +136,6 @@ impl SailTensors {
                 tensor3(k3, "k3")?,
                 matrix(l, "l")?,
                 rp,
-                Vec::new(),
             )
             .py()?,
         ))

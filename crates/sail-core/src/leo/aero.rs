@@ -198,8 +198,9 @@ impl TensorAero {
     ///
     /// # Errors
     /// [`SailError::InvalidArgument`] naming `density` (not finite, < 0) or `velocity` (zero,
-    /// not finite); [`SailError::NotLit`] under [`Validity::Error`] with `r_hat` the direction
-    /// the molecules travel (−v̂) and the count of facets met from the other side;
+    /// not finite); under [`Validity::Error`], [`SailError::NotLit`] (inside a
+    /// [`SailError::During`] naming `velocity`) with `r_hat` the direction the molecules travel
+    /// (−v̂) and the count of facets met from the other side;
     /// [`SailError::NoFacets`] under [`Validity::FacetSum`] if the tensors keep no facets.
     pub fn force_moment(
         &self,
@@ -211,9 +212,15 @@ impl TensorAero {
         let (rv2, d) = flow(density, velocity)?;
         let s = match (TensorAero::flow_side(t, &d)?, validity) {
             (FlowSide::Both { minority }, Validity::Error) => {
-                return Err(SailError::NotLit {
-                    r_hat: [-d.x, -d.y, -d.z],
-                    back_lit: minority,
+                return Err(SailError::During {
+                    context: format!(
+                        "for `velocity` = {:?} (the molecules travel along r_hat)",
+                        [velocity.x, velocity.y, velocity.z]
+                    ),
+                    source: Box::new(SailError::NotLit {
+                        r_hat: [-d.x, -d.y, -d.z],
+                        back_lit: minority,
+                    }),
                 })
             }
             (FlowSide::Both { .. }, Validity::FacetSum) => {

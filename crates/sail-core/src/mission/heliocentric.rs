@@ -157,6 +157,16 @@ pub fn heliocentric_run(
             check::finite_vec("initial.v_m_s", &s.v_m_s)?;
             check::distance("initial.r_m", crate::math::norm_scaled(&s.r_m))?;
             check::speed("initial.v_m_s", crate::math::norm_scaled(&s.v_m_s))?;
+            // a parabola has no semi-major axis (the samples report a = −μ/(2E))
+            let kinetic = 0.5 * s.v_m_s.norm_squared();
+            let energy = s.specific_energy(c.mu_m3_s2);
+            if energy.abs() <= crate::orbit::DEGENERATE * (kinetic + c.mu_m3_s2 / s.r_m.norm()) {
+                return Err(SailError::invalid(
+                    "initial.v_m_s",
+                    "a velocity off the escape speed √(2μ/r) (a parabolic state has no semi-major axis)",
+                    [s.v_m_s.x, s.v_m_s.y, s.v_m_s.z],
+                ));
+            }
             s
         }
         None => OrbitState::circular(c.mu_m3_s2, AU_M)?,

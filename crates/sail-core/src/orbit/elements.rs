@@ -132,12 +132,15 @@ impl Keplerian {
     ///
     /// # Errors
     /// As [`Equinoctial::from_state`] for a bad state or μ; [`SailError::InvalidArgument`]
-    /// naming `f, g` for a parabolic orbit (e = 1).
+    /// naming `r, v` for a parabolic orbit (e = 1).
     pub fn from_state(state: &OrbitState, mu_m3_s2: f64) -> Result<Self> {
         let mu = check::mu(mu_m3_s2)?;
         let w = state.orbit_normal()?;
         if 1.0 + w.z > DEGENERATE {
-            return Equinoctial::from_checked(state, mu, &w).to_keplerian();
+            // the elements come from the state: a parabola is the state's fault
+            return Equinoctial::from_checked(state, mu, &w)
+                .to_keplerian()
+                .map_err(|e| e.renamed(|n| if n == "f, g" { "r, v".into() } else { n }));
         }
         // retrograde equatorial: i = π, Ω = 0, ω and f measured from +x in the plane
         let (r, v) = (&state.r_m, &state.v_m_s);
@@ -145,7 +148,7 @@ impl Keplerian {
         let e = e_vec.norm();
         if e == 1.0 {
             return Err(SailError::invalid(
-                "f, g",
+                "r, v",
                 "an ellipse or a hyperbola (e ≠ 1)",
                 e,
             ));

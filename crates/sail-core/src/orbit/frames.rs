@@ -172,10 +172,11 @@ pub fn sun_tnh_from_direction(state: &OrbitState, sun_direction: &Vec3) -> Resul
 /// the inertial z axis): v − ω ẑ × r, inertial components. The paper uses v itself (`omega` = 0).
 ///
 /// # Errors
-/// [`crate::SailError::InvalidArgument`] naming `r`, `v` or `omega` if not finite.
+/// [`crate::SailError::InvalidArgument`] naming `r` or `v` (see [`check::position`],
+/// [`check::velocity`]) or `omega` (see [`check::angular_rate`]).
 pub fn relative_velocity(state: &OrbitState, omega: f64) -> Result<Vec3> {
-    check::finite_vec("r", &state.r_m)?;
-    check::finite_vec("v", &state.v_m_s)?;
-    check::finite("omega", omega)?;
+    check::position("r", &state.r_m)?;
+    check::velocity("v", &state.v_m_s)?;
+    check::angular_rate("omega", omega)?;
     Ok(state.v_m_s - Vec3::new(0.0, 0.0, omega).cross(&state.r_m))
 }

@@ -68,12 +68,12 @@ pub fn rth_from_tnh_on(el: &Keplerian, a_tnh: &Vec3) -> Vec3 {
 /// - dM/dt = n + (b/(a h e))((p cos f − 2 r e) a_r − (p + r) sin f a_θ), b = a√(1 − e²)
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming `mu_m3_s2` (not > 0), `a_rth` (not finite), `e`
+/// [`SailError::InvalidArgument`] naming `mu_m3_s2` (not > 0), `a_rth` (not finite or above [`check::MAX_ACCELERATION_M_S2`]), `e`
 /// (not an ellipse: the rates are those of bound orbits) or an element out of range (see
 /// [`Keplerian::new`]).
 pub fn keplerian_rates_rth(el: &Keplerian, mu: f64, a_rth: &Vec3) -> Result<KeplerianRates> {
     check::mu(mu)?;
-    check::finite_vec("a_rth", a_rth)?;
+    check::acceleration("a_rth", a_rth)?;
     let el = el.validated()?;
     if el.e >= 1.0 {
         return Err(SailError::invalid("e", "an elliptic orbit (e < 1)", el.e));
@@ -121,7 +121,7 @@ pub fn keplerian_rates_rth(el: &Keplerian, mu: f64, a_rth: &Vec3) -> Result<Kepl
 /// # Errors
 /// As [`keplerian_rates_rth`], naming `a_tnh`.
 pub fn keplerian_rates_tnh(el: &Keplerian, mu: f64, a_tnh: &Vec3) -> Result<KeplerianRates> {
-    check::finite_vec("a_tnh", a_tnh)?;
+    check::acceleration("a_tnh", a_tnh)?;
     keplerian_rates_rth(el, mu, &rth_from_tnh_on(el, a_tnh))
 }
 
@@ -134,11 +134,11 @@ pub fn keplerian_rates_tnh(el: &Keplerian, mu: f64, a_tnh: &Vec3) -> Result<Kepl
 ///
 /// # Errors
 /// [`SailError::InvalidArgument`] naming `mu_m3_s2` or `p_m` (not > 0) or `a_rth` (not
-/// finite).
+/// finite or above [`check::MAX_ACCELERATION_M_S2`]).
 pub fn equinoctial_rates(el: &Equinoctial, mu: f64, a_rth: &Vec3) -> Result<EquinoctialRates> {
     check::mu(mu)?;
     check::positive("p_m", el.p_m, "m")?;
-    check::finite_vec("a_rth", a_rth)?;
+    check::acceleration("a_rth", a_rth)?;
     let (ar, at, ah) = (a_rth.x, a_rth.y, a_rth.z);
     let Equinoctial {
         p_m: p,

@@ -43,12 +43,12 @@ impl OrbitState {
     /// The unit orbit normal (r × v)/|r × v|.
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `r, v` if either is zero or not finite, or they
-    /// are parallel to [`super::DEGENERATE`] (no orbit plane).
+    /// [`SailError::InvalidArgument`] naming `r` or `v` outside [`check::position`] or
+    /// [`check::velocity`], or `r, v` if either is zero, or they are parallel to [`super::DEGENERATE`] (no orbit plane).
     pub fn orbit_normal(&self) -> Result<Vec3> {
         let (r, v) = (&self.r_m, &self.v_m_s);
-        check::finite_vec("r", r)?;
-        check::finite_vec("v", v)?;
+        check::position("r", r)?;
+        check::velocity("v", v)?;
         let h = r.cross(v);
         let scale = r.norm() * v.norm();
         if scale.is_nan() || scale <= 0.0 || h.norm() <= super::DEGENERATE * scale {

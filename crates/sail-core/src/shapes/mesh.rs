@@ -22,8 +22,9 @@ impl TriangleMesh {
     /// Builds and validates a mesh.
     ///
     /// # Errors
-    /// [`SailError::InvalidArgument`] naming `vertices[i]` (not finite), `triangles[j]` (an index
-    /// out of range, or a degenerate triangle with zero area) or an empty array.
+    /// [`SailError::InvalidArgument`] naming `vertices[i]` (outside [`crate::check::coordinates`]),
+    /// `triangles[j]` (an index out of range, or a degenerate triangle with zero area),
+    /// `triangles` (a total area outside [`crate::check::AREA_RANGE_M2`]) or an empty array.
     pub fn new(vertices: Vec<Vec3>, triangles: Vec<[usize; 3]>) -> Result<Self> {
         if vertices.is_empty() {
             return Err(SailError::invalid("vertices", "at least 3 vertices", 0));
@@ -32,18 +33,10 @@ impl TriangleMesh {
             return Err(SailError::invalid("triangles", "at least one triangle", 0));
         }
         for (i, v) in vertices.iter().enumerate() {
-            if !v
-                .iter()
-                .all(|x| x.is_finite() && x.abs() <= MAX_COORDINATE_M)
-            {
-                return Err(SailError::invalid(
-                    format!("vertices[{i}]"),
-                    format!("finite coordinates within ±{MAX_COORDINATE_M:e} m"),
-                    [v.x, v.y, v.z],
-                ));
-            }
+            crate::check::coordinates(&format!("vertices[{i}]"), v)?;
         }
         let nv = vertices.len();
+        let mut area = 0.0;
         for (j, t) in triangles.iter().enumerate() {
             if let Some(bad) = t.iter().find(|&&k| k >= nv) {
                 return Err(SailError::invalid(
@@ -66,6 +59,15 @@ impl TriangleMesh {
                     t,
                 ));
             }
+            area += 0.5 * cn;
+        }
+        let (lo, hi) = crate::check::AREA_RANGE_M2;
+        if !(lo..=hi).contains(&area) {
+            return Err(SailError::invalid(
+                "triangles",
+                format!("a surface of total area in [{lo:e}, {hi:e}] m²"),
+                area,
+            ));
         }
         Ok(TriangleMesh {
             vertices,
@@ -168,8 +170,8 @@ impl TriangleMesh {
     /// Reads a Wavefront OBJ file (all its models, triangulated) through the `tobj` crate.
     ///
     /// # Errors
-    /// [`SailError::MeshFile`] if the file cannot be read or parsed; the errors of
-    /// [`TriangleMesh::new`] for bad geometry.
+    /// [`SailError::MeshFile`] naming the file if it cannot be read or parsed, or if its
+    /// geometry is refused by [`TriangleMesh::new`] (the reason names the vertex or triangle).
     pub fn from_obj(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
         let opts = tobj::LoadOptions {
@@ -200,7 +202,8 @@ impl TriangleMesh {
                 ]
             }));
         }
-        TriangleMesh::new(vertices, triangles)
+        // bad geometry is the file's: name it, with the vertex or triangle inside it
+        TriangleMesh::new(vertices, triangles).map_err(|e| mesh_err(path, e))
     }
 
     /// Reads an STL file (ASCII or binary) through the `stl_io` crate. The file's stored
@@ -219,7 +222,7 @@ impl TriangleMesh {
             .map(|v| Vec3::new(v[0] as f64, v[1] as f64, v[2] as f64))
             .collect();
         let triangles = m.faces.iter().map(|f| f.vertices).collect();
-        TriangleMesh::new(vertices, triangles)
+        TriangleMesh::new(vertices, triangles).map_err(|e| mesh_err(path, e))
     }
 }
 

@@ -18,6 +18,21 @@ const KEPLERIAN_NAMES: &[(&str, &str)] = &[
     ("true_anomaly_rad", "true_anomaly"),
     ("mu_m3_s2", "mu"),
 ];
+/// Core names in the errors of functions of a state (r, v) and μ, and the Python names: the
+/// elements a rate function rejects come from the state.
+const STATE_NAMES: &[(&str, &str)] = &[
+    ("mu_m3_s2", "mu"),
+    ("a_rth", "acceleration"),
+    ("a_tnh", "acceleration"),
+    ("e", "r, v"),
+    ("p_m", "r, v"),
+];
+
+/// `r` as the Python names of [`STATE_NAMES`].
+fn named<T>(r: sail_core::Result<T>) -> PyResult<T> {
+    r.map_err(|e| crate::errors::python_names(e, STATE_NAMES))
+        .py()
+}
 const EQUINOCTIAL_NAMES: &[(&str, &str)] = &[("p_m", "p"), ("l_rad", "l"), ("mu_m3_s2", "mu")];
 
 /// (3, 3) matrix with columns t, n, h (inertial components) of the state (r, v).
@@ -90,7 +105,7 @@ pub(super) fn keplerian_from_state<'py>(
     v: &Bound<'py, PyAny>,
     mu: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let k = o::Keplerian::from_state(&state(r, v)?, mu).py()?;
+    let k = named(o::Keplerian::from_state(&state(r, v)?, mu))?;
     kep_dict(py, &k)
 }
 
@@ -124,7 +139,7 @@ pub(super) fn equinoctial_from_state<'py>(
     v: &Bound<'py, PyAny>,
     mu: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let q = o::Equinoctial::from_state(&state(r, v)?, mu).py()?;
+    let q = named(o::Equinoctial::from_state(&state(r, v)?, mu))?;
     let d = PyDict::new(py);
     for (k, x) in [
         ("p", q.p_m),
@@ -191,8 +206,8 @@ pub(super) fn keplerian_rates<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let s = state(r, v)?;
     let a = accel_rth(&s, &vector(acceleration, "acceleration")?, frame)?;
-    let k = o::Keplerian::from_state(&s, mu).py()?;
-    let x = o::gauss::keplerian_rates_rth(&k, mu, &a).py()?;
+    let k = named(o::Keplerian::from_state(&s, mu))?;
+    let x = named(o::gauss::keplerian_rates_rth(&k, mu, &a))?;
     let d = PyDict::new(py);
     d.set_item("a", x.a)?;
     d.set_item("e", x.e)?;
@@ -204,7 +219,7 @@ pub(super) fn keplerian_rates<'py>(
     d.set_item("argument_of_latitude", x.argument_of_latitude)?;
     d.set_item(
         "perigee_radius",
-        o::gauss::perigee_radius_rate(&k, mu, &a).py()?,
+        named(o::gauss::perigee_radius_rate(&k, mu, &a))?,
     )?;
     crate::results::record(py, "KeplerianRates", &d)
 }
@@ -223,8 +238,8 @@ pub(super) fn equinoctial_rates<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let s = state(r, v)?;
     let a = accel_rth(&s, &vector(acceleration, "acceleration")?, frame)?;
-    let q = o::Equinoctial::from_state(&s, mu).py()?;
-    let x = o::gauss::equinoctial_rates(&q, mu, &a).py()?;
+    let q = named(o::Equinoctial::from_state(&s, mu))?;
+    let x = named(o::gauss::equinoctial_rates(&q, mu, &a))?;
     let d = PyDict::new(py);
     for (k, y) in [
         ("p", x.p),

@@ -7,6 +7,9 @@ use crate::error::{Result, SailError};
 use crate::math::{skew, Mat3, Tensor3, Vec3};
 use crate::surface::{FacetSet, NormalBound, Region};
 
+mod invariants;
+pub use invariants::{INVARIANT_TOLERANCE, MAX_MOMENT_ARM_M};
+
 /// The surface-normal distribution integrals of a sail, with the moment tensors taken about
 /// [`SailTensors::reference_point`] (body frame). See the crate docs for index conventions.
 ///
@@ -83,6 +86,40 @@ impl SailTensors {
             regions,
         };
         t.check_finite()?;
+        Ok(t)
+    }
+
+    /// Tensors computed elsewhere, about `reference_point`, with no regions (so no validity
+    /// domain is known: evaluate them with the unchecked policy), held to the identities of a
+    /// real surface ([`SailTensors::check_invariants`]).
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming the array that is not finite or breaks an
+    /// identity, or `reference_point`.
+    pub fn from_arrays(
+        j1: Vec3,
+        j2: Mat3,
+        j3: Tensor3,
+        k2: Mat3,
+        k3: Tensor3,
+        l: Mat3,
+        reference_point: Vec3,
+    ) -> Result<Self> {
+        for (name, entries) in [
+            ("j1", j1.as_slice().to_vec()),
+            ("j2", j2.as_slice().to_vec()),
+            ("j3", j3.to_flat().to_vec()),
+            ("k2", k2.as_slice().to_vec()),
+            ("k3", k3.to_flat().to_vec()),
+            ("l", l.as_slice().to_vec()),
+            ("reference_point", reference_point.as_slice().to_vec()),
+        ] {
+            if let Some(bad) = entries.iter().find(|v| !v.is_finite()) {
+                return Err(SailError::invalid(name, "finite entries", bad));
+            }
+        }
+        let t = SailTensors::from_parts(j1, j2, j3, k2, k3, l, reference_point, Vec::new())?;
+        t.check_invariants()?;
         Ok(t)
     }
 
@@ -238,7 +275,7 @@ impl SailTensors {
     /// # Errors
     /// [`SailError::InvalidArgument`] if `point` is not finite.
     pub fn about(&self, point: &Vec3) -> Result<Self> {
-        check::finite_vec("point", point)?;
+        check::coordinates("point", point)?;
         let d = point - self.reference_point;
         let sd = skew(&d);
         Ok(SailTensors {
@@ -256,8 +293,10 @@ impl SailTensors {
     /// # Errors
     /// [`SailError::InvalidArgument`] if `offset` is not finite.
     pub fn translated(&self, offset: &Vec3) -> Result<Self> {
-        check::finite_vec("offset", offset)?;
-        let mut t = self.about(&(self.reference_point - offset))?;
+        check::coordinates("offset", offset)?;
+        let mut t = self
+            .about(&(self.reference_point - offset))
+            .map_err(|e| e.renamed(|_| "offset".into()))?;
         t.reference_point = self.reference_point;
         // translation moves facets, not normals: the bounds (cloned by `about`) still hold
         t.regions = self.regions.iter().map(|r| r.translated(offset)).collect();
