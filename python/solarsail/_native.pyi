@@ -1,5 +1,43 @@
-"""Type stubs for the private native module solarsail._native (checked against it in
-python/tests/test_stubs.py)."""
+r"""Type stubs for the private native module solarsail._native (checked against it in
+python/tests/test_stubs.py).
+
+Domains
+-------
+Every argument has a domain; outside it a call raises ``InvalidInputError`` (a ``ValueError``)
+naming the argument and the accepted range, before anything is allocated, read or integrated
+(a file: ``MeshFileError``, also an ``OSError``). Inside it every result is finite. Units are SI.
+python/tests/test_domains.py probes each row on both sides of its bound.
+
+| argument | domain |
+|---|---|
+| ``area_m2``, facet ``areas`` (their sum) | [1e-12, 1e14] m² |
+| sail lengths (``side``, ``radius``, ``width_m``, ``height_m``) | [1e-6, 1e7] m |
+| body-frame points (``vertices``, ``centroids``, ``centre``, ``point``, ``offset``, ``reference_point``) | coordinates within ±1e7 m |
+| tensors of ``SailTensors.from_arrays`` and of pickled states | the identities of a surface: J2 symmetric positive semidefinite with trace = area, J3 symmetric with J3_ijj = J1_i, tr K2 = 0, moment arms ≤ 4e7 m |
+| ``rho``, ``s``, ``b_front``, ``b_back``, ``eps_front``, ``eps_back`` | [0, 1] each, ``eps_front + eps_back`` > 0 |
+| ``p_1au_n_m2`` | (0, 1] N/m² |
+| ``distance_m`` (from the Sun) | (R_sun, 1e14] m |
+| ``mass_kg`` | [1e-6, 1e9] kg |
+| ``mu``, ``mu_m3_s2`` | (0, 1e22] m³/s² |
+| orbit states ``r``, ``v`` | \|r\| ≤ 1e14 m, \|v\| ≤ 1e6 m/s, not parallel; a Keplerian conversion needs e ≠ 1, bound-orbit rates e < 1 |
+| ``r0_m``, ``v0_m_s`` (heliocentric start) | \|r\| in [1e3, 1e14] m, \|v\| ≤ 1e6 m/s, not parabolic |
+| ``acceleration`` (Gauss' equations) | \|a\| ≤ 1e4 m/s² |
+| ``omega`` (atmosphere rotation) | \|ω\| ≤ 1 rad/s |
+| flow ``speed``, \|``velocity``\| | [0, 1e6] m/s |
+| ``density`` | [0, 1e3] kg/m³ |
+| ``a0`` (flat plate) | [0, 1] m/s² |
+| ``area_to_mass`` | (0, 1e6] m²/kg |
+| ``sigma_n``, ``sigma_t``, ``vb_over_v`` | [0, 1] |
+| ``altitude_m`` | ≥ 0 (exponential table); [0, 3e6] m (NRLMSISE-00) |
+| NRLMSISE-00 ``ap``; ``f107_average``, ``f107_previous_day`` | [0, 250]; [60, 350] sfu each, within 200 sfu of each other |
+| dates (``year``, ``month``, ``day``) | Gregorian 1583–9999, days that exist |
+| ``period_s`` (paper's Sun) | [1, 1e12] s |
+| J2: ``radius_m``, ``j2``; ``r`` | [1e3, 1e14] m, [−1, 1]; outside the body |
+| shadow: ``body_radius_m``, ``sun_radius_m``; ``r`` | [1e3, 1e14] m; outside the body |
+| quadrature ``nodes_r``, ``nodes_theta``, ``nodes_u``, ``nodes_v`` | 1 to 4096 each, ≤ 2²² in all |
+| mesh files | regular files of ≤ 1 GiB |
+| heliocentric step budget | 10⁶ attempts (the run stops, saying why) |
+"""
 
 from os import PathLike
 from typing import Literal, Sequence, Union

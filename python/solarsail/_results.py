@@ -177,6 +177,7 @@ class RunSummary(_Result):
         "steps_accepted",
         "steps_rejected",
         "rhs_evaluations",
+        "stop",
     )
     final_a_au: float
     final_e: float
@@ -190,6 +191,7 @@ class RunSummary(_Result):
     steps_accepted: int
     steps_rejected: int
     rhs_evaluations: int
+    stop: str
 
 
 class KeplerianElements(_Result):

@@ -189,3 +189,181 @@ def test_parametric_node_counts_are_checked_integers():
     with pytest.raises(ss.InvalidInputError) as info:  # a surface 1e9 m across
         ss.parametric_tensors(lambda u, v: dish(u, v) * 1e9, (-1.0, 1.0), (-1.0, 1.0))
     assert names(info, "point")
+
+
+# ---------------------------------------------------------------------------------------------
+# The domain table of the stubs' docstring, probed row by row on both sides of each bound
+# ---------------------------------------------------------------------------------------------
+
+STUB = __import__("pathlib").Path(ss.__file__).with_name("_native.pyi")
+
+
+def table_rows():
+    import ast
+
+    doc = ast.get_docstring(ast.parse(STUB.read_text()), clean=True)
+    rows = [line for line in doc.splitlines() if line.startswith("| ") and not line.startswith("| argument")]
+    return [row.split(" | ")[0].lstrip("| ").strip() for row in rows]
+
+
+def _plate(**kw):
+    args = dict(a0=2e-4, area_to_mass=25.8)
+    args.update(kw)
+    return ss.FlatPlate(**args)
+
+
+def _quadrature(n):
+    return ss.SailTensors.circular_billowed_quadrature(10.0, 0.2, nodes_r=n, nodes_theta=8)
+
+
+def _helio(**kw):
+    sail = ss.Sail(ss.SailTensors.flat_plate(100.0), ss.Optics.ideal())
+    args = dict(mass_kg=50.0, days=0.5, law="fixed", alpha=0.3)
+    args.update(kw)
+    return ss.heliocentric_run(sail, **args)
+
+
+def _msis(**kw):
+    args = dict(day_of_year=172, seconds_ut=29000.0, altitude_m=400e3, latitude_rad=0.1,
+                longitude_rad=0.2, f107_average=150.0, f107_previous_day=150.0, ap=4.0)
+    args.update(kw)
+    return ss.Nrlmsise00().density(**args)
+
+
+QUAD = ss.SailTensors.quadrant(10.0, 0.05)
+ESC = math.sqrt(2 * ss.MU_SUN_M3_S2 / ss.AU_M)
+
+#: row key -> [(name the error must give, call outside the domain, call just inside)]
+PROBES = {
+    "``area_m2``, facet ``areas`` (their sum)": [
+        ("area_m2", lambda: ss.SailTensors.flat_plate(1.1e14), lambda: ss.SailTensors.flat_plate(1e14)),
+        ("areas", lambda: ss.SailTensors.from_facets([[0, 0, 1.0]] * 2, [0.4e-12] * 2, [[0, 0, 0.0]] * 2),
+         lambda: ss.SailTensors.from_facets([[0, 0, 1.0]] * 2, [0.5e-12] * 2, [[0, 0, 0.0]] * 2)),
+    ],
+    "sail lengths (``side``, ``radius``, ``width_m``, ``height_m``)": [
+        ("side", lambda: ss.SailTensors.quadrant(0.9e-6, 0.01), lambda: ss.SailTensors.quadrant(1e-6, 0.01)),
+        ("radius", lambda: ss.SailTensors.circular_billowed(1.1e7, 0.1), lambda: ss.SailTensors.circular_billowed(1e7, 0.1)),
+    ],
+    "body-frame points (``vertices``, ``centroids``, ``centre``, ``point``, ``offset``, ``reference_point``)": [
+        ("point", lambda: QUAD.about([0, 0, 1.1e7]), lambda: QUAD.about([0, 0, 1e7])),
+        ("centre", lambda: ss.SailTensors.flat_rectangle(1.0, 1.0, centre=[1.1e7, 0, 0]),
+         lambda: ss.SailTensors.flat_rectangle(1.0, 1.0, centre=[9.9e6, 0, 0])),
+    ],
+    "tensors of ``SailTensors.from_arrays`` and of pickled states": [
+        ("j2", lambda: ss.SailTensors.from_arrays(QUAD.j1, -QUAD.j2, QUAD.j3, QUAD.k2, QUAD.k3, QUAD.l),
+         lambda: ss.SailTensors.from_arrays(QUAD.j1, QUAD.j2, QUAD.j3, QUAD.k2, QUAD.k3, QUAD.l)),
+    ],
+    "``rho``, ``s``, ``b_front``, ``b_back``, ``eps_front``, ``eps_back``": [
+        ("b_front", lambda: ss.Optics(0.9, 1.0, 1.01, 0.5, 0.05, 0.3), lambda: ss.Optics(0.9, 1.0, 1.0, 0.5, 0.05, 0.3)),
+        ("eps_back", lambda: ss.Optics(0.9, 1.0, 0.8, 0.5, 0.05, -0.01), lambda: ss.Optics(0.9, 1.0, 0.8, 0.5, 0.05, 0.0)),
+    ],
+    "``p_1au_n_m2``": [
+        ("p_1au_n_m2", lambda: ss.SolarPressure.point_source(1.01), lambda: ss.SolarPressure.point_source(1.0)),
+    ],
+    "``distance_m`` (from the Sun)": [
+        ("distance_m", lambda: ss.Sail(QUAD, ss.Optics.ideal()).force([0, 0, -1.0], 1.1e14),
+         lambda: ss.Sail(QUAD, ss.Optics.ideal()).force([0, 0, -1.0], 1e14)),
+    ],
+    "``mass_kg``": [
+        ("mass_kg", lambda: _helio(mass_kg=0.9e-6), lambda: _helio(mass_kg=1e3)),
+    ],
+    "``mu``, ``mu_m3_s2``": [
+        ("mu", lambda: ss.keplerian_from_state(R, V, mu=1.1e22), lambda: ss.keplerian_from_state(R, V, mu=1e22)),
+        ("mu_m3_s2", lambda: _helio(mu_m3_s2=0.0), lambda: _helio(mu_m3_s2=1.327e20)),
+    ],
+    "orbit states ``r``, ``v``": [
+        ("r", lambda: ss.keplerian_from_state([1.1e14, 0, 0], [0, 10.0, 0]),
+         lambda: ss.keplerian_from_state([1e14, 0, 0], [0, 10.0, 0])),
+        ("v", lambda: ss.rth_frame(R, [0, 1.01e6, 0]), lambda: ss.rth_frame(R, [0, 1e6, 0])),
+        ("r, v", lambda: ss.keplerian_from_state(R, [0, 7.5e3, 0], mu=7.5e3**2 * R[0] / 2),
+         lambda: ss.keplerian_from_state(R, [0, 7.5e3, 0], mu=7.5e3**2 * R[0] / 2 * 1.001)),
+    ],
+    "``r0_m``, ``v0_m_s`` (heliocentric start)": [
+        ("r0_m", lambda: _helio(r0_m=[900.0, 0, 0], v0_m_s=[0, 1.0, 0]),
+         lambda: _helio(r0_m=[ss.AU_M, 0, 0], v0_m_s=[0, 3e4, 0])),
+        ("v0_m_s", lambda: _helio(r0_m=[ss.AU_M, 0, 0], v0_m_s=[0, ESC, 0]),
+         lambda: _helio(r0_m=[ss.AU_M, 0, 0], v0_m_s=[0, 0.999 * ESC, 0])),
+    ],
+    "``acceleration`` (Gauss' equations)": [
+        ("acceleration", lambda: ss.keplerian_rates(R, V, [1.01e4, 0, 0]), lambda: ss.keplerian_rates(R, V, [1e4, 0, 0])),
+    ],
+    "``omega`` (atmosphere rotation)": [
+        ("omega", lambda: ss.relative_velocity(R, V, omega=1.01), lambda: ss.relative_velocity(R, V, omega=1.0)),
+    ],
+    "flow ``speed``, \\|``velocity``\\|": [
+        ("speed", lambda: _plate().aero_acceleration([1.0, 0, 0], 1e-12, 1.01e6),
+         lambda: _plate().aero_acceleration([1.0, 0, 0], 1e-12, 1e6)),
+    ],
+    "``density``": [
+        ("density", lambda: _plate().aero_acceleration([1.0, 0, 0], 1.01e3, 7e3),
+         lambda: _plate().aero_acceleration([1.0, 0, 0], 1e3, 7e3)),
+    ],
+    "``a0`` (flat plate)": [
+        ("a0", lambda: _plate(a0=1.01), lambda: _plate(a0=1.0)),
+    ],
+    "``area_to_mass``": [
+        ("area_to_mass", lambda: _plate(area_to_mass=1.01e6), lambda: _plate(area_to_mass=1e6)),
+    ],
+    "``sigma_n``, ``sigma_t``, ``vb_over_v``": [
+        ("sigma_t", lambda: _plate(sigma_t=1.01), lambda: _plate(sigma_t=1.0)),
+    ],
+    "``altitude_m``": [
+        ("altitude_m", lambda: ss.ExponentialAtmosphere().density(-1.0), lambda: ss.ExponentialAtmosphere().density(0.0)),
+        ("altitude_m", lambda: _msis(altitude_m=3.01e6), lambda: _msis(altitude_m=3e6)),
+    ],
+    "NRLMSISE-00 ``ap``; ``f107_average``, ``f107_previous_day``": [
+        ("ap", lambda: _msis(ap=251.0), lambda: _msis(ap=250.0)),
+        ("f107_average", lambda: _msis(f107_average=351.0, f107_previous_day=350.0),
+         lambda: _msis(f107_average=350.0, f107_previous_day=350.0)),
+        ("f107_previous_day", lambda: _msis(f107_previous_day=59.0, f107_average=60.0),
+         lambda: _msis(f107_previous_day=60.0, f107_average=60.0)),
+        ("f107_previous_day, f107_average", lambda: _msis(f107_previous_day=60.0, f107_average=261.0),
+         lambda: _msis(f107_previous_day=60.0, f107_average=260.0)),
+    ],
+    "dates (``year``, ``month``, ``day``)": [
+        ("day", lambda: ss.julian_date(2001, 2, 29.0), lambda: ss.julian_date(2000, 2, 29.0)),
+        ("year", lambda: ss.julian_date(1582, 12, 1.0), lambda: ss.julian_date(1583, 1, 1.0)),
+    ],
+    "``period_s`` (paper's Sun)": [
+        ("period_s", lambda: ss.paper_sun_direction(1e3, period_s=0.99), lambda: ss.paper_sun_direction(1e3, period_s=1.0)),
+    ],
+    "J2: ``radius_m``, ``j2``; ``r``": [
+        ("j2", lambda: ss.j2_acceleration(R, j2=1.01), lambda: ss.j2_acceleration(R, j2=1.0)),
+        ("r", lambda: ss.j2_acceleration([6.3e6, 0, 0]), lambda: ss.j2_acceleration([6.4e6, 0, 0])),
+    ],
+    "shadow: ``body_radius_m``, ``sun_radius_m``; ``r``": [
+        ("body_radius_m", lambda: ss.shadow_cylindrical(R, [1.0, 0, 0], body_radius_m=900.0),
+         lambda: ss.shadow_cylindrical(R, [1.0, 0, 0], body_radius_m=1e3)),
+    ],
+    "quadrature ``nodes_r``, ``nodes_theta``, ``nodes_u``, ``nodes_v``": [
+        ("nodes_r", lambda: _quadrature(4097), lambda: _quadrature(4096)),
+    ],
+}
+
+
+def test_every_row_of_the_domain_table_is_probed():
+    # the step budget takes 10^6 steps to reach: the Rust suite runs it with a budget of 3
+    # (domains.rs); here a run that finishes says so
+    rows = [r for r in table_rows() if r not in ("mesh files", "heliocentric step budget")]
+    assert sorted(rows) == sorted(PROBES)
+    assert _helio().summary.stop == "completed"
+
+
+def test_mesh_files_must_be_regular_files(tmp_path):
+    with pytest.raises(ss.MeshFileError, match="not a regular file"):
+        ss.SailTensors.from_stl(str(tmp_path))
+    with pytest.raises(ss.MeshFileError, match="not a regular file"):
+        ss.SailTensors.from_obj("/dev/zero")
+
+
+@pytest.mark.parametrize("row", sorted(PROBES))
+def test_domain_table_row(row):
+    for name, outside, inside in PROBES[row]:
+        with pytest.raises(ss.InvalidInputError) as info:
+            outside()
+        assert names(info, name), (row, str(info.value))
+        got = inside()
+        values = got.values() if hasattr(got, "values") else [got]
+        for x in values:
+            if x is not None and not isinstance(x, (ss.SailTensors, ss.Optics, ss.SolarPressure, ss.FlatPlate, ss.HeliocentricRun)):
+                assert np.isfinite(np.asarray(x, dtype=float)).all(), (row, name)

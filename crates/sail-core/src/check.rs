@@ -29,7 +29,7 @@
 //! | mesh files | regular files of ≤ 1 GiB | [`crate::shapes::TriangleMesh::from_obj`], [`crate::shapes::TriangleMesh::from_stl`] |
 //! | optics groups of a mesh | indices below the number of triangles, none empty | [`crate::shapes::TriangleMesh::tensors_by_group`] |
 //! | altitude, exponential atmosphere | ≥ 0 m | [`crate::leo::ExponentialAtmosphere::density`] |
-//! | NRLMSISE-00 indices | ap in [0, 400], F10.7 in (0, 500] sfu, altitude [0, 3000 km] | [`crate::leo::msis`] |
+//! | NRLMSISE-00 indices | ap in [0, 250], F10.7 (daily and 81-day) in [60, 350] sfu and within 200 sfu of each other, altitude [0, 3000 km] | [`crate::leo::msis`] |
 //! | dates | Gregorian 1583–9999, days that exist | [`crate::leo::sun::julian_date`] |
 //! | J2 position | outside the body's reference sphere | [`crate::leo::j2::j2_acceleration`] |
 //! | heliocentric step budget | 10⁶ attempts by default | [`crate::mission::HeliocentricConfig`] |
@@ -95,7 +95,7 @@ pub fn in_range(name: &str, value: f64, lo: f64, hi: f64) -> Result<f64> {
     } else {
         Err(SailError::invalid(
             name,
-            format!("a finite number in [{lo}, {hi}]"),
+            format!("a finite number in [{}, {}]", number(lo), number(hi)),
             value,
         ))
     }
@@ -318,6 +318,15 @@ fn bounded_vec(name: &str, v: &Vec3, hi: f64, unit: &str) -> Result<Vec3> {
             format!("a finite vector of length ≤ {hi:e} {unit}"),
             [v.x, v.y, v.z],
         ))
+    }
+}
+
+/// `x` as written in a message: plainly between 1e-4 and 1e6 (and 0), in exponent form beyond.
+fn number(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e6).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
     }
 }
 

@@ -117,8 +117,12 @@ impl SolarPressure {
     }
 }
 
+/// The largest pressure at 1 AU accepted, N/m² (about 2 × 10⁵ times the Sun's).
+pub const MAX_P_1AU_N_M2: f64 = 1.0;
+
 fn check_p(p: f64) -> Result<f64> {
-    check::positive("p_1au_n_m2", p, "N/m²")
+    check::positive("p_1au_n_m2", p, "N/m²")?;
+    check::in_range("p_1au_n_m2", p, 0.0, MAX_P_1AU_N_M2)
 }
 
 fn check_r(r: f64) -> Result<()> {

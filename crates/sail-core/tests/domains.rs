@@ -167,13 +167,13 @@ fn heliocentric_runs_reject_what_would_not_finish() {
     assert_eq!(invalid_name(heliocentric_run(&sail, law(), &c)), "mu_m3_s2");
     let c = HeliocentricConfig::new(1e-300, 30.0 * DAY_S);
     assert_eq!(invalid_name(heliocentric_run(&sail, law(), &c)), "mass_kg");
-    // a step budget too small for the run ends it with an error saying so
+    // a step budget too small for the run ends it early, marked as stopped
     let mut c = HeliocentricConfig::new(80.0, 365.0 * DAY_S);
     c.max_steps = 3;
-    match heliocentric_run(&sail, law(), &c) {
-        Err(SailError::Numerical { what }) => assert!(what.contains("max_steps"), "{what}"),
-        other => panic!("{other:?}"),
-    }
+    let run = heliocentric_run(&sail, law(), &c).unwrap();
+    assert_eq!(run.summary.stop, sail_core::propagation::Stop::StepBudget);
+    assert!(run.summary.final_t_s < c.duration_s);
+    assert!(run.summary.final_a_au.is_finite());
 }
 
 #[test]

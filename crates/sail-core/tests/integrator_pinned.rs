@@ -51,6 +51,7 @@ impl Fingerprint {
         f.word(match sol.stop {
             Stop::Completed => u64::MAX,
             Stop::Event(i) => i as u64,
+            Stop::StepBudget => u64::MAX - 1,
         });
         f.word(sol.events.len() as u64);
         for h in &sol.events {
@@ -289,13 +290,14 @@ fn integrator_runs_are_reproduced_bit_for_bit() {
         "{:?}",
         integrate(&wall, 0.0, &y0, p, &k.options(1e-10), &[], &all(0.0, p)).unwrap_err()
     ));
-    // Too many steps.
+    // Too many steps: not an error, the run ends at its last accepted step (the time the
+    // former error message gave).
     let mut few = k.options(1e-12);
     few.max_steps = 25;
-    errors.push(format!(
-        "{:?}",
-        integrate(&k.dynamics(), 0.0, &y0, p, &few, &[], &all(0.0, p)).unwrap_err()
-    ));
+    let short = integrate(&k.dynamics(), 0.0, &y0, p, &few, &[], &all(0.0, p)).unwrap();
+    assert_eq!(short.stop, Stop::StepBudget);
+    assert_eq!(short.t, 3.2266708063563024e3);
+    assert_eq!(short.stats.accepted + short.stats.rejected, 25);
     // A blow-up.
     errors.push(format!(
         "{:?}",
@@ -359,14 +361,13 @@ fn integrator_runs_are_reproduced_bit_for_bit() {
             // from the former per-law normalisation and element route; the step sequence and
             // counters are the same.
             0x4a51_0d26_7971_c417,
-            r#"Summary { law: "flat_sail_max_energy", final_t_s: 5184000.0, final_a_au: 1.1617009406764816, final_e: 0.1642351580056674, final_energy_km2_s2: -381.8228239500925, initial_energy_km2_s2: -443.56393375457316, final_r_au: 1.070622270962135, stats: Stats { accepted: 13, rejected: 0, failed: 0, evaluations: 197 } }"#,
+            r#"Summary { law: "flat_sail_max_energy", final_t_s: 5184000.0, final_a_au: 1.1617009406764816, final_e: 0.1642351580056674, final_energy_km2_s2: -381.8228239500925, initial_energy_km2_s2: -443.56393375457316, final_r_au: 1.070622270962135, stop: Completed, stats: Stats { accepted: 13, rejected: 0, failed: 0, evaluations: 197 } }"#,
         ),
     ];
-    let expected_errors: [&str; 6] = [
+    let expected_errors: [&str; 5] = [
         r#"InvalidArgument { name: "flaky (at t = 3.980805620196476e3)", expected: "a time before the wall", got: "3980.805620196476" }"#,
         r#"InvalidArgument { name: "flaky (at t = 3.980805620196476e3)", expected: "a time before the wall", got: "3980.805620196476" }"#,
         r#"InvalidArgument { name: "flaky (at t = 0e0, the initial state)", expected: "a time before the wall", got: "0.0" }"#,
-        r#"Numerical { what: "DOP853: more than max_steps = 25 step attempts at t = 3.2266708063563024e3" }"#,
         r#"Numerical { what: "DOP853: step size underflow (h = 2.0119932635088774e-15) at t = 1.0000000000124938e0" }"#,
         r#"Numerical { what: "event `late`: g(t, y) is NaN at t = 3.0288338663364448e3" }"#,
     ];

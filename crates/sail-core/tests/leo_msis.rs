@@ -326,7 +326,8 @@ fn bad_inputs_are_named() {
             },
             "ap[2]",
         ),
-        // beyond the indices' scales (ap ends at 400; F10.7 has never exceeded ~450)
+        // beyond the model's domain (ap above 250, F10.7 outside [60, 350], the daily and
+        // 81-day fluxes more than 200 apart)
         (
             MsisInput {
                 ap: Ap::Daily(1e4),
@@ -336,7 +337,7 @@ fn bad_inputs_are_named() {
         ),
         (
             MsisInput {
-                ap: Ap::History([4.0, 4.0, 4.0, 4.0, 4.0, 4.0, 401.0]),
+                ap: Ap::History([4.0, 4.0, 4.0, 4.0, 4.0, 4.0, 251.0]),
                 ..good
             },
             "ap[6]",
@@ -347,6 +348,21 @@ fn bad_inputs_are_named() {
                 ..good
             },
             "f107_previous_day",
+        ),
+        (
+            MsisInput {
+                f107_average: 59.0,
+                ..good
+            },
+            "f107_average",
+        ),
+        (
+            MsisInput {
+                f107_average: 340.0,
+                f107_previous_day: 139.0,
+                ..good
+            },
+            "f107_previous_day, f107_average",
         ),
         (
             MsisInput {
@@ -361,5 +377,61 @@ fn bad_inputs_are_named() {
             Err(SailError::InvalidArgument { name: n, .. }) => assert_eq!(n, name),
             other => panic!("{name}: {other:?}"),
         }
+    }
+}
+
+/// Every input inside the accepted domain gives a finite, positive density and temperature:
+/// a deterministic scan of 30 000 points weighted to the corners (the extreme F10.7, spread and ap
+/// values, and 105–125 km at high latitude, where the model failed with ap = 400).
+#[test]
+fn the_accepted_domain_gives_finite_densities() {
+    use sail_core::leo::msis::{F107_RANGE, MAX_AP, MAX_F107_SPREAD};
+    let m = Nrlmsise00::new();
+    let mut x = 0x2545_f491_4f6c_dd1d_u64;
+    let mut uniform = move || {
+        // xorshift64*: a fixed sequence, so a failure reproduces
+        x ^= x >> 12;
+        x ^= x << 25;
+        x ^= x >> 27;
+        (x.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (flo, fhi) = F107_RANGE;
+    let pick = |lo: f64, hi: f64, u: f64| match (u * 8.0) as u32 {
+        0 => lo,
+        1 => hi,
+        _ => lo + (hi - lo) * u,
+    };
+    for k in 0..30_000 {
+        let f107a = pick(flo, fhi, uniform());
+        let spread = pick(-MAX_F107_SPREAD, MAX_F107_SPREAD, uniform()) * (1.0 - 1e-12);
+        let f107 = (f107a + spread).clamp(flo, fhi);
+        let ap = pick(0.0, MAX_AP, uniform());
+        let altitude_m = if k % 3 == 0 {
+            105e3 + 20e3 * uniform()
+        } else {
+            pick(0.0, 3e6, uniform())
+        };
+        let input = MsisInput {
+            day_of_year: 1 + (uniform() * 365.999) as u32,
+            seconds_ut: 86_400.0 * uniform(),
+            altitude_m,
+            latitude_rad: (uniform() - 0.5) * std::f64::consts::PI,
+            longitude_rad: 20.0 * (uniform() - 0.5),
+            f107_average: f107a,
+            f107_previous_day: f107,
+            ap: if k % 2 == 0 {
+                Ap::Daily(ap)
+            } else {
+                Ap::History([ap, pick(0.0, MAX_AP, uniform()), ap, 0.0, MAX_AP, ap, ap])
+            },
+            local_solar_time_h: None,
+        };
+        let out = m
+            .evaluate(&input)
+            .unwrap_or_else(|e| panic!("{input:?}: {e}"));
+        assert!(
+            out.density > 0.0 && out.temperature > 0.0,
+            "{input:?}: {out:?}"
+        );
     }
 }

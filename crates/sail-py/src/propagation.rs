@@ -117,7 +117,8 @@ impl HeliocentricRun {
     }
 
     /// RunSummary: final_a_au, final_e, final_energy_km2_s2, initial_energy_km2_s2, final_r_au,
-    /// final_t_s, law, mass_kg, days, steps_accepted, steps_rejected, rhs_evaluations.
+    /// final_t_s, law, mass_kg, days, steps_accepted, steps_rejected, rhs_evaluations, stop
+    /// ("completed", or "step_budget" when the step budget ran out first).
     #[getter]
     fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let s = &self.inner.summary;
@@ -134,6 +135,14 @@ impl HeliocentricRun {
         d.set_item("steps_accepted", s.stats.accepted)?;
         d.set_item("steps_rejected", s.stats.rejected)?;
         d.set_item("rhs_evaluations", s.stats.evaluations)?;
+        d.set_item(
+            "stop",
+            match s.stop {
+                sail_core::propagation::Stop::Completed => "completed",
+                sail_core::propagation::Stop::StepBudget => "step_budget",
+                sail_core::propagation::Stop::Event(_) => "event",
+            },
+        )?;
         crate::results::record(py, "RunSummary", &d)
     }
 

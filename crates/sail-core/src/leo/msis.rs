@@ -9,11 +9,17 @@ use nrlmsise00::{Input, MagneticActivity, Model};
 /// Highest accepted altitude, m. The model is fitted up to about 1000 km; above, its diffusive
 /// profiles extrapolate.
 pub const MSIS_MAX_ALTITUDE_M: f64 = 3000e3;
-/// Largest accepted ap index: the ap scale ends at 400 (Kp = 9o).
-pub const MAX_AP: f64 = 400.0;
-/// Largest accepted F10.7 flux, solar flux units: above every value observed since 1947
-/// (about 450), beyond which the model's fit means nothing.
-pub const MAX_F107: f64 = 500.0;
+/// Largest accepted ap index. The ap scale ends at 400 (Kp = 9o), but above about 250 the model
+/// returns negative densities and temperatures near 110–120 km at high latitude (the reference
+/// Fortran code too, with its "DNET LOG ERROR"): a scan of the domain below finds none.
+pub const MAX_AP: f64 = 250.0;
+/// The accepted F10.7 fluxes (daily and 81-day mean), solar flux units: the solar-minimum floor
+/// (about 65) to above almost every daily value observed since 1947; beyond them the fit
+/// extrapolates and, with a large ap, fails.
+pub const F107_RANGE: (f64, f64) = (60.0, 350.0);
+/// The largest accepted difference between the daily and the 81-day F10.7, sfu (observed
+/// differences stay below about 150).
+pub const MAX_F107_SPREAD: f64 = 200.0;
 
 /// Geomagnetic activity for [`Nrlmsise00`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -87,7 +93,9 @@ impl Nrlmsise00 {
     /// [`SailError::InvalidArgument`] naming the field of [`MsisInput`] that is out of range or
     /// not finite (`day_of_year` 1–366, `seconds_ut` [0, 86400], `altitude_m`
     /// [0, 3e6], `latitude_rad` [−π/2, π/2], `longitude_rad` finite, F10.7 values in
-    /// (0, [`MAX_F107`]], `ap` values in [0, [`MAX_AP`]]).
+    /// [`F107_RANGE`] and within [`MAX_F107_SPREAD`] of each other, `ap` values in
+    /// [0, [`MAX_AP`]]); [`SailError::Numerical`] if the model returns a non-finite density
+    /// (none is known inside this domain).
     pub fn evaluate(&self, input: &MsisInput) -> Result<MsisOutput> {
         if !(1..=366).contains(&input.day_of_year) {
             return Err(SailError::invalid(
@@ -101,18 +109,17 @@ impl Nrlmsise00 {
         let half = std::f64::consts::FRAC_PI_2;
         in_range("latitude_rad", input.latitude_rad, -half, half)?;
         check::finite("longitude_rad", input.longitude_rad)?;
-        in_range(
-            "f107_average",
-            input.f107_average,
-            f64::MIN_POSITIVE,
-            MAX_F107,
-        )?;
-        in_range(
-            "f107_previous_day",
-            input.f107_previous_day,
-            f64::MIN_POSITIVE,
-            MAX_F107,
-        )?;
+        let (flo, fhi) = F107_RANGE;
+        in_range("f107_average", input.f107_average, flo, fhi)?;
+        in_range("f107_previous_day", input.f107_previous_day, flo, fhi)?;
+        let spread = input.f107_previous_day - input.f107_average;
+        if spread.abs() > MAX_F107_SPREAD {
+            return Err(SailError::invalid(
+                "f107_previous_day, f107_average",
+                format!("daily and 81-day fluxes within {MAX_F107_SPREAD} sfu of each other"),
+                spread,
+            ));
+        }
         let magnetic = match input.ap {
             Ap::Daily(a) => {
                 in_range("ap", a, 0.0, MAX_AP)?;

@@ -20,15 +20,22 @@ pub struct FlatPlate {
     pub gas: FreeMolecular,
 }
 
+/// The largest characteristic acceleration of a plate, m/s² (10⁴ times the paper's 0.1 mm/s²).
+pub const MAX_A0_M_S2: f64 = 1.0;
+/// The largest area-to-mass ratio of a plate, m²/kg (a film of 1 mg/m²).
+pub const MAX_AREA_TO_MASS_M2_KG: f64 = 1e6;
+
 impl FlatPlate {
     /// A validated plate.
     ///
     /// # Errors
-    /// [`crate::SailError::InvalidArgument`] naming `a0` (not finite, < 0), `area_to_mass` (not > 0) or
-    /// a gas parameter (see [`FreeMolecular::new`]).
+    /// [`crate::SailError::InvalidArgument`] naming `a0` (outside [0, [`MAX_A0_M_S2`]]),
+    /// `area_to_mass` (outside (0, [`MAX_AREA_TO_MASS_M2_KG`]]) or a gas parameter (see
+    /// [`FreeMolecular::new`]).
     pub fn new(a0: f64, area_to_mass: f64, gas: FreeMolecular) -> Result<Self> {
-        check::non_negative("a0", a0, "m/s²")?;
-        check::positive("area_to_mass", area_to_mass, "")?;
+        check::in_range("a0", a0, 0.0, MAX_A0_M_S2)?;
+        check::positive("area_to_mass", area_to_mass, "m²/kg")?;
+        check::in_range("area_to_mass", area_to_mass, 0.0, MAX_AREA_TO_MASS_M2_KG)?;
         let gas = FreeMolecular::new(gas.sigma_n, gas.sigma_t, gas.vb_over_v)?;
         Ok(FlatPlate {
             a0,

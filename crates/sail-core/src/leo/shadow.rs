@@ -1,7 +1,7 @@
 //! Earth shadow: the fraction of the solar disk visible from the spacecraft (1 in sunlight,
 //! 0 in umbra), multiplying the SRP acceleration. Off by default (the paper has no eclipses).
 
-use crate::check::{self, finite_vec};
+use crate::check;
 use crate::error::{Result, SailError};
 use crate::Vec3;
 
@@ -10,12 +10,12 @@ use crate::Vec3;
 /// direction `sun_direction`, else 1.
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming `r` (not finite), `sun_direction` (zero, not finite) or
-/// `body_radius_m` (not > 0).
+/// [`SailError::InvalidArgument`] naming `r` (outside [`check::position`]), `sun_direction`
+/// (zero, not finite) or `body_radius_m` (outside [`check::DISTANCE_RANGE_M`]).
 pub fn cylindrical(r: &Vec3, sun_direction: &Vec3, body_radius_m: f64) -> Result<f64> {
-    finite_vec("r", r)?;
+    check::position("r", r)?;
     let s = check::unit("sun_direction", sun_direction)?;
-    check::positive("body_radius_m", body_radius_m, "")?;
+    check::distance("body_radius_m", body_radius_m)?;
     let along = r.dot(&s);
     let perp = (r - along * s).norm();
     Ok(if along < 0.0 && perp < body_radius_m {
@@ -31,19 +31,20 @@ pub fn cylindrical(r: &Vec3, sun_direction: &Vec3, body_radius_m: f64) -> Result
 /// eclipses (a > b) give 1 − b²/a².
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming `r` (not finite, or inside the body),
-/// `sun_position` (the Sun's geocentric position, m; not finite, or not farther than `r` plus
-/// the Sun's radius), `body_radius_m` or `sun_radius_m` (not > 0).
+/// [`SailError::InvalidArgument`] naming `r` (outside [`check::position`], or inside the body),
+/// `sun_position` (the Sun's geocentric position, m; outside [`check::position`], or not
+/// farther than `r` plus the Sun's radius), `body_radius_m` or `sun_radius_m` (outside
+/// [`check::DISTANCE_RANGE_M`]).
 pub fn conical(
     r: &Vec3,
     sun_position: &Vec3,
     body_radius_m: f64,
     sun_radius_m: f64,
 ) -> Result<f64> {
-    finite_vec("r", r)?;
-    finite_vec("sun_position", sun_position)?;
-    check::positive("body_radius_m", body_radius_m, "")?;
-    check::positive("sun_radius_m", sun_radius_m, "")?;
+    check::position("r", r)?;
+    check::position("sun_position", sun_position)?;
+    check::distance("body_radius_m", body_radius_m)?;
+    check::distance("sun_radius_m", sun_radius_m)?;
     let rn = r.norm();
     if rn.is_nan() || rn <= body_radius_m {
         return Err(SailError::invalid(

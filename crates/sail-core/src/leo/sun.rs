@@ -23,17 +23,20 @@ pub fn ecliptic_to_equatorial(lambda: f64, eps: f64) -> Vec3 {
     Vec3::new(cl, ce * sl, se * sl)
 }
 
+/// The accepted periods of the paper's Sun, s (a second to about 30 000 years).
+pub const PERIOD_RANGE_S: (f64, f64) = (1.0, 1e12);
+
 /// The paper's Sun (§V): moving uniformly on the ecliptic once per `period_s`, at ecliptic
 /// longitude `lambda0` (rad) at t = 0 (0: the vernal equinox, where the paper starts), obliquity
 /// `obliquity` (rad). Returns the unit Earth-to-Sun direction at `t_s` seconds.
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming `t_s` or `lambda0` (not finite), `period_s` (not > 0)
+/// [`SailError::InvalidArgument`] naming `t_s` or `lambda0` (not finite), `period_s` (outside [`PERIOD_RANGE_S`])
 /// or `obliquity` (outside [0, π/2]).
 pub fn paper_sun_direction(t_s: f64, lambda0: f64, period_s: f64, obliquity: f64) -> Result<Vec3> {
     finite("t_s", t_s)?;
     finite("lambda0", lambda0)?;
-    check::positive("period_s", period_s, "")?;
+    check::in_range("period_s", period_s, PERIOD_RANGE_S.0, PERIOD_RANGE_S.1)?;
     check::in_range("obliquity", obliquity, 0.0, std::f64::consts::FRAC_PI_2)?;
     let lam = lambda0 + TAU * (t_s / period_s).rem_euclid(1.0);
     Ok(ecliptic_to_equatorial(lam, obliquity))

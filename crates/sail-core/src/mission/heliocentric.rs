@@ -7,7 +7,9 @@ use crate::error::{Result, SailError};
 use crate::math::Vec3;
 use crate::orbit::OrbitState;
 use crate::pressure::AU_M;
-use crate::propagation::{integrate, Dynamics, IntegratorOptions, Output, PointMassGravity, Stats};
+use crate::propagation::{
+    integrate, Dynamics, IntegratorOptions, Output, PointMassGravity, Stats, Stop,
+};
 use crate::sail::{Sail, Validity};
 use crate::steering::SteeringLaw;
 use std::sync::Arc;
@@ -97,6 +99,9 @@ pub struct Summary {
     pub initial_energy_km2_s2: f64,
     /// Final distance from the Sun, AU.
     pub final_r_au: f64,
+    /// Why the run ended: [`Stop::Completed`], or [`Stop::StepBudget`] when `max_steps` ran
+    /// out first (the samples then end at `final_t_s`).
+    pub stop: Stop,
     /// Integrator counters.
     pub stats: Stats,
 }
@@ -216,6 +221,7 @@ pub fn heliocentric_run(
             final_energy_km2_s2: last.energy_j_kg * 1e-6,
             initial_energy_km2_s2: first.energy_j_kg * 1e-6,
             final_r_au: last.r_m.norm() / AU_M,
+            stop: sol.stop,
             stats: sol.stats,
         },
         samples,

@@ -163,6 +163,9 @@ pub enum Stop {
     Completed,
     /// A terminal event (its index in the event list) occurred.
     Event(usize),
+    /// The run used its `max_steps` step attempts before `t_end`: the solution ends at the last
+    /// accepted step.
+    StepBudget,
 }
 
 /// Counters of the run.
@@ -333,8 +336,9 @@ struct Accepted {
 /// # Errors
 /// [`SailError::InvalidArgument`] naming `t0`, `t_end`, `y0`, `sample_times` or an option;
 /// the system's error when it fails on the trajectory (stamped with the time);
-/// [`SailError::Numerical`] when the step size underflows or `max_steps` is exceeded, or for
-/// an event function that returns NaN.
+/// [`SailError::Numerical`] when the step size underflows, or for an event function that
+/// returns NaN. A run that exceeds `max_steps` is not an error: it ends with
+/// [`Stop::StepBudget`].
 pub fn integrate<S: OdeSystem + ?Sized>(
     system: &S,
     t0: f64,
@@ -347,6 +351,9 @@ pub fn integrate<S: OdeSystem + ?Sized>(
     check_arguments(system.dim(), t0, y0, t_end, options, &output.sample_times)?;
     let mut run = Run::start(system, t0, y0, t_end, options, events, output)?;
     loop {
+        if run.out_of_steps() {
+            return Ok(run.finish_with(Stop::StepBudget));
+        }
         run.check_progress()?;
         let last = run.clamp_to_end();
         let Some(Accepted { fac11, dense }) = run.attempt() else {
@@ -511,19 +518,16 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
         })
     }
 
-    /// Counts an attempt and ends the run when `max_steps` is exceeded or the step is too
-    /// short to advance t (with the last failure of the right-hand side, if any).
+    /// Counts an attempt; whether it is one more than `max_steps`.
+    fn out_of_steps(&mut self) -> bool {
+        self.attempts += 1;
+        self.attempts > self.options.max_steps
+    }
+
+    /// Ends the run when the step is too short to advance t (with the last failure of the
+    /// right-hand side, if any).
     fn check_progress(&mut self) -> Result<()> {
         let (t, h) = (self.t, self.h);
-        self.attempts += 1;
-        if self.attempts > self.options.max_steps {
-            return Err(SailError::Numerical {
-                what: format!(
-                    "DOP853: more than max_steps = {} step attempts at t = {t:e}",
-                    self.options.max_steps
-                ),
-            });
-        }
         if 0.1 * h.abs() <= t.abs() * f64::EPSILON || h < f64::MIN_POSITIVE {
             return Err(match self.failure.take() {
                 Some((tf, e)) => with_context(e, &format!("at t = {tf:e}")),
@@ -691,9 +695,15 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
     }
 
     /// Ends the run at `t_end`.
-    fn finish(mut self) -> Solution {
+    fn finish(self) -> Solution {
+        self.finish_with(Stop::Completed)
+    }
+
+    /// The solution at the last accepted step, stopped for `why`.
+    fn finish_with(mut self, why: Stop) -> Solution {
         self.sol.t = self.t;
         self.sol.y = self.y;
+        self.sol.stop = why;
         self.sol
     }
 
