@@ -40,7 +40,7 @@ pub fn j2_acceleration(r: &Vec3, mu: f64, radius_m: f64, j2: f64) -> Result<Vec3
 pub const J2_RANGE: (f64, f64) = (-1.0, 1.0);
 
 /// The body's μ (named `mu`), reference radius and J2.
-fn check_body(mu: f64, radius_m: f64, j2: f64) -> Result<()> {
+pub(crate) fn check_body(mu: f64, radius_m: f64, j2: f64) -> Result<()> {
     check::mu(mu).map_err(|e| e.renamed(|_| "mu".into()))?;
     check::distance("radius_m", radius_m)?;
     check::in_range("j2", j2, J2_RANGE.0, J2_RANGE.1)?;

@@ -60,13 +60,15 @@ impl J2Gravity {
     /// `radius_m` (m) and unnormalised coefficient `j2`.
     ///
     /// # Errors
-    /// [`crate::SailError::InvalidArgument`] naming `mu_m3_s2` or `radius_m` (not finite and > 0) or
-    /// `j2` (not finite).
+    /// [`crate::SailError::InvalidArgument`] naming `mu_m3_s2`, `radius_m` or `j2` outside the
+    /// domains of [`j2_acceleration`].
     pub fn new(mu_m3_s2: f64, radius_m: f64, j2: f64) -> Result<Self> {
+        crate::leo::j2::check_body(mu_m3_s2, radius_m, j2)
+            .map_err(|e| e.renamed(|n| if n == "mu" { "mu_m3_s2".into() } else { n }))?;
         Ok(J2Gravity {
-            mu_m3_s2: check::mu(mu_m3_s2)?,
-            radius_m: check::positive("radius_m", radius_m, "m")?,
-            j2: check::finite("j2", j2)?,
+            mu_m3_s2,
+            radius_m,
+            j2,
         })
     }
 
