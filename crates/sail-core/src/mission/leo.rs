@@ -252,7 +252,7 @@ impl FlatPlateLeo {
         gas: FreeMolecular,
         law: Arc<dyn PlateSteering>,
     ) -> Result<Self> {
-        let area = check::positive("area_m2", area_m2, "m²")?;
+        let area = check::area("area_m2", area_m2)?;
         let mass = check::mass("mass_kg", mass_kg)?;
         let am = check::positive("area_m2 / mass_kg", area / mass, "m²/kg")?;
         let a0 = srp::characteristic_acceleration(eta, crate::P_1AU_N_M2, am)?;
@@ -281,18 +281,18 @@ impl FlatPlateLeo {
     /// axis (e.g. [`crate::leo::OMEGA_EARTH_RAD_S`]; 0 switches it off).
     ///
     /// # Errors
-    /// [`crate::SailError::InvalidArgument`] naming `omega_rad_s` if not finite.
+    /// [`crate::SailError::InvalidArgument`] naming `omega_rad_s` outside [`check::angular_rate`].
     pub fn with_corotation(mut self, omega_rad_s: f64) -> Result<Self> {
-        self.omega_rad_s = check::finite("omega_rad_s", omega_rad_s)?;
+        self.omega_rad_s = check::angular_rate("omega_rad_s", omega_rad_s)?;
         Ok(self)
     }
 
     /// The same model with another Earth radius for altitudes and shadow.
     ///
     /// # Errors
-    /// [`crate::SailError::InvalidArgument`] naming `earth_radius_m` unless finite and > 0.
+    /// [`crate::SailError::InvalidArgument`] naming `earth_radius_m` outside [`check::DISTANCE_RANGE_M`].
     pub fn with_earth_radius(mut self, earth_radius_m: f64) -> Result<Self> {
-        self.earth_radius_m = check::positive("earth_radius_m", earth_radius_m, "m")?;
+        self.earth_radius_m = check::distance("earth_radius_m", earth_radius_m)?;
         Ok(self)
     }
 
