@@ -8,11 +8,11 @@ validity test work on them as on any sail.
 
 from __future__ import annotations
 
-from typing import Callable, Optional, Tuple
+from typing import Callable, Optional, SupportsIndex, Tuple
 
 import numpy as np
 
-from ._native import InvalidInputError, SailTensors
+from ._native import InvalidInputError, SailTensors, _quadrature_nodes
 
 Surface = Callable[[np.ndarray, np.ndarray], np.ndarray]
 
@@ -31,8 +31,8 @@ def parametric_tensors(
     point: Surface,
     u_range: Tuple[float, float],
     v_range: Tuple[float, float],
-    nodes_u: int = 48,
-    nodes_v: int = 48,
+    nodes_u: SupportsIndex = 48,
+    nodes_v: SupportsIndex = 48,
     tangents: Optional[Callable[[np.ndarray, np.ndarray], Tuple[np.ndarray, np.ndarray]]] = None,
 ) -> SailTensors:
     """Tensors (about the origin) of the surface ``point(u, v) -> (M, 3)`` over
@@ -41,16 +41,19 @@ def parametric_tensors(
     ``tangents(u, v) -> (dx/du, dx/dv)``, each (M, 3), is used when given; otherwise the
     tangents come from fourth-order finite differences (relative accuracy ~1e-11).
 
-    Raises :class:`InvalidInputError` for empty ranges, too few nodes, or a surface that
-    returns the wrong shape, non-finite points or a zero area element.
+    ``nodes_u`` and ``nodes_v`` are integers (``operator.index``: Python or numpy ints, not
+    floats) from 1 to 4096 each, at most 4194304 nodes in all (the core's quadrature bounds).
+
+    Raises :class:`InvalidInputError` for empty ranges, node counts outside those bounds, or a
+    surface that returns the wrong shape, non-finite points or a zero area element;
+    ``TypeError`` for a node count that is not an integer.
     """
     (u0, u1), (v0, v1) = (map(float, u_range), map(float, v_range))
     if not (np.isfinite([u0, u1, v0, v1]).all() and u1 > u0 and v1 > v0):
         raise InvalidInputError(f"invalid `u_range`/`v_range`: expected finite ranges with hi > lo, got {u_range}, {v_range}")
-    if int(nodes_u) < 1 or int(nodes_v) < 1:
-        raise InvalidInputError(f"invalid `nodes_u`/`nodes_v`: expected >= 1, got {nodes_u}, {nodes_v}")
-    xu_, wu = np.polynomial.legendre.leggauss(int(nodes_u))
-    xv_, wv = np.polynomial.legendre.leggauss(int(nodes_v))
+    nodes_u, nodes_v = _quadrature_nodes(nodes_u, nodes_v)
+    xu_, wu = np.polynomial.legendre.leggauss(nodes_u)
+    xv_, wv = np.polynomial.legendre.leggauss(nodes_v)
     u = u0 + 0.5 * (u1 - u0) * (xu_ + 1)
     v = v0 + 0.5 * (v1 - v0) * (xv_ + 1)
     uu, vv = (a.ravel() for a in np.meshgrid(u, v, indexing="ij"))

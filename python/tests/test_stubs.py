@@ -29,7 +29,9 @@ def test_stub_lists_exactly_the_module_names():
         elif isinstance(node, ast.FunctionDef):
             stub_names.add(node.name)
     stub_names -= {"_ArrayLike", "_F", "_Validity"}
-    assert stub_names == public(dir(native))
+    assert public(stub_names) == public(dir(native))
+    # private helpers the package imports are declared too, and exist
+    assert {n for n in stub_names - public(stub_names)} <= set(dir(native))
 
 
 def test_stub_all_is_the_module_all():

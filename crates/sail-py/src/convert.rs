@@ -4,7 +4,9 @@
 use crate::errors::invalid;
 use numpy::ndarray::{Array1, Array2, Array3, ArrayD, IxDyn};
 use numpy::{IntoPyArray, PyArrayDyn, PyArrayMethods};
+use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
+use pyo3::types::PyInt;
 use sail_core::{Mat3, Tensor3, Vec3};
 
 /// `numpy.asarray(obj, dtype=float64)` as an owned n-d array, or an error naming `name`.
@@ -99,59 +101,225 @@ pub fn tensor3(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Tensor3> {
     Ok(t)
 }
 
-/// Vertex indices: an (M, 3) array of non-negative integers (integer or integral float dtype).
-pub fn triangles(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<[usize; 3]>> {
-    let a = f64_array(obj, name)?;
-    if a.ndim() != 2 || a.shape()[1] != 3 {
-        return Err(invalid(
-            name,
-            "an integer array of shape (M, 3)",
-            format!("shape {:?}", a.shape()),
-        ));
+// ---------------------------------------------------------------------------------------------
+// Integers: the one checked path of every integer argument
+// ---------------------------------------------------------------------------------------------
+
+/// How an out-of-range integer reads in a message: its value, or its size when it is too long
+/// to print (Python refuses `str` of an int of more than 4300 digits).
+fn int_text(int: &Bound<'_, PyAny>) -> String {
+    let bits: u64 = int
+        .call_method0("bit_length")
+        .and_then(|b| b.extract())
+        .unwrap_or(u64::MAX);
+    if bits <= 256 {
+        if let Ok(s) = int.str() {
+            return s.to_string();
+        }
     }
-    a.outer_iter()
-        .enumerate()
-        .map(|(j, row)| {
-            let mut t = [0usize; 3];
-            for (k, v) in row.iter().enumerate() {
-                if !(v.is_finite() && *v >= 0.0 && v.fract() == 0.0 && *v < 9.0e15) {
-                    return Err(invalid(
-                        &format!("{name}[{j}]"),
-                        "non-negative integer vertex indices",
-                        v,
-                    ));
-                }
-                t[k] = *v as usize;
-            }
-            Ok(t)
-        })
-        .collect()
+    let sign = match int.lt(0i64) {
+        Ok(true) => "a negative ",
+        _ => "an ",
+    };
+    format!("{sign}integer of {bits} bits")
 }
 
-/// Integer labels (one per triangle).
-pub fn labels(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<usize>> {
-    let a = f64_array(obj, name)?;
-    if a.ndim() != 1 {
-        return Err(invalid(
-            name,
-            "a 1-d integer array",
-            format!("shape {:?}", a.shape()),
-        ));
-    }
-    a.iter()
-        .enumerate()
-        .map(|(j, v)| {
-            if v.is_finite() && *v >= 0.0 && v.fract() == 0.0 && *v < 1.0e9 {
-                Ok(*v as usize)
-            } else {
-                Err(invalid(
-                    &format!("{name}[{j}]"),
-                    "a non-negative integer",
-                    v,
-                ))
+/// The accepted range of an integer argument as the messages state it.
+fn int_range(lo: i64, hi: i64) -> String {
+    format!("an integer from {lo} to {hi}")
+}
+
+/// The integer argument `name` in `lo..=hi`: the one checked path every integer argument of the
+/// binding takes.
+///
+/// Accepts what Python's `operator.index` accepts: `int` (a `bool` is an `int`, `True` is 1),
+/// numpy integer scalars, 0-d numpy integer arrays and anything else with `__index__`. A numpy
+/// bool is refused, as numpy refuses it as an index (`numpy.bool` has no `__index__`); so is a
+/// float, even an integral one: an integer argument is a count or an index, not a measurement.
+///
+/// # Errors
+/// `TypeError` naming `name` when `obj` is not an integer (a float, a string, `None`, ...);
+/// [`InvalidInputError`](crate::errors::InvalidInputError) naming `name` and the range
+/// `lo..=hi` when it is outside it, huge integers (beyond 64 bits) included.
+pub fn int_in(obj: &Bound<'_, PyAny>, name: &str, lo: i64, hi: i64) -> PyResult<i64> {
+    let py = obj.py();
+    let int = if obj.is_instance_of::<PyInt>() {
+        obj.clone()
+    } else {
+        // SAFETY: `obj` is a valid reference for the call; PyNumber_Index returns a new
+        // reference or NULL with an exception set, which `from_owned_ptr_or_err` takes over.
+        let got =
+            unsafe { Bound::from_owned_ptr_or_err(py, pyo3::ffi::PyNumber_Index(obj.as_ptr())) };
+        match got {
+            Ok(i) => i,
+            Err(e) if e.is_instance_of::<PyTypeError>(py) => {
+                // numpy's scalar types are named as the builtins (numpy.bool is "bool")
+                let t = obj.get_type();
+                let name_of = |attr: &str| {
+                    t.getattr(attr)
+                        .and_then(|n| n.extract::<String>())
+                        .unwrap_or_else(|_| "?".to_string())
+                };
+                let ty = match name_of("__module__").as_str() {
+                    "builtins" => name_of("__qualname__"),
+                    m => format!("{m}.{}", name_of("__qualname__")),
+                };
+                return Err(PyTypeError::new_err(format!(
+                    "invalid `{name}`: expected {}, got a {ty}",
+                    int_range(lo, hi)
+                )));
             }
-        })
-        .collect()
+            Err(e) => return Err(e),
+        }
+    };
+    match int.extract::<i64>() {
+        Ok(v) if (lo..=hi).contains(&v) => Ok(v),
+        Ok(v) => Err(invalid(name, &int_range(lo, hi), v)),
+        Err(_) => Err(invalid(name, &int_range(lo, hi), int_text(&int))),
+    }
+}
+
+/// [`int_in`] for a count or an index: `name` in `lo..=hi` as a `usize`.
+///
+/// # Errors
+/// As [`int_in`].
+pub fn usize_in(obj: &Bound<'_, PyAny>, name: &str, lo: usize, hi: usize) -> PyResult<usize> {
+    let cap = |n: usize| i64::try_from(n).unwrap_or(i64::MAX);
+    // in range, so non-negative and at most `hi`: the conversion back cannot fail
+    int_in(obj, name, cap(lo), cap(hi)).map(|v| v as usize)
+}
+
+/// [`int_in`] as a `u32` in `lo..=hi`.
+///
+/// # Errors
+/// As [`int_in`].
+pub fn u32_in(obj: &Bound<'_, PyAny>, name: &str, lo: u32, hi: u32) -> PyResult<u32> {
+    int_in(obj, name, i64::from(lo), i64::from(hi)).map(|v| v as u32)
+}
+
+/// [`int_in`] as an `i32` in `lo..=hi`.
+///
+/// # Errors
+/// As [`int_in`].
+pub fn i32_in(obj: &Bound<'_, PyAny>, name: &str, lo: i32, hi: i32) -> PyResult<i32> {
+    int_in(obj, name, i64::from(lo), i64::from(hi)).map(|v| v as i32)
+}
+
+/// An integer array whose shape passes `shape_ok` (described as `shape`, e.g. "(M, 3)"), every
+/// entry in `lo..=hi`, flattened row-major: the array form of [`int_in`], with the same range
+/// message, naming the row (`name[j]`, the index along the first axis). Integer and bool dtypes
+/// are read as integers; a float dtype is accepted when every entry is integral (as
+/// `numpy.loadtxt` gives index tables) and a non-integral entry is refused like an
+/// out-of-range one; complex arrays are refused.
+///
+/// # Errors
+/// [`InvalidInputError`](crate::errors::InvalidInputError) naming `name` (not an array of
+/// numbers, complex, the wrong shape) or `name[j]` (an entry of row `j` that is not an integer
+/// in `lo..=hi`).
+pub fn int_array_in(
+    obj: &Bound<'_, PyAny>,
+    name: &str,
+    shape: &str,
+    shape_ok: impl Fn(&[usize]) -> bool,
+    lo: i64,
+    hi: i64,
+) -> PyResult<Vec<i64>> {
+    let np = obj.py().import("numpy")?;
+    let asarray = np.getattr("asarray")?;
+    let expected = format!("an integer array of shape {shape}");
+    let raw = asarray
+        .call1((obj,))
+        .map_err(|e| invalid(name, &expected, e))?;
+    let dims: Vec<usize> = raw.getattr("shape")?.extract()?;
+    if !shape_ok(&dims) {
+        return Err(invalid(name, &expected, format!("shape {dims:?}")));
+    }
+    let row = dims.iter().skip(1).product::<usize>().max(1);
+    let refuse = |j: usize, got: &dyn std::fmt::Display| {
+        invalid(&format!("{name}[{}]", j / row), &int_range(lo, hi), got)
+    };
+    let kind: String = raw.getattr("dtype")?.getattr("kind")?.extract()?;
+    let values: Vec<i64> = match kind.as_str() {
+        "i" | "b" => {
+            let a = asarray
+                .call1((raw, "int64"))?
+                .cast_into::<PyArrayDyn<i64>>()
+                .map_err(|_| invalid(name, &expected, "another type"))?;
+            let ro = a.readonly();
+            let v = ro.as_array();
+            v.iter().copied().collect()
+        }
+        "u" => {
+            let a = asarray
+                .call1((raw, "uint64"))?
+                .cast_into::<PyArrayDyn<u64>>()
+                .map_err(|_| invalid(name, &expected, "another type"))?;
+            let ro = a.readonly();
+            let mut out = Vec::with_capacity(ro.len()?);
+            for (j, x) in ro.as_array().iter().enumerate() {
+                out.push(i64::try_from(*x).map_err(|_| refuse(j, x))?);
+            }
+            out
+        }
+        "c" => return Err(invalid(name, &expected, "complex numbers")),
+        _ => {
+            let a = f64_array(&raw, name)?;
+            let mut out = Vec::with_capacity(a.len());
+            for (j, x) in a.iter().enumerate() {
+                // integers are exact in f64 up to 2^53 only
+                if !(x.is_finite() && x.fract() == 0.0 && x.abs() <= 9.007_199_254_740_992e15) {
+                    return Err(refuse(j, x));
+                }
+                out.push(*x as i64);
+            }
+            out
+        }
+    };
+    match values.iter().position(|v| !(lo..=hi).contains(v)) {
+        None => Ok(values),
+        Some(j) => Err(refuse(j, &values[j])),
+    }
+}
+
+/// The largest index of `count` items (0 for none, so that the range stays well formed; the
+/// core reports the missing items).
+fn last_index(count: usize) -> i64 {
+    i64::try_from(count.max(1) - 1).unwrap_or(i64::MAX)
+}
+
+/// Vertex indices: an (M, 3) integer array, each from 0 to `vertex_count - 1` (integral
+/// floats accepted; see [`int_array_in`]).
+///
+/// # Errors
+/// [`InvalidInputError`](crate::errors::InvalidInputError) naming `name` (not of shape
+/// (M, 3)) or `name[j]` (triangle `j` holds an index outside the range).
+pub fn triangles(
+    obj: &Bound<'_, PyAny>,
+    name: &str,
+    vertex_count: usize,
+) -> PyResult<Vec<[usize; 3]>> {
+    let v = int_array_in(
+        obj,
+        name,
+        "(M, 3)",
+        |s| s.len() == 2 && s[1] == 3,
+        0,
+        last_index(vertex_count),
+    )?;
+    // in range, so non-negative
+    Ok(v.chunks_exact(3)
+        .map(|t| [t[0] as usize, t[1] as usize, t[2] as usize])
+        .collect())
+}
+
+/// Integer labels (a 1-d array), each from 0 to `count - 1` (see [`int_array_in`]).
+///
+/// # Errors
+/// [`InvalidInputError`](crate::errors::InvalidInputError) naming `name` (not 1-d) or
+/// `name[j]` (a label outside the range).
+pub fn labels(obj: &Bound<'_, PyAny>, name: &str, count: usize) -> PyResult<Vec<usize>> {
+    let v = int_array_in(obj, name, "(N,)", |s| s.len() == 1, 0, last_index(count))?;
+    Ok(v.into_iter().map(|x| x as usize).collect())
 }
 
 /// numpy (3,) from a vector.

@@ -43,5 +43,11 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // batches of this many rows or more run in parallel (read by the tests; not in __all__)
     m.setattr("_PARALLEL_ROWS", batch::PARALLEL_ROWS)?;
+    // the node counts of the pure-Python `parametric_tensors`, through the binding's one
+    // checked integer path and the core's bounds (private: not in __all__)
+    m.setattr(
+        "_quadrature_nodes",
+        wrap_pyfunction!(tensors::quadrature_nodes, m)?,
+    )?;
     Ok(())
 }

@@ -25,6 +25,12 @@ pub struct Sail {
 }
 
 impl Sail {
+    /// The `part` argument: an index from 0 to the number of parts − 1 (0 when left out).
+    fn part(&self, part: Option<&Bound<'_, PyAny>>) -> PyResult<usize> {
+        let last = self.inner.parts().len().saturating_sub(1);
+        part.map_or(Ok(0), |p| crate::convert::usize_in(p, "part", 0, last))
+    }
+
     /// `f(sail, r_hat, distance)` for every row of the broadcast (r_hat, distance_m).
     fn batch<R: batch::Row>(
         &self,
@@ -233,16 +239,20 @@ impl Sail {
     }
 
     /// dF/d(rho, s, b_front, b_back, eps_front, eps_back) of part `part`: (3, 6) or (N, 3, 6).
-    #[pyo3(signature = (r_hat, distance_m, part = 0, validity = "error"))]
+    #[pyo3(
+        signature = (r_hat, distance_m, part = None, validity = "error"),
+        text_signature = "($self, r_hat, distance_m, part=0, validity='error')"
+    )]
     fn force_optics_jacobian<'py>(
         &self,
         py: Python<'py>,
         r_hat: &Bound<'py, PyAny>,
         distance_m: &Bound<'py, PyAny>,
-        part: usize,
+        part: Option<&Bound<'py, PyAny>>,
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let v = crate::convert::validity(validity)?;
+        let part = self.part(part)?;
         let out = self.batch(py, r_hat, distance_m, |s, r, d| {
             Ok(rows36(&s.optics_jacobians(r, d, part, v)?.0))
         })?;
@@ -250,16 +260,20 @@ impl Sail {
     }
 
     /// dM/d(rho, s, b_front, b_back, eps_front, eps_back) of part `part`: (3, 6) or (N, 3, 6).
-    #[pyo3(signature = (r_hat, distance_m, part = 0, validity = "error"))]
+    #[pyo3(
+        signature = (r_hat, distance_m, part = None, validity = "error"),
+        text_signature = "($self, r_hat, distance_m, part=0, validity='error')"
+    )]
     fn moment_optics_jacobian<'py>(
         &self,
         py: Python<'py>,
         r_hat: &Bound<'py, PyAny>,
         distance_m: &Bound<'py, PyAny>,
-        part: usize,
+        part: Option<&Bound<'py, PyAny>>,
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let v = crate::convert::validity(validity)?;
+        let part = self.part(part)?;
         let out = self.batch(py, r_hat, distance_m, |s, r, d| {
             Ok(rows36(&s.optics_jacobians(r, d, part, v)?.1))
         })?;
@@ -313,15 +327,19 @@ impl Sail {
     /// Tensor-coefficient partials of part `part` (eqs 81-83): a TensorPartials of arrays d_j1
     /// (3, 3), d_j2 (3, 3, 3), d_j3 (3, 3, 3, 3), d_j2_unique (3, 6), d_j3_unique (3, 10), d_k2,
     /// d_k3, d_k3_unique (3, 18), d_l; first axis the force/moment component.
-    #[pyo3(signature = (r_hat, distance_m, part = 0, validity = "error"))]
+    #[pyo3(
+        signature = (r_hat, distance_m, part = None, validity = "error"),
+        text_signature = "($self, r_hat, distance_m, part=0, validity='error')"
+    )]
     fn tensor_partials<'py>(
         &self,
         py: Python<'py>,
         r_hat: &Bound<'py, PyAny>,
         distance_m: f64,
-        part: usize,
+        part: Option<&Bound<'py, PyAny>>,
         validity: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let part = self.part(part)?;
         let tp = self
             .inner
             .tensor_partials(
@@ -377,15 +395,19 @@ impl Sail {
     }
 
     /// (dM/dR_K2, dM/dR_K3, dM/dR_L) of part `part`'s reduced moment (eq 33), each (3, 3).
-    #[pyo3(signature = (r_hat, distance_m, part = 0, validity = "error"))]
+    #[pyo3(
+        signature = (r_hat, distance_m, part = None, validity = "error"),
+        text_signature = "($self, r_hat, distance_m, part=0, validity='error')"
+    )]
     fn centre_partials<'py>(
         &self,
         py: Python<'py>,
         r_hat: &Bound<'py, PyAny>,
         distance_m: f64,
-        part: usize,
+        part: Option<&Bound<'py, PyAny>>,
         validity: &str,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let part = self.part(part)?;
         let (a, b, c) = self
             .inner
             .centre_partials(

@@ -2,7 +2,7 @@
 
 use crate::batch;
 use crate::convert::{
-    labels, mat_out, matrix, t3_out, tensor3, triangles, vec_out, vector, vectors,
+    labels, mat_out, matrix, t3_out, tensor3, triangles, usize_in, vec_out, vector, vectors,
 };
 use crate::errors::{invalid, IntoPy};
 use pyo3::prelude::*;
@@ -25,9 +25,34 @@ fn wrap(inner: core::SailTensors) -> SailTensors {
     SailTensors { inner }
 }
 
+/// A quadrature node count along one axis: the core's per-axis bound
+/// ([`core::shapes::parametric::MAX_NODES_PER_AXIS`]); the product is checked by the core.
+fn nodes(n: &Bound<'_, PyAny>, name: &str) -> PyResult<usize> {
+    usize_in(n, name, 1, core::shapes::parametric::MAX_NODES_PER_AXIS)
+}
+
+/// The node counts of `parametric_tensors` (Python): each from 1 to the core's
+/// [`MAX_NODES_PER_AXIS`](core::shapes::parametric::MAX_NODES_PER_AXIS), and their product at
+/// most [`MAX_NODES`](core::shapes::parametric::MAX_NODES), as the core's quadratures take them.
+#[pyfunction]
+pub fn quadrature_nodes(
+    nodes_u: &Bound<'_, PyAny>,
+    nodes_v: &Bound<'_, PyAny>,
+) -> PyResult<(usize, usize)> {
+    let q = core::shapes::Quadrature {
+        nodes_u: nodes(nodes_u, "nodes_u")?,
+        nodes_v: nodes(nodes_v, "nodes_v")?,
+        edge_samples: 0,
+    };
+    core::shapes::parametric::check_quadrature(&q)
+        .map_err(|e| crate::errors::python_names(e, &[("nodes_u * nodes_v", "nodes_u, nodes_v")]))
+        .py()?;
+    Ok((q.nodes_u, q.nodes_v))
+}
+
 fn mesh(vertices: &Bound<'_, PyAny>, tris: &Bound<'_, PyAny>) -> PyResult<core::TriangleMesh> {
     let (v, _) = vectors(vertices, "vertices")?;
-    let t = triangles(tris, "triangles")?;
+    let t = triangles(tris, "triangles", v.len())?;
     core::TriangleMesh::new(v, t).py()
 }
 
@@ -48,7 +73,7 @@ impl SailTensors {
         groups: &Bound<'_, PyAny>,
     ) -> PyResult<Vec<Self>> {
         let m = mesh(vertices, triangles)?;
-        let g = labels(groups, "groups")?;
+        let g = labels(groups, "groups", m.triangles().len())?;
         Ok(m.tensors_by_group(&g).py()?.into_iter().map(wrap).collect())
     }
 
@@ -163,16 +188,19 @@ impl SailTensors {
 
     /// The billowed circular sail by Gauss-Legendre quadrature in (r, theta).
     #[staticmethod]
-    #[pyo3(signature = (radius, alpha_max, nodes_r = 48, nodes_theta = 96))]
+    #[pyo3(
+        signature = (radius, alpha_max, nodes_r = None, nodes_theta = None),
+        text_signature = "(radius, alpha_max, nodes_r=48, nodes_theta=96)"
+    )]
     fn circular_billowed_quadrature(
         radius: f64,
         alpha_max: f64,
-        nodes_r: usize,
-        nodes_theta: usize,
+        nodes_r: Option<&Bound<'_, PyAny>>,
+        nodes_theta: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let q = core::shapes::Quadrature {
-            nodes_u: nodes_r,
-            nodes_v: nodes_theta,
+            nodes_u: nodes_r.map_or(Ok(48), |n| nodes(n, "nodes_r"))?,
+            nodes_v: nodes_theta.map_or(Ok(96), |n| nodes(n, "nodes_theta"))?,
             edge_samples: 65,
         };
         Ok(wrap(
@@ -325,10 +353,13 @@ impl SailTensors {
 
     /// Slice J3[:, :, k] or K3[:, :, k] as the paper prints them ("J3_ij1" is k = 0).
     #[pyo3(signature = (name, k))]
-    fn slice<'py>(&self, py: Python<'py>, name: &str, k: usize) -> PyResult<Bound<'py, PyAny>> {
-        if k > 2 {
-            return Err(invalid("k", "0, 1 or 2", k));
-        }
+    fn slice<'py>(
+        &self,
+        py: Python<'py>,
+        name: &str,
+        k: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let k = usize_in(k, "k", 0, 2)?;
         let t = match name {
             "j3" => &self.inner.j3,
             "k3" => &self.inner.k3,

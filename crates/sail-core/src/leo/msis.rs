@@ -67,6 +67,9 @@ pub struct MsisOutput {
     pub number_densities: [f64; 8],
 }
 
+/// The days of the year [`Nrlmsise00::evaluate`] takes (366 in a leap year), inclusive.
+pub const DAY_OF_YEAR_RANGE: (u32, u32) = (1, 366);
+
 /// NRLMSISE-00 with every variation switched on (the reference's standard switches), SI units.
 #[derive(Debug, Clone, Default)]
 pub struct Nrlmsise00 {
@@ -89,7 +92,7 @@ impl Nrlmsise00 {
     /// [0, 3e6], `latitude_rad` [−π/2, π/2], `longitude_rad` finite, F10.7 values in
     /// (0, [`MAX_F107`]], `ap` values in [0, [`MAX_AP`]]).
     pub fn evaluate(&self, input: &MsisInput) -> Result<MsisOutput> {
-        if !(1..=366).contains(&input.day_of_year) {
+        if !(DAY_OF_YEAR_RANGE.0..=DAY_OF_YEAR_RANGE.1).contains(&input.day_of_year) {
             return Err(SailError::invalid(
                 "day_of_year",
                 "1 to 366",

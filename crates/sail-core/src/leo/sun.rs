@@ -15,6 +15,10 @@ pub const TROPICAL_YEAR_S: f64 = 365.242_19 * 86_400.0;
 /// The Julian date of J2000.0.
 pub const JD_J2000: f64 = 2_451_545.0;
 
+/// The years [`julian_date`] takes, inclusive: Gregorian (from 1583, the first full year of
+/// the calendar) with four digits.
+pub const GREGORIAN_YEAR_RANGE: (i32, i32) = (1583, 9999);
+
 /// The unit vector towards ecliptic longitude `lambda` (latitude 0) in the equator frame for
 /// obliquity `eps`: (cos λ, cos ε sin λ, sin ε sin λ).
 pub fn ecliptic_to_equatorial(lambda: f64, eps: f64) -> Vec3 {
@@ -86,7 +90,7 @@ pub fn julian_date(year: i32, month: u32, day: f64) -> Result<f64> {
     if !(1..=12).contains(&month) {
         return Err(SailError::invalid("month", "1 to 12", month));
     }
-    if !(1583..=9999).contains(&year) {
+    if !(GREGORIAN_YEAR_RANGE.0..=GREGORIAN_YEAR_RANGE.1).contains(&year) {
         return Err(SailError::invalid(
             "year",
             "a Gregorian year 1583 to 9999",

@@ -89,7 +89,14 @@ pub(super) fn low_precision_sun<'py>(
 
 /// Julian date of a Gregorian calendar date (day may be fractional).
 #[pyfunction]
-pub(super) fn julian_date(year: i32, month: u32, day: f64) -> PyResult<f64> {
+pub(super) fn julian_date(
+    year: &Bound<'_, PyAny>,
+    month: &Bound<'_, PyAny>,
+    day: f64,
+) -> PyResult<f64> {
+    let (first, last) = l::sun::GREGORIAN_YEAR_RANGE;
+    let year = crate::convert::i32_in(year, "year", first, last)?;
+    let month = crate::convert::u32_in(month, "month", 1, 12)?;
     l::sun::julian_date(year, month, day).py()
 }
 
@@ -140,7 +147,7 @@ impl Nrlmsise00 {
     fn rows(
         &self,
         py: Python<'_>,
-        day_of_year: u32,
+        day_of_year: &Bound<'_, PyAny>,
         seconds_ut: &Bound<'_, PyAny>,
         altitude_m: &Bound<'_, PyAny>,
         latitude_rad: &Bound<'_, PyAny>,
@@ -150,6 +157,8 @@ impl Nrlmsise00 {
         ap: &Bound<'_, PyAny>,
         local_solar_time_h: Option<f64>,
     ) -> PyResult<batch::Out<Vec<l::msis::MsisOutput>>> {
+        let (first, last) = l::msis::DAY_OF_YEAR_RANGE;
+        let day_of_year = crate::convert::u32_in(day_of_year, "day_of_year", first, last)?;
         let t = batch::scalars(seconds_ut, "seconds_ut")?;
         let h = batch::scalars(altitude_m, "altitude_m")?;
         let lat = batch::scalars(latitude_rad, "latitude_rad")?;
@@ -205,7 +214,7 @@ impl Nrlmsise00 {
     fn density<'py>(
         &self,
         py: Python<'py>,
-        day_of_year: u32,
+        day_of_year: &Bound<'py, PyAny>,
         seconds_ut: &Bound<'py, PyAny>,
         altitude_m: &Bound<'py, PyAny>,
         latitude_rad: &Bound<'py, PyAny>,
@@ -238,7 +247,7 @@ impl Nrlmsise00 {
     fn evaluate<'py>(
         &self,
         py: Python<'py>,
-        day_of_year: u32,
+        day_of_year: &Bound<'py, PyAny>,
         seconds_ut: &Bound<'py, PyAny>,
         altitude_m: &Bound<'py, PyAny>,
         latitude_rad: &Bound<'py, PyAny>,

@@ -150,15 +150,21 @@ impl FlatPlate {
     }
 }
 
+/// The `sign` argument (+1 for the maximum, −1 for the minimum; +1 when left out).
+fn extremum(sign: Option<&Bound<'_, PyAny>>) -> PyResult<l::optima::Extremum> {
+    let sign = sign.map_or(Ok(1), |s| crate::convert::int_in(s, "sign", -1, 1))?;
+    l::optima::Extremum::from_sign("sign", sign).py()
+}
+
 /// Unit normal (t,n,h) maximising sign*a_h under SRP alone (eq 24; limits of eq 25 corrected).
 #[pyfunction]
-#[pyo3(signature = (sun_tnh, sign = 1))]
+#[pyo3(signature = (sun_tnh, sign = None), text_signature = "(sun_tnh, sign=1)")]
 pub(super) fn srp_only_optimum<'py>(
     py: Python<'py>,
     sun_tnh: &Bound<'py, PyAny>,
-    sign: i64,
+    sign: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let ext = l::optima::Extremum::from_sign("sign", sign).py()?;
+    let ext = extremum(sign)?;
     let s = batch::vectors(sun_tnh, "sun_tnh")?;
     Ok(batch::rows(&[&s])?
         .run(py, |i| {
@@ -169,13 +175,13 @@ pub(super) fn srp_only_optimum<'py>(
 
 /// The no-drag solution: unit normal perpendicular to t maximising sign*a_h (section IV).
 #[pyfunction]
-#[pyo3(signature = (sun_tnh, sign = 1))]
+#[pyo3(signature = (sun_tnh, sign = None), text_signature = "(sun_tnh, sign=1)")]
 pub(super) fn no_drag_solution<'py>(
     py: Python<'py>,
     sun_tnh: &Bound<'py, PyAny>,
-    sign: i64,
+    sign: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let ext = l::optima::Extremum::from_sign("sign", sign).py()?;
+    let ext = extremum(sign)?;
     let s = batch::vectors(sun_tnh, "sun_tnh")?;
     Ok(batch::rows(&[&s])?
         .run(py, |i| {
@@ -186,14 +192,17 @@ pub(super) fn no_drag_solution<'py>(
 
 /// (alpha_n, beta_n) [rad] maximising sign*a_h under the atmosphere alone (eqs 30, 51; chi by atan2).
 #[pyfunction]
-#[pyo3(signature = (sigma_n = 0.8, sigma_t = 0.8, vb_over_v = 0.05, sign = 1))]
+#[pyo3(
+    signature = (sigma_n = 0.8, sigma_t = 0.8, vb_over_v = 0.05, sign = None),
+    text_signature = "(sigma_n=0.8, sigma_t=0.8, vb_over_v=0.05, sign=1)"
+)]
 pub(super) fn aero_only_optimum(
     sigma_n: f64,
     sigma_t: f64,
     vb_over_v: f64,
-    sign: i64,
+    sign: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<(f64, f64)> {
-    let ext = l::optima::Extremum::from_sign("sign", sign).py()?;
+    let ext = extremum(sign)?;
     l::optima::aero_only_optimum(
         &l::FreeMolecular {
             sigma_n,
