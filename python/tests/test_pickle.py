@@ -127,3 +127,134 @@ def test_garbage_states_are_invalid_input(garbage):
     for cls in (ss.SailTensors, ss.Sail, ss.Optics, ss.SolarPressure):
         with pytest.raises(ss.InvalidInputError, match="`state`"):
             cls._from_state(garbage)
+
+
+# the values a user keeps besides sails: plate, atmosphere, centres of pressure, runs
+
+
+def _plate():
+    return ss.FlatPlate(2e-4, 25.79, sigma_n=0.7, sigma_t=0.9, vb_over_v=1.0 / 30.0)
+
+
+def _centres():
+    return ss.SailTensors.four_quadrant(100.0, 0.04).centres_of_pressure()
+
+
+@pytest.fixture(scope="module")
+def run():
+    sail = ss.Sail(ss.SailTensors.four_quadrant(100.0, 0.04), ss.Optics(0.9, 1.0, 0.8, 0.5, 0.05, 0.3))
+    return ss.heliocentric_run(sail, mass_kg=80.0, days=1.0 / 3.0, law="flat_sail", sample_days=0.1)
+
+
+def bits(x):
+    return np.asarray(x, dtype=float).view(np.uint64).tolist()
+
+
+def test_flat_plate_comes_back_bit_for_bit():
+    p = _plate()
+    q = roundtrip(p)
+    for name in ("a0", "area_to_mass", "sigma_n", "sigma_t", "vb_over_v"):
+        assert bits(getattr(q, name)) == bits(getattr(p, name)), name
+    n, s = [0.6, 0.0, 0.8], [0.0, 0.6, -0.8]
+    assert bits(q.acceleration(n, s, 3e-12, 7.6e3)) == bits(p.acceleration(n, s, 3e-12, 7.6e3))
+
+
+def test_nrlmsise00_comes_back_the_same_model():
+    m = ss.Nrlmsise00()
+    back = roundtrip(m)
+    assert type(back) is ss.Nrlmsise00
+    args = (172, 29000.0, 400e3, 1.0, -1.2, 150.0, 150.0, 4.0)
+    assert bits(back.density(*args)) == bits(m.density(*args))
+
+
+def test_centres_of_pressure_come_back_bit_for_bit():
+    c = _centres()
+    back = roundtrip(c)
+    for name in ("r_l", "residual_l", "r_l_iso", "lambda_l", "residual_l_iso", "r_k2", "residual_k2", "r_k3", "residual_k3"):
+        assert bits(getattr(back, name)) == bits(getattr(c, name)), name
+    assert (back.rank_k2, back.rank_k3) == (c.rank_k2, c.rank_k3)
+    t = ss.SailTensors.four_quadrant(100.0, 0.04)
+    np.testing.assert_array_equal(t.reduced(back).k3, t.reduced(c).k3)
+
+
+def test_heliocentric_run_comes_back_bit_for_bit(run):
+    back = roundtrip(run)
+    assert len(back) == len(run) > 2
+    for name in ("t_s", "r_m", "v_m_s", "a_m", "e", "energy_j_kg"):
+        assert bits(getattr(back, name)) == bits(getattr(run, name)), name
+    assert back.law == run.law
+    a, b = dict(run.summary), dict(back.summary)
+    assert a.keys() == b.keys()
+    for k in a:
+        assert type(a[k]) is type(b[k]) and (a[k] == b[k] if isinstance(a[k], (str, int)) else bits(a[k]) == bits(b[k])), k
+
+
+def test_new_states_are_json_documents(run):
+    for obj, kind in [(_plate(), "flat_plate"), (ss.Nrlmsise00(), "nrlmsise00"), (_centres(), "centres_of_pressure"),
+                      (run, "heliocentric_run")]:
+        fn, (state,) = obj.__reduce__()
+        assert fn == type(obj)._from_state
+        doc = json.loads(state)
+        assert doc["schema_version"] == 1 and doc["type"] == kind
+        # read back as text and as UTF-8 bytes
+        assert fn(state.encode()).__reduce__()[1][0] == state
+
+
+@pytest.mark.parametrize(
+    "make, edit, field",
+    [
+        (_plate, lambda d: d["data"].__setitem__("a0", float("nan")), "a0"),
+        (_plate, lambda d: d["data"].__setitem__("area_to_mass", -1.0), "area_to_mass"),
+        (_plate, lambda d: d["data"].__setitem__("sigma_t", 1.5), "sigma_t"),
+        (_plate, lambda d: d["data"].pop("vb_over_v"), "data"),
+        (ss.Nrlmsise00, lambda d: d["data"].__setitem__("switches", [1] * 24), "switches"),
+        (_centres, lambda d: d["data"]["r_k2"].__setitem__(1, float("nan")), "r_k2[1]"),
+        (_centres, lambda d: d["data"]["r_l"].append(1.0), "r_l"),
+        (_centres, lambda d: d["data"].__setitem__("residual_k3", -0.5), "residual_k3"),
+        (_centres, lambda d: d["data"].__setitem__("rank_k2", 4), "rank_k2"),
+        (_centres, lambda d: d["data"].__setitem__("rank_k3", -1), "rank_k3"),
+        (_centres, lambda d: d["data"].__setitem__("lambda_l", "x"), "lambda_l"),
+    ],
+)
+def test_crafted_plate_atmosphere_and_centre_states_name_the_field(make, edit, field):
+    fn, state = craft(make(), edit)
+    with pytest.raises(ss.InvalidInputError, match=re.escape(f"`{field}")):
+        fn(state)
+
+
+@pytest.mark.parametrize(
+    "edit, field",
+    [
+        (lambda d: d["data"]["t_s"].__setitem__(1, float("nan")), "t_s[1]"),
+        (lambda d: d["data"]["r_m"][2].__setitem__(0, float("inf")), "r_m[2]"),
+        (lambda d: d["data"]["a_m"].pop(), "a_m"),
+        (lambda d: d["data"]["v_m_s"].append([0.0, 0.0, 0.0]), "v_m_s"),
+        (lambda d: d["data"]["t_s"].__setitem__(2, d["data"]["t_s"][1]), "t_s[2]"),
+        (lambda d: d["data"]["t_s"].__setitem__(0, -1.0), "t_s[0]"),
+        (lambda d: d["data"]["e"].__setitem__(0, -0.1), "e[0]"),
+        (lambda d: d["data"].__setitem__("mass_kg", 0.0), "mass_kg"),
+        (lambda d: d["data"].__setitem__("days", float("-inf")), "days"),
+        (lambda d: d["data"]["summary"].__setitem__("final_e", float("nan")), "summary.final_e"),
+        (lambda d: d["data"]["summary"]["stats"].__setitem__("accepted", -3), "summary.stats.accepted"),
+        (lambda d: d["data"]["summary"].__setitem__("law", ""), "summary.law"),
+        (lambda d: [d["data"][k].clear() for k in ("t_s", "r_m", "v_m_s", "a_m", "e", "energy_j_kg")], "t_s"),
+    ],
+)
+def test_crafted_run_states_name_the_field(run, edit, field):
+    fn, state = craft(run, edit)
+    with pytest.raises(ss.InvalidInputError, match=re.escape(f"`{field}")):
+        fn(state)
+
+
+@pytest.mark.parametrize("garbage", ["", "garbage", "[1, 2]", "{}", b"\xff\xfe", 3.0, None])
+def test_garbage_states_of_the_new_classes_are_invalid_input(garbage):
+    for cls in (ss.FlatPlate, ss.Nrlmsise00, ss.CentresOfPressure, ss.HeliocentricRun):
+        with pytest.raises(ss.InvalidInputError, match="`state`"):
+            cls._from_state(garbage)
+
+
+def test_a_state_of_another_type_names_type(run):
+    plate_state = _plate().__reduce__()[1][0]
+    for cls in (ss.Nrlmsise00, ss.CentresOfPressure, ss.HeliocentricRun, ss.SailTensors):
+        with pytest.raises(ss.InvalidInputError, match="`type`"):
+            cls._from_state(plate_state)

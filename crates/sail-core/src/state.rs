@@ -1,5 +1,6 @@
-//! The serialized form of optics, pressure models, tensors and sails: serde on the types
-//! themselves, and a versioned JSON document for pickling and sail files.
+//! The serialized form of optics, pressure models, tensors, sails and the other values a user
+//! keeps (plates, atmospheres, centres of pressure, runs): serde on the types themselves, and
+//! a versioned JSON document for pickling and sail files.
 //!
 //! **Writing** serializes the fields as they are; in JSON every f64 is the shortest decimal
 //! that reads back to the same bits (serde_json's `float_roundtrip` reads it so).
@@ -16,9 +17,20 @@
 //! than the constructors' 1e-9): rotations are accepted to 1e-9, so the normals of rotated
 //! tensors drift by about that much each time, and what was written must read back.
 //!
+//! The other values a user keeps are read through the same kind of checks: a flat plate through
+//! [`FlatPlate::new`] (`{"a0", "area_to_mass", "sigma_n", "sigma_t", "vb_over_v"}`, the gas
+//! parameters flat as the Python constructor takes them), NRLMSISE-00 as `{}` (it has no
+//! parameters), centres of pressure with finite centres and `lambda_l`, residuals ≥ 0 and ranks
+//! 0–3, a heliocentric run ([`HeliocentricRecord`]) with its time series as columns `t_s`,
+//! `r_m`, `v_m_s`, `a_m`, `e`, `energy_j_kg` of one length ≥ 1, finite, `t_s` increasing from
+//! ≥ 0 and `e` ≥ 0, a `mass_kg` in the mass range, `days` > 0 and a `summary` (finite, a law
+//! name, integer step counts).
+//!
 //! **A JSON document** is `{"schema_version": 1, "type": T, "data": {…}}` with T one of
-//! `"optics"`, `"solar_pressure"`, `"sail_tensors"`, `"sail"`: [`Optics::to_json`],
-//! [`Optics::from_json`] and the same on [`SolarPressure`], [`SailTensors`] and [`Sail`].
+//! `"optics"`, `"solar_pressure"`, `"sail_tensors"`, `"sail"`, `"flat_plate"`,
+//! `"nrlmsise00"`, `"centres_of_pressure"`, `"heliocentric_run"`: [`Optics::to_json`],
+//! [`Optics::from_json`] and the same on [`SolarPressure`], [`SailTensors`], [`Sail`],
+//! [`FlatPlate`], [`Nrlmsise00`], [`CentresOfPressure`] and [`HeliocentricRecord`].
 //! Inside, vectors are `[x, y, z]`, 3×3 matrices nine numbers in column-major order
 //! (nalgebra's form), rank-3 tensors `[[[T_000, T_001, T_002], …], …]`; a normal set is
 //! `{"kind": "cone", "axis", "half_angle"}` or `{"kind": "finite", "normals", "bound_axis",
@@ -26,10 +38,15 @@
 //! [`NormalSet::finite`] does), `facets` is `null` or `{"normals", "areas", "centroids",
 //! "exact"}`, a pressure model `{"kind": "point_source" | "finite_disk", "p_1au_n_m2"}`.
 
+use crate::centres::CentresOfPressure;
 use crate::error::{Result, SailError};
+use crate::leo::msis::Nrlmsise00;
+use crate::leo::{FlatPlate, FreeMolecular};
 use crate::math::{Mat3, Tensor3, Vec3};
+use crate::mission::{HeliocentricRecord, HeliocentricRun, Sample, Summary};
 use crate::optics::Optics;
 use crate::pressure::SolarPressure;
+use crate::propagation::integrator::Stats;
 use crate::sail::{Sail, SailPart};
 use crate::surface::{FacetSet, NormalSet, Region};
 use crate::tensors::SailTensors;
@@ -401,6 +418,10 @@ deserialize_through!(Region, RegionState, "");
 deserialize_through!(SailTensors, SailTensorsState, "");
 deserialize_through!(SailPart, SailPartState, "");
 deserialize_through!(Sail, SailState, "");
+deserialize_through!(FlatPlate, FlatPlateState, "");
+deserialize_through!(Nrlmsise00, Nrlmsise00State, "");
+deserialize_through!(CentresOfPressure, CentresOfPressureState, "");
+deserialize_through!(HeliocentricRecord, HeliocentricRecordState, "");
 
 // ---------------------------------------------------------------------------------------------
 // JSON documents
@@ -546,3 +567,380 @@ json_document!(Optics, OpticsState, "optics");
 json_document!(SolarPressure, SolarPressureState, "solar_pressure");
 json_document!(SailTensors, SailTensorsState, "sail_tensors");
 json_document!(Sail, SailState, "sail");
+json_document!(FlatPlate, FlatPlateState, "flat_plate");
+json_document!(Nrlmsise00, Nrlmsise00State, "nrlmsise00");
+json_document!(
+    CentresOfPressure,
+    CentresOfPressureState,
+    "centres_of_pressure"
+);
+json_document!(
+    HeliocentricRecord,
+    HeliocentricRecordState,
+    "heliocentric_run"
+);
+
+// ---------------------------------------------------------------------------------------------
+// Values a user keeps besides the sail: the LEO plate and atmosphere, centres of pressure,
+// heliocentric runs. Each is written from a state and read back through the same checks.
+// ---------------------------------------------------------------------------------------------
+
+/// A value written and read through its state `S` (`S: From<&Self>` writes it, `S::build`
+/// reads it with the checks).
+macro_rules! serialize_through {
+    ($ty:ty, $state:ty) => {
+        impl Serialize for $ty {
+            fn serialize<Z: serde::Serializer>(
+                &self,
+                s: Z,
+            ) -> std::result::Result<Z::Ok, Z::Error> {
+                <$state>::from(self).serialize(s)
+            }
+        }
+    };
+}
+
+/// The flat plate as its constructor takes it (the gas parameters flat, as in Python).
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FlatPlateState {
+    a0: f64,
+    area_to_mass: f64,
+    sigma_n: f64,
+    sigma_t: f64,
+    vb_over_v: f64,
+}
+
+impl From<&FlatPlate> for FlatPlateState {
+    fn from(p: &FlatPlate) -> Self {
+        FlatPlateState {
+            a0: p.a0,
+            area_to_mass: p.area_to_mass,
+            sigma_n: p.gas.sigma_n,
+            sigma_t: p.gas.sigma_t,
+            vb_over_v: p.gas.vb_over_v,
+        }
+    }
+}
+
+impl FlatPlateState {
+    fn build(self, p: &str) -> Result<FlatPlate> {
+        FreeMolecular::new(self.sigma_n, self.sigma_t, self.vb_over_v)
+            .and_then(|gas| FlatPlate::new(self.a0, self.area_to_mass, gas))
+            .map_err(|e| within(p, e))
+    }
+}
+
+/// NRLMSISE-00 has no parameters (every variation is on): its state is `{}`.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Nrlmsise00State {}
+
+impl From<&Nrlmsise00> for Nrlmsise00State {
+    fn from(_: &Nrlmsise00) -> Self {
+        Nrlmsise00State {}
+    }
+}
+
+impl Nrlmsise00State {
+    fn build(self, _: &str) -> Result<Nrlmsise00> {
+        Ok(Nrlmsise00::new())
+    }
+}
+
+/// The most a centre-of-pressure fit's rank can be (three unknowns, the centre).
+const MAX_FIT_RANK: usize = 3;
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CentresOfPressureState {
+    r_l: Vec3,
+    residual_l: f64,
+    r_l_iso: Vec3,
+    lambda_l: f64,
+    residual_l_iso: f64,
+    r_k2: Vec3,
+    residual_k2: f64,
+    rank_k2: usize,
+    r_k3: Vec3,
+    residual_k3: f64,
+    rank_k3: usize,
+}
+
+impl From<&CentresOfPressure> for CentresOfPressureState {
+    fn from(c: &CentresOfPressure) -> Self {
+        CentresOfPressureState {
+            r_l: c.r_l,
+            residual_l: c.residual_l,
+            r_l_iso: c.r_l_iso,
+            lambda_l: c.lambda_l,
+            residual_l_iso: c.residual_l_iso,
+            r_k2: c.r_k2,
+            residual_k2: c.residual_k2,
+            rank_k2: c.rank_k2,
+            r_k3: c.r_k3,
+            residual_k3: c.residual_k3,
+            rank_k3: c.rank_k3,
+        }
+    }
+}
+
+/// A relative residual of a fit: finite and ≥ 0.
+fn residual(value: f64, name: String) -> Result<f64> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(SailError::invalid(
+            name,
+            "a finite relative residual ≥ 0",
+            value,
+        ))
+    }
+}
+
+fn rank(value: usize, name: String) -> Result<usize> {
+    if value <= MAX_FIT_RANK {
+        Ok(value)
+    } else {
+        Err(SailError::invalid(
+            name,
+            format!("a rank from 0 to {MAX_FIT_RANK}"),
+            value,
+        ))
+    }
+}
+
+impl CentresOfPressureState {
+    fn build(self, p: &str) -> Result<CentresOfPressure> {
+        for (name, v) in [
+            ("r_l", &self.r_l),
+            ("r_l_iso", &self.r_l_iso),
+            ("r_k2", &self.r_k2),
+            ("r_k3", &self.r_k3),
+        ] {
+            finite_entries(v.iter(), field(p, name))?;
+        }
+        finite_entries([&self.lambda_l], field(p, "lambda_l"))?;
+        Ok(CentresOfPressure {
+            r_l: self.r_l,
+            residual_l: residual(self.residual_l, field(p, "residual_l"))?,
+            r_l_iso: self.r_l_iso,
+            lambda_l: self.lambda_l,
+            residual_l_iso: residual(self.residual_l_iso, field(p, "residual_l_iso"))?,
+            r_k2: self.r_k2,
+            residual_k2: residual(self.residual_k2, field(p, "residual_k2"))?,
+            rank_k2: rank(self.rank_k2, field(p, "rank_k2"))?,
+            r_k3: self.r_k3,
+            residual_k3: residual(self.residual_k3, field(p, "residual_k3"))?,
+            rank_k3: rank(self.rank_k3, field(p, "rank_k3"))?,
+        })
+    }
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StatsState {
+    accepted: usize,
+    rejected: usize,
+    failed: usize,
+    evaluations: usize,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SummaryState {
+    law: String,
+    final_t_s: f64,
+    final_a_au: f64,
+    final_e: f64,
+    final_energy_km2_s2: f64,
+    initial_energy_km2_s2: f64,
+    final_r_au: f64,
+    stats: StatsState,
+}
+
+/// A heliocentric run with its time series as columns (one entry per sample in each).
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct HeliocentricRecordState {
+    mass_kg: f64,
+    days: f64,
+    t_s: Vec<f64>,
+    r_m: Vec<Vec3>,
+    v_m_s: Vec<Vec3>,
+    a_m: Vec<f64>,
+    e: Vec<f64>,
+    energy_j_kg: Vec<f64>,
+    summary: SummaryState,
+}
+
+impl From<&HeliocentricRecord> for HeliocentricRecordState {
+    fn from(r: &HeliocentricRecord) -> Self {
+        let s = &r.run.samples;
+        let m = &r.run.summary;
+        HeliocentricRecordState {
+            mass_kg: r.mass_kg,
+            days: r.days,
+            t_s: s.iter().map(|x| x.t_s).collect(),
+            r_m: s.iter().map(|x| x.r_m).collect(),
+            v_m_s: s.iter().map(|x| x.v_m_s).collect(),
+            a_m: s.iter().map(|x| x.a_m).collect(),
+            e: s.iter().map(|x| x.e).collect(),
+            energy_j_kg: s.iter().map(|x| x.energy_j_kg).collect(),
+            summary: SummaryState {
+                law: m.law.clone(),
+                final_t_s: m.final_t_s,
+                final_a_au: m.final_a_au,
+                final_e: m.final_e,
+                final_energy_km2_s2: m.final_energy_km2_s2,
+                initial_energy_km2_s2: m.initial_energy_km2_s2,
+                final_r_au: m.final_r_au,
+                stats: StatsState {
+                    accepted: m.stats.accepted,
+                    rejected: m.stats.rejected,
+                    failed: m.stats.failed,
+                    evaluations: m.stats.evaluations,
+                },
+            },
+        }
+    }
+}
+
+/// Every entry of a column finite, naming the first that is not (`name[i]`).
+fn finite_column(values: &[f64], name: String) -> Result<()> {
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(i) => Err(SailError::invalid(
+            format!("{name}[{i}]"),
+            "a finite number",
+            values[i],
+        )),
+    }
+}
+
+fn finite_vectors(values: &[Vec3], name: String) -> Result<()> {
+    match values.iter().position(|v| !v.iter().all(|c| c.is_finite())) {
+        None => Ok(()),
+        Some(i) => Err(SailError::invalid(
+            format!("{name}[{i}]"),
+            "a finite vector",
+            [values[i].x, values[i].y, values[i].z],
+        )),
+    }
+}
+
+impl SummaryState {
+    fn build(self, p: &str) -> Result<Summary> {
+        if self.law.is_empty() {
+            return Err(SailError::invalid(
+                field(p, "law"),
+                "the name of a steering law",
+                "an empty string",
+            ));
+        }
+        for (name, v) in [
+            ("final_t_s", self.final_t_s),
+            ("final_a_au", self.final_a_au),
+            ("final_energy_km2_s2", self.final_energy_km2_s2),
+            ("initial_energy_km2_s2", self.initial_energy_km2_s2),
+        ] {
+            crate::check::finite(&field(p, name), v)?;
+        }
+        crate::check::non_negative(&field(p, "final_e"), self.final_e, "")?;
+        crate::check::positive(&field(p, "final_r_au"), self.final_r_au, "AU")?;
+        let s = self.stats;
+        Ok(Summary {
+            law: self.law,
+            final_t_s: self.final_t_s,
+            final_a_au: self.final_a_au,
+            final_e: self.final_e,
+            final_energy_km2_s2: self.final_energy_km2_s2,
+            initial_energy_km2_s2: self.initial_energy_km2_s2,
+            final_r_au: self.final_r_au,
+            stats: Stats {
+                accepted: s.accepted,
+                rejected: s.rejected,
+                failed: s.failed,
+                evaluations: s.evaluations,
+            },
+        })
+    }
+}
+
+impl HeliocentricRecordState {
+    fn build(self, p: &str) -> Result<HeliocentricRecord> {
+        crate::check::mass(&field(p, "mass_kg"), self.mass_kg)?;
+        crate::check::positive(&field(p, "days"), self.days, "days")?;
+        let n = self.t_s.len();
+        if n == 0 {
+            return Err(SailError::invalid(
+                field(p, "t_s"),
+                "at least one sample",
+                0,
+            ));
+        }
+        for (name, len) in [
+            ("r_m", self.r_m.len()),
+            ("v_m_s", self.v_m_s.len()),
+            ("a_m", self.a_m.len()),
+            ("e", self.e.len()),
+            ("energy_j_kg", self.energy_j_kg.len()),
+        ] {
+            if len != n {
+                return Err(SailError::invalid(
+                    field(p, name),
+                    format!("one entry per sample ({n}, as in t_s)"),
+                    format!("{len} entries"),
+                ));
+            }
+        }
+        finite_column(&self.t_s, field(p, "t_s"))?;
+        finite_vectors(&self.r_m, field(p, "r_m"))?;
+        finite_vectors(&self.v_m_s, field(p, "v_m_s"))?;
+        finite_column(&self.a_m, field(p, "a_m"))?;
+        finite_column(&self.e, field(p, "e"))?;
+        finite_column(&self.energy_j_kg, field(p, "energy_j_kg"))?;
+        if self.t_s[0] < 0.0 {
+            return Err(SailError::invalid(
+                format!("{}[0]", field(p, "t_s")),
+                "a time ≥ 0 s (from the start)",
+                self.t_s[0],
+            ));
+        }
+        if let Some(i) = (1..n).find(|&i| self.t_s[i] <= self.t_s[i - 1]) {
+            return Err(SailError::invalid(
+                format!("{}[{i}]", field(p, "t_s")),
+                format!("a time after t_s[{}] = {} s", i - 1, self.t_s[i - 1]),
+                self.t_s[i],
+            ));
+        }
+        if let Some(i) = self.e.iter().position(|e| *e < 0.0) {
+            return Err(SailError::invalid(
+                format!("{}[{i}]", field(p, "e")),
+                "an eccentricity ≥ 0",
+                self.e[i],
+            ));
+        }
+        let summary = self.summary.build(&field(p, "summary"))?;
+        let samples = (0..n)
+            .map(|i| Sample {
+                t_s: self.t_s[i],
+                r_m: self.r_m[i],
+                v_m_s: self.v_m_s[i],
+                a_m: self.a_m[i],
+                e: self.e[i],
+                energy_j_kg: self.energy_j_kg[i],
+            })
+            .collect();
+        Ok(HeliocentricRecord {
+            run: HeliocentricRun { samples, summary },
+            mass_kg: self.mass_kg,
+            days: self.days,
+        })
+    }
+}
+
+serialize_through!(FlatPlate, FlatPlateState);
+serialize_through!(Nrlmsise00, Nrlmsise00State);
+serialize_through!(CentresOfPressure, CentresOfPressureState);
+serialize_through!(HeliocentricRecord, HeliocentricRecordState);

@@ -367,3 +367,235 @@ fn crafted_sail_optics_and_pressure_states_name_the_field() {
     .unwrap_err();
     assert!(err.to_string().contains("`rho`"), "{err}");
 }
+
+// ---------------------------------------------------------------------------------------------
+// plates, atmospheres, centres of pressure, heliocentric runs
+// ---------------------------------------------------------------------------------------------
+
+use sail_core::leo::msis::{Ap, MsisInput, Nrlmsise00};
+use sail_core::leo::{FlatPlate, FreeMolecular};
+use sail_core::mission::{self as mission, HeliocentricRecord};
+use sail_core::CentresOfPressure;
+
+fn plate() -> FlatPlate {
+    FlatPlate::new(
+        2e-4,
+        25.79,
+        FreeMolecular::new(0.7, 0.9, 1.0 / 30.0).unwrap(),
+    )
+    .unwrap()
+}
+
+fn centres() -> CentresOfPressure {
+    shapes::four_quadrant(100.0, 0.04)
+        .unwrap()
+        .centres_of_pressure()
+        .unwrap()
+}
+
+fn record() -> HeliocentricRecord {
+    let sail = Sail::new(shapes::four_quadrant(100.0, 0.04).unwrap(), film()).unwrap();
+    let days = 1.0 / 3.0;
+    let mut cfg = mission::HeliocentricConfig::new(80.0, days * mission::DAY_S);
+    cfg.sample_step_s = 0.1 * mission::DAY_S;
+    let law = std::sync::Arc::new(sail_core::steering::FlatSailMaxEnergy);
+    HeliocentricRecord {
+        run: mission::heliocentric_run(&sail, law, &cfg).unwrap(),
+        mass_kg: 80.0,
+        days,
+    }
+}
+
+/// The document of `json` with `edit` applied to its JSON value.
+fn edited(json: &str, edit: impl FnOnce(&mut Value)) -> String {
+    let mut v: Value = serde_json::from_str(json).unwrap();
+    edit(&mut v);
+    v.to_string()
+}
+
+#[test]
+fn plates_atmospheres_centres_and_runs_read_back_bit_for_bit() {
+    let p = plate();
+    let json = p.to_json().unwrap();
+    let back = FlatPlate::from_json(&json).unwrap();
+    assert_eq!(back, p);
+    let b = |x: &FlatPlate| {
+        [
+            x.a0,
+            x.area_to_mass,
+            x.gas.sigma_n,
+            x.gas.sigma_t,
+            x.gas.vb_over_v,
+        ]
+        .map(f64::to_bits)
+    };
+    assert_eq!(b(&back), b(&p));
+    assert_eq!(back.to_json().unwrap(), json);
+
+    let m = Nrlmsise00::new();
+    let json = m.to_json().unwrap();
+    let v: Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(v["type"], json!("nrlmsise00"));
+    assert_eq!(v["data"], json!({}));
+    let back = Nrlmsise00::from_json(&json).unwrap();
+    let input = MsisInput {
+        day_of_year: 172,
+        seconds_ut: 29_000.0,
+        altitude_m: 400e3,
+        latitude_rad: 1.0,
+        longitude_rad: -1.2,
+        f107_average: 150.0,
+        f107_previous_day: 150.0,
+        ap: Ap::Daily(4.0),
+        local_solar_time_h: None,
+    };
+    let (a, b) = (m.evaluate(&input).unwrap(), back.evaluate(&input).unwrap());
+    assert_eq!(a.density.to_bits(), b.density.to_bits());
+
+    let c = centres();
+    let json = c.to_json().unwrap();
+    let back = CentresOfPressure::from_json(&json).unwrap();
+    assert_eq!(back, c);
+    let cb = |x: &CentresOfPressure| {
+        x.r_l
+            .iter()
+            .chain(x.r_l_iso.iter())
+            .chain(x.r_k2.iter())
+            .chain(x.r_k3.iter())
+            .chain([
+                &x.residual_l,
+                &x.lambda_l,
+                &x.residual_l_iso,
+                &x.residual_k2,
+                &x.residual_k3,
+            ])
+            .map(|v| v.to_bits())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(cb(&back), cb(&c));
+    assert_eq!(back.to_json().unwrap(), json);
+
+    let r = record();
+    assert!(r.run.samples.len() > 2);
+    let json = r.to_json().unwrap();
+    let back = HeliocentricRecord::from_json(&json).unwrap();
+    assert_eq!(back, r);
+    let sb = |x: &HeliocentricRecord| {
+        x.run
+            .samples
+            .iter()
+            .flat_map(|s| {
+                [s.t_s, s.a_m, s.e, s.energy_j_kg]
+                    .into_iter()
+                    .chain(s.r_m.iter().copied())
+                    .chain(s.v_m_s.iter().copied())
+            })
+            .chain([x.mass_kg, x.days, x.run.summary.final_a_au])
+            .map(f64::to_bits)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(sb(&back), sb(&r));
+    assert_eq!(back.to_json().unwrap(), json);
+}
+
+#[test]
+fn crafted_plate_atmosphere_and_centre_states_name_the_field() {
+    let p = plate().to_json().unwrap();
+    for (key, bad, name) in [
+        ("a0", json!(-1.0), "a0"),
+        ("area_to_mass", json!(0.0), "area_to_mass"),
+        ("sigma_n", json!(1.5), "sigma_n"),
+        ("vb_over_v", json!("x"), "vb_over_v"),
+    ] {
+        names(
+            FlatPlate::from_json(&edited(&p, |v| v["data"][key] = bad)),
+            name,
+        );
+    }
+    names(
+        FlatPlate::from_json(&p.replace("2e-4", "NaN").replace("0.0002", "NaN")),
+        "a0",
+    );
+    names(
+        Nrlmsise00::from_json(&edited(&Nrlmsise00::new().to_json().unwrap(), |v| {
+            v["data"]["switches"] = json!([1, 1]);
+        })),
+        "switches",
+    );
+    let c = centres().to_json().unwrap();
+    for (key, bad, name) in [
+        ("residual_l", json!(-1e-3), "residual_l"),
+        ("rank_k2", json!(4), "rank_k2"),
+        ("rank_k3", json!(-1), "rank_k3"),
+        ("r_k2", json!([0.0, 1.0]), "r_k2"),
+        ("lambda_l", Value::Null, "lambda_l"),
+    ] {
+        names(
+            CentresOfPressure::from_json(&edited(&c, |v| v["data"][key] = bad)),
+            name,
+        );
+    }
+    names(
+        CentresOfPressure::from_json(
+            &edited(&c, |v| v["data"]["r_l"][1] = json!(12345.678)).replace("12345.678", "1e999"),
+        ),
+        "r_l[1]",
+    );
+}
+
+#[test]
+fn crafted_run_states_name_the_field() {
+    let r = record().to_json().unwrap();
+    let check = |edit: &dyn Fn(&mut Value), name: &str| {
+        names(HeliocentricRecord::from_json(&edited(&r, edit)), name);
+    };
+    check(
+        &|v| v["data"]["a_m"].as_array_mut().unwrap().truncate(1),
+        "a_m",
+    );
+    check(
+        &|v| {
+            v["data"]["r_m"]
+                .as_array_mut()
+                .unwrap()
+                .push(json!([1.0, 0.0, 0.0]))
+        },
+        "r_m",
+    );
+    check(
+        &|v| v["data"]["t_s"][2] = v["data"]["t_s"][1].clone(),
+        "t_s[2]",
+    );
+    check(&|v| v["data"]["t_s"][0] = json!(-1.0), "t_s[0]");
+    check(&|v| v["data"]["e"][1] = json!(-0.5), "e[1]");
+    check(&|v| v["data"]["mass_kg"] = json!(0.0), "mass_kg");
+    check(&|v| v["data"]["days"] = json!(-1.0), "days");
+    check(&|v| v["data"]["summary"]["law"] = json!(""), "summary.law");
+    check(
+        &|v| v["data"]["summary"]["final_e"] = json!(-1.0),
+        "summary.final_e",
+    );
+    check(
+        &|v| v["data"]["summary"]["stats"]["accepted"] = json!(1.5),
+        "summary.stats.accepted",
+    );
+    check(
+        &|v| {
+            for k in ["t_s", "r_m", "v_m_s", "a_m", "e", "energy_j_kg"] {
+                v["data"][k] = json!([]);
+            }
+        },
+        "t_s",
+    );
+    // a NaN token in a column, as Python's json writes it
+    let nan = edited(&r, |v| v["data"]["energy_j_kg"][1] = json!(12345.678));
+    names(
+        HeliocentricRecord::from_json(&nan.replace("12345.678", "NaN")),
+        "energy_j_kg[1]",
+    );
+    // another type's document
+    names(
+        HeliocentricRecord::from_json(&plate().to_json().unwrap()),
+        "type",
+    );
+}

@@ -48,14 +48,13 @@ fn steering_law(
 /// The result of a heliocentric run: the time series on the output grid and a summary.
 #[pyclass(module = "solarsail._native", name = "HeliocentricRun", frozen)]
 pub struct HeliocentricRun {
-    inner: prop::HeliocentricRun,
-    mass_kg: f64,
-    days: f64,
+    /// The run with the mass and the days it was asked for (its summary repeats them).
+    record: prop::HeliocentricRecord,
 }
 
 impl HeliocentricRun {
     fn column<'py>(&self, py: Python<'py>, f: impl Fn(&prop::Sample) -> f64) -> Bound<'py, PyAny> {
-        Array1::from_iter(self.inner.samples.iter().map(f))
+        Array1::from_iter(self.record.run.samples.iter().map(f))
             .into_pyarray(py)
             .into_any()
     }
@@ -65,7 +64,7 @@ impl HeliocentricRun {
         py: Python<'py>,
         f: impl Fn(&prop::Sample) -> Vec3,
     ) -> Bound<'py, PyAny> {
-        let s = &self.inner.samples;
+        let s = &self.record.run.samples;
         Array2::from_shape_fn((s.len(), 3), |(i, j)| f(&s[i])[j])
             .into_pyarray(py)
             .into_any()
@@ -113,14 +112,14 @@ impl HeliocentricRun {
     /// The steering law's name.
     #[getter]
     fn law(&self) -> String {
-        self.inner.summary.law.clone()
+        self.record.run.summary.law.clone()
     }
 
     /// RunSummary: final_a_au, final_e, final_energy_km2_s2, initial_energy_km2_s2, final_r_au,
     /// final_t_s, law, mass_kg, days, steps_accepted, steps_rejected, rhs_evaluations.
     #[getter]
     fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let s = &self.inner.summary;
+        let s = &self.record.run.summary;
         let d = PyDict::new(py);
         d.set_item("final_a_au", s.final_a_au)?;
         d.set_item("final_e", s.final_e)?;
@@ -129,25 +128,39 @@ impl HeliocentricRun {
         d.set_item("final_r_au", s.final_r_au)?;
         d.set_item("final_t_s", s.final_t_s)?;
         d.set_item("law", &s.law)?;
-        d.set_item("mass_kg", self.mass_kg)?;
-        d.set_item("days", self.days)?;
+        d.set_item("mass_kg", self.record.mass_kg)?;
+        d.set_item("days", self.record.days)?;
         d.set_item("steps_accepted", s.stats.accepted)?;
         d.set_item("steps_rejected", s.stats.rejected)?;
         d.set_item("rhs_evaluations", s.stats.evaluations)?;
         crate::results::record(py, "RunSummary", &d)
     }
 
+    /// Pickle support: the core's JSON document of the run (samples, summary, mass and days).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        crate::pickle::reduce(slf.as_any(), slf.get().record.to_json().py()?)
+    }
+
+    /// Rebuilds the run (samples, summary, mass and days) from the state of `__reduce__`, checked by the core.
+    #[staticmethod]
+    fn _from_state(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let text = crate::pickle::state_text(state)?;
+        Ok(HeliocentricRun {
+            record: prop::HeliocentricRecord::from_json(&text).py()?,
+        })
+    }
+
     fn __len__(&self) -> usize {
-        self.inner.samples.len()
+        self.record.run.samples.len()
     }
 
     fn __repr__(&self) -> String {
-        let s = &self.inner.summary;
+        let s = &self.record.run.summary;
         format!(
             "HeliocentricRun(law={:?}, samples={}, final_a_au={:.6}, final_e={:.6}, \
              final_energy_km2_s2={:.6})",
             s.law,
-            self.inner.samples.len(),
+            self.record.run.samples.len(),
             s.final_a_au,
             s.final_e,
             s.final_energy_km2_s2
@@ -220,9 +233,7 @@ fn heliocentric_run(
         })
         .py()?;
     Ok(HeliocentricRun {
-        inner: run,
-        mass_kg,
-        days,
+        record: prop::HeliocentricRecord { run, mass_kg, days },
     })
 }
 

@@ -456,6 +456,20 @@ impl CentresOfPressure {
     fn rank_k3(&self) -> usize {
         self.inner.rank_k3
     }
+
+    /// Pickle support: the core's JSON document of the centres and their fits.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        crate::pickle::reduce(slf.as_any(), slf.get().inner.to_json().py()?)
+    }
+
+    /// Rebuilds the centres and their fits from the state of `__reduce__`, checked by the core.
+    #[staticmethod]
+    fn _from_state(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let text = crate::pickle::state_text(state)?;
+        Ok(CentresOfPressure {
+            inner: core::CentresOfPressure::from_json(&text).py()?,
+        })
+    }
     fn __repr__(&self) -> String {
         let c = &self.inner;
         format!(

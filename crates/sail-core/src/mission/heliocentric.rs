@@ -110,6 +110,20 @@ pub struct HeliocentricRun {
     pub summary: Summary,
 }
 
+/// A finished run with the two inputs its summary repeats, as a caller keeps it (the Python
+/// `HeliocentricRun`); its JSON document is [`HeliocentricRecord::to_json`] (see
+/// [`crate::state`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeliocentricRecord {
+    /// The run.
+    pub run: HeliocentricRun,
+    /// The sail mass the run was made with, kg.
+    pub mass_kg: f64,
+    /// The length of the run as it was asked for, days (the duration is `days` ×
+    /// [`DAY_S`]; kept as given, since the product does not always divide back to it).
+    pub days: f64,
+}
+
 fn sample(t_s: f64, y: &[f64], mu: f64) -> Result<Sample> {
     // a and e are invariants of the state: no element angles are needed for a sample
     let s = OrbitState::from_slice(y)?;

@@ -10,7 +10,8 @@ pub mod sail_force;
 
 pub use ephemeris::{CircularSun, LowPrecisionSun, SunAtOrigin, SunEphemeris};
 pub use heliocentric::{
-    heliocentric_run, HeliocentricConfig, HeliocentricRun, Sample, Summary, DAY_S, MU_SUN_M3_S2,
+    heliocentric_run, HeliocentricConfig, HeliocentricRecord, HeliocentricRun, Sample, Summary,
+    DAY_S, MU_SUN_M3_S2,
 };
 pub use leo::{AtmosphereModel, FlatPlateLeo, J2Gravity, NoAtmosphere, PlateEvaluation, Shadow};
 pub use sail_force::SailForce;

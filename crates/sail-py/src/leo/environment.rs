@@ -287,6 +287,20 @@ impl Nrlmsise00 {
         crate::results::record(py, "Nrlmsise00Output", &d)
     }
 
+    /// Pickle support: the core's JSON document of the model (it has no parameters).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        crate::pickle::reduce(slf.as_any(), slf.get().inner.to_json().py()?)
+    }
+
+    /// Rebuilds the model (it has no parameters) from the state of `__reduce__`, checked by the core.
+    #[staticmethod]
+    fn _from_state(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let text = crate::pickle::state_text(state)?;
+        Ok(Nrlmsise00 {
+            inner: l::msis::Nrlmsise00::from_json(&text).py()?,
+        })
+    }
+
     fn __repr__(&self) -> String {
         "Nrlmsise00()".to_string()
     }

@@ -141,6 +141,20 @@ impl FlatPlate {
             .vectors(py))
     }
 
+    /// Pickle support: the core's JSON document of the plate.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        crate::pickle::reduce(slf.as_any(), slf.get().inner.to_json().py()?)
+    }
+
+    /// Rebuilds the plate from the state of `__reduce__`, checked by the core.
+    #[staticmethod]
+    fn _from_state(state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let text = crate::pickle::state_text(state)?;
+        Ok(FlatPlate {
+            inner: l::FlatPlate::from_json(&text).py()?,
+        })
+    }
+
     fn __repr__(&self) -> String {
         let p = &self.inner;
         format!(
