@@ -31,6 +31,7 @@ from __future__ import annotations
 import ast
 import inspect
 import io
+import json
 import math
 import os
 import pickle
@@ -215,21 +216,108 @@ def crafted_file(kind: str) -> str:
 
 
 def rebuild(obj: Any, ops: list) -> Any:
-    """``obj``'s pickle (its ``__reduce__``) with the fields changed by ``ops`` (``("set", path,
-    value)`` or ``("del", path)``, a path of keys and indices into the reduce arguments), then
-    called as unpickling would."""
+    """``obj``'s pickle with its state changed by ``ops``, then called as unpickling would.
+
+    A pickle is ``(Class._from_state, (state,))`` with ``state`` the core's JSON document
+    ``{"schema_version": 1, "type": ..., "data": {...}}``. The document is parsed, changed and
+    written again (``json.dumps``: NaN and infinities as the tokens ``NaN`` and ``Infinity``,
+    huge ints in full, numpy values as lists and numbers, other objects as their repr). Ops:
+
+    * ``("set", path, value)``, ``("del", path)``: ``path`` is a tuple of keys and indices into
+      the document (``("data", "regions", 0, "facets", "areas")``);
+    * ``("leaf", k, value)``: the k-th leaf (number, string, bool or null, in document order;
+      k modulo their count) set to ``value``;
+    * ``("resize", k, n)``: the k-th array (document order, modulo) cut or extended (its last
+      entry repeated) to length n — arrays that must match no longer do;
+    * ``("drop", k)``: the k-th field of an object (document order, modulo) deleted;
+    * ``("text", raw)``: the whole state replaced by ``raw`` (garbage text, bytes, another type).
+    """
     fn, args = obj.__reduce__()[:2]
-    args = _deep_copy(args)
+    (state,) = args
+    doc: Any = json.loads(state)
+    raw: Any = None
     for op in ops:
-        path = op[1]
-        holder = args
-        for key in path[:-1]:
-            holder = holder[key]
-        if op[0] == "set":
-            holder[path[-1]] = op[2]
+        kind = op[0]
+        if kind == "text":
+            raw = op[1]
+            continue
+        if kind in ("set", "del"):
+            path = tuple(op[1])
+            if not path:
+                if kind == "set":
+                    doc = _deep_copy(op[2])
+                continue
+            holder = doc
+            for key in path[:-1]:
+                holder = holder[key]
+            if kind == "set":
+                if isinstance(holder, list) and path[-1] == len(holder):
+                    holder.append(op[2])
+                else:
+                    holder[path[-1]] = _deep_copy(op[2])
+            else:
+                del holder[path[-1]]
+            continue
+        if kind == "leaf":
+            leaves = [p for p in _json_paths(doc) if not isinstance(_at(doc, p), (dict, list))]
+            if leaves:
+                p = leaves[op[1] % len(leaves)]
+                _at(doc, p[:-1])[p[-1]] = _deep_copy(op[2])
+        elif kind == "resize":
+            arrays = [p for p in _json_paths(doc) if isinstance(_at(doc, p), list)]
+            if arrays:
+                a = _at(doc, arrays[op[1] % len(arrays)])
+                n = op[2]
+                if len(a) > n:
+                    del a[n:]
+                elif a:
+                    a.extend(_deep_copy(a[-1]) for _ in range(n - len(a)))
+        elif kind == "drop":
+            fields = [p for p in _json_paths(doc) if p and isinstance(_at(doc, p[:-1]), dict)]
+            if fields:
+                p = fields[op[1] % len(fields)]
+                del _at(doc, p[:-1])[p[-1]]
         else:
-            del holder[path[-1]]
-    return fn(*args)
+            raise ValueError(f"unknown state op {op!r}")
+    return fn(raw if raw is not None else json.dumps(doc, default=_jsonable))
+
+
+def _at(doc: Any, path: tuple) -> Any:
+    for key in path:
+        doc = doc[key]
+    return doc
+
+
+def _json_paths(doc: Any, prefix: tuple = ()) -> list:
+    """Every path into a JSON value (the root first, then in document order)."""
+    out = [prefix]
+    if isinstance(doc, dict):
+        for k, v in doc.items():
+            out += _json_paths(v, prefix + (k,))
+    elif isinstance(doc, list):
+        for i, v in enumerate(doc):
+            out += _json_paths(v, prefix + (i,))
+    return out
+
+
+def _jsonable(x: Any) -> Any:
+    """What ``json.dumps`` writes for a value it does not know."""
+    if isinstance(x, np.ndarray):
+        return x.tolist()
+    if isinstance(x, np.generic):
+        return x.item() if not isinstance(x, np.complexfloating) else [x.real.item(), x.imag.item()]
+    if isinstance(x, complex):
+        return [x.real, x.imag]
+    if isinstance(x, bytes):
+        return x.decode("latin-1")
+    if isinstance(x, tuple):
+        return list(x)
+    return repr(x)
+
+
+def state_of(obj: Any) -> Any:
+    """The JSON document of ``obj``'s pickle, parsed (to look at a state)."""
+    return json.loads(obj.__reduce__()[1][0])
 
 
 def _deep_copy(x: Any) -> Any:
@@ -375,6 +463,7 @@ HELPERS = {
     "selftest_raise": selftest_raise,
     "rebuild": rebuild,
     "reduce_of": reduce_of,
+    "state_of": state_of,
     "roundtrip_snapshot": roundtrip_snapshot,
     "negated": negated,
     "attribute": attribute,
@@ -412,6 +501,41 @@ def _stub_params() -> dict:
     return out
 
 
+# the keys of every pickle state (a JSON document), and the fields of each class's "data": a
+# message of a refused state names the field as a path into "data" (`regions[0].facets.areas[3]`,
+# `summary.stats.accepted`), one of the document's keys, or `state` (not such a document)
+DOCUMENT_KEYS = ("schema_version", "type", "data")
+PICKLE_FIELDS = {
+    "SailTensors": ["j1", "j2", "j3", "k2", "k3", "l", "reference_point", "regions"],
+    "Sail": ["parts", "pressure"],
+    "SolarPressure": ["kind", "p_1au_n_m2"],
+    "Nrlmsise00": [],
+    "CentresOfPressure": ["r_l", "residual_l", "r_l_iso", "lambda_l", "residual_l_iso", "r_k2", "residual_k2", "rank_k2",
+                          "r_k3", "residual_k3", "rank_k3"],
+    "HeliocentricRun": ["mass_kg", "days", "t_s", "r_m", "v_m_s", "a_m", "e", "energy_j_kg", "summary"],
+}
+
+
+def pickle_fields(cls: str) -> list:
+    """The fields of the "data" of ``cls``'s pickle state (a class whose state is its
+    constructor's arguments, Optics or FlatPlate, has their names)."""
+    global _PARAMS
+    if _PARAMS is None:
+        _PARAMS = _stub_params()
+    return list(PICKLE_FIELDS.get(cls, _PARAMS.get(cls, [])))
+
+
+def _crafted_keys(args: tuple) -> list:
+    """The keys a crafted state's ops write (a message may name a field the state added)."""
+    if len(args) < 2 or not isinstance(args[1], (list, tuple)):
+        return []
+    out = []
+    for op in args[1]:
+        if isinstance(op, (list, tuple)) and len(op) >= 2 and op[0] in ("set", "del") and isinstance(op[1], (list, tuple)):
+            out += [k for k in op[1] if isinstance(k, str)]
+    return out
+
+
 def param_names(target: str) -> list:
     """The parameter names a message of a call of ``target`` may name."""
     global _PARAMS
@@ -422,15 +546,7 @@ def param_names(target: str) -> list:
     if target in _PARAMS:
         return _PARAMS[target]
     if target.startswith("pickle:"):
-        cls = target.split(":", 1)[1]
-        if cls == "SailTensors":
-            return ["state", "regions", "j1", "j2", "j3", "k2", "k3", "l", "reference_point", "kind",
-                    "axis", "half_angle", "normals", "facets", "areas", "centroids", "exact"]
-        if cls == "Sail":
-            return _PARAMS["Sail.from_parts"]
-        if cls == "SolarPressure":
-            return _PARAMS["SolarPressure.point_source"]
-        return _PARAMS.get(cls, [])
+        return ["state"] + list(DOCUMENT_KEYS) + pickle_fields(target.split(":", 1)[1])
     obj = getattr(ss, target.split(".")[0], None)
     if obj is not None and target in ("sun_direction", "parametric_tensors"):
         return list(inspect.signature(obj).parameters)
@@ -494,6 +610,8 @@ def judge_exception(target: str, exc: BaseException, args: tuple, kwargs: dict, 
     if isinstance(exc, ValueError):
         if isinstance(exc, ss.SolarsailError):
             names = param_names(target)
+            if target.startswith("pickle:"):
+                names = names + _crafted_keys(args)
             if isinstance(exc, (ss.ModelValidityError, ss.MeshFileError)):
                 ok = _named(msg, names, bare=True) or _mentions_path(msg, args, kwargs)
             else:

@@ -231,55 +231,114 @@ def _facet_base():
     return call("SailTensors.from_mesh", MESH_V, MESH_T)
 
 
+# A pickle state is the core's JSON document {"schema_version": 1, "type": ..., "data": {...}};
+# the ops of fuzz_harness.rebuild change it: at a named path (the tables below), at the k-th
+# leaf, array or field of any document (GENERIC_STATE_OPS), or the whole text (GARBAGE_STATES).
+D = ("data",)
+FACETS = D + ("regions", 0, "facets")
+NORMALS = D + ("regions", 0, "normals")
+HUGE_JSON = 10**400  # written in full: a number no f64 holds
+JSON_BAD = [NAN, INF, -INF, HUGE_JSON, -HUGE_JSON, -1.0, 0.0, -0.0, 5e-324, 1e308, -1e308, 2**64, -1, 1.5, "x", "", "NaN",
+            None, True, False, [], {}, [1.0, 2.0], [[NAN, 0.0, 0.0]], [None], {"kind": "bogus"}]
+
 STATE_OPS_TENSOR = [
-    [("set", (0, "j1"), np.array([NAN, 0.0, 0.0]))],
-    [("set", (0, "j2"), np.full((3, 3), INF))],
-    [("set", (0, "j3"), np.zeros((3, 3)))],
-    [("set", (0, "l"), "x")],
-    [("set", (0, "reference_point"), np.array([NAN, 0.0, 0.0]))],
-    [("set", (0, "regions"), None)],
-    [("set", (0, "regions"), [])],
-    [("set", (0, "regions"), [1, 2])],
-    [("del", (0, "j1"))],
-    [("del", (0, "regions"))],
-    [("set", (0, "k3"), np.full((3, 3, 3), 1e308))],
+    [("set", D + ("j1",), np.array([NAN, 0.0, 0.0]))],
+    [("set", D + ("j1",), [0.0, 0.0, HUGE_JSON])],
+    [("set", D + ("j2",), np.full(9, INF))],
+    [("set", D + ("j2",), np.ones(8))],
+    [("set", D + ("j3",), np.zeros((3, 3)))],
+    [("set", D + ("l",), "x")],
+    [("set", D + ("reference_point",), np.array([NAN, 0.0, 0.0]))],
+    [("set", D + ("regions",), None)],
+    [("set", D + ("regions",), [])],
+    [("set", D + ("regions",), [1, 2])],
+    [("del", D + ("j1",))],
+    [("del", D + ("regions",))],
+    [("set", D + ("k3",), np.full((3, 3, 3), 1e308))],
+    [("set", D + ("bogus",), 1.0)],
 ]
 STATE_OPS_FACETS = [
-    [("set", (0, "regions", 0, "facets", "areas"), np.array([NAN, 0.5, 0.5]))],
-    [("set", (0, "regions", 0, "facets", "areas"), np.array([-1.0, 0.5, 0.5]))],
-    [("set", (0, "regions", 0, "facets", "areas"), np.array([0.5]))],
-    [("set", (0, "regions", 0, "facets", "areas"), np.array([]))],
-    [("set", (0, "regions", 0, "facets", "normals"), np.zeros((3, 3)))],
-    [("set", (0, "regions", 0, "facets", "normals"), np.full((3, 3), NAN))],
-    [("set", (0, "regions", 0, "facets", "normals"), np.ones((1, 3)))],
-    [("set", (0, "regions", 0, "facets", "centroids"), np.full((5, 3), 1.0))],
-    [("set", (0, "regions", 0, "facets", "centroids"), np.full((3, 3), INF))],
-    [("set", (0, "regions", 0, "facets", "exact"), "yes")],
-    [("set", (0, "regions", 0, "facets"), "x")],
-    [("set", (0, "regions", 0, "normals"), np.zeros((0, 3)))],
-    [("set", (0, "regions", 0, "normals"), np.full((2, 3), NAN))],
-    [("set", (0, "regions", 0, "kind"), "bogus")],
-    [("del", (0, "regions", 0, "facets"))],
+    [("set", FACETS + ("areas", 0), NAN)],
+    [("set", FACETS + ("areas", 0), -1.0)],
+    [("set", FACETS + ("areas", 0), HUGE_JSON)],
+    [("set", FACETS + ("areas",), [0.5])],
+    [("set", FACETS + ("areas",), [])],
+    [("set", FACETS + ("areas",), [0.5, 0.5, 0.5, 0.5])],
+    [("set", FACETS + ("normals",), np.zeros((3, 3)))],
+    [("set", FACETS + ("normals",), np.full((3, 3), NAN))],
+    [("set", FACETS + ("normals",), np.ones((1, 3)))],
+    [("set", FACETS + ("normals", 0), [0.0, 0.0, 2.0])],
+    [("set", FACETS + ("centroids",), np.full((5, 3), 1.0))],
+    [("set", FACETS + ("centroids",), np.full((3, 3), INF))],
+    [("set", FACETS + ("exact",), "yes")],
+    [("set", D + ("regions", 0, "facets"), "x")],
+    [("set", NORMALS + ("normals",), np.zeros((0, 3)))],
+    [("set", NORMALS + ("normals",), np.full((2, 3), NAN))],
+    [("set", NORMALS + ("bound_half_angle",), -1.0)],
+    [("set", NORMALS + ("bound_axis",), [0.0, 0.0, -1.0])],
+    [("del", NORMALS + ("bound_axis",))],
+    [("set", NORMALS + ("kind",), "bogus")],
+    [("set", NORMALS + ("kind",), "cone")],
+    [("del", D + ("regions", 0, "facets"))],
 ]
 STATE_OPS_CONE = [
-    [("set", (0, "regions", 0, "half_angle"), NAN)],
-    [("set", (0, "regions", 0, "half_angle"), -1.0)],
-    [("set", (0, "regions", 0, "half_angle"), 10.0)],
-    [("set", (0, "regions", 0, "half_angle"), INF)],
-    [("set", (0, "regions", 0, "axis"), np.zeros(3))],
-    [("set", (0, "regions", 0, "axis"), np.array([NAN, 0.0, 1.0]))],
-    [("set", (0, "regions", 0, "axis"), np.ones(4))],
-    [("set", (0, "regions", 0, "kind"), "finite")],
-    [("set", (0, "regions", 0, "kind"), 3)],
-    [("set", (0, "regions", 0, "facets"), {"normals": np.ones((1, 3)), "areas": np.ones(1), "centroids": np.ones((1, 3)), "exact": True})],
+    [("set", NORMALS + ("half_angle",), NAN)],
+    [("set", NORMALS + ("half_angle",), -1.0)],
+    [("set", NORMALS + ("half_angle",), 10.0)],
+    [("set", NORMALS + ("half_angle",), INF)],
+    [("set", NORMALS + ("axis",), np.zeros(3))],
+    [("set", NORMALS + ("axis",), np.array([NAN, 0.0, 1.0]))],
+    [("set", NORMALS + ("axis",), np.ones(4))],
+    [("set", NORMALS + ("kind",), "finite")],
+    [("set", NORMALS + ("kind",), 3)],
+    [("set", D + ("regions", 0, "facets"), {"normals": [[1.0, 1.0, 1.0]], "areas": [1.0], "centroids": [[1.0, 1.0, 1.0]], "exact": True})],
 ]
+STATE_OPS_ENVELOPE = [
+    [("set", ("schema_version",), 2)],
+    [("set", ("schema_version",), "1")],
+    [("set", ("schema_version",), -1)],
+    [("del", ("schema_version",))],
+    [("set", ("type",), "sail")],
+    [("set", ("type",), "optics")],
+    [("set", ("type",), None)],
+    [("del", ("data",))],
+    [("set", ("data",), [])],
+    [("set", ("data",), None)],
+    [("set", ("bogus",), 1)],
+    [("set", (), [1, 2])],
+    [("set", (), "state")],
+]
+GARBAGE_STATES = [[("text", t)] for t in ["", "garbage", "{", "[1, 2]", "{}", "null", "1e999", "NaN", '{"schema_version": 1}',
+                                          b"\xff\xfe", b"", "\x00", "{" * 10_000, 3.0, None, ["x"]]]
+GENERIC_STATE_OPS = st.one_of(
+    st.builds(lambda k, x: [("leaf", k, x)], st.integers(0, 10**4), st.sampled_from(JSON_BAD)),
+    st.builds(lambda k, n: [("resize", k, n)], st.integers(0, 10**4), st.sampled_from([0, 1, 2, 4, 7])),
+    st.builds(lambda k: [("drop", k)], st.integers(0, 10**4)),
+    st.builds(lambda k, j, x, y: [("leaf", k, x), ("leaf", j, y)], st.integers(0, 10**4), st.integers(0, 10**4),
+              st.sampled_from(JSON_BAD), st.sampled_from(JSON_BAD)),
+    st.sampled_from(STATE_OPS_ENVELOPE + GARBAGE_STATES),
+)
+
+
+def _cone_base():
+    return call("SailTensors.circular_billowed", 5.0, 0.2)
+
+
+def _facet_base():
+    return call("SailTensors.from_mesh", MESH_V, MESH_T)
 
 
 def crafted_tensors_state() -> st.SearchStrategy:
     return st.one_of(
         st.builds(lambda ops: (_facet_base(), ops), st.sampled_from(STATE_OPS_TENSOR + STATE_OPS_FACETS)),
         st.builds(lambda ops: (_cone_base(), ops), st.sampled_from(STATE_OPS_TENSOR + STATE_OPS_CONE)),
+        st.builds(lambda b, ops: (b, ops), st.sampled_from([_facet_base(), _cone_base()]), GENERIC_STATE_OPS),
     )
+
+
+def crafted_state(target: str, bases: st.SearchStrategy, ops: st.SearchStrategy) -> st.SearchStrategy:
+    """(recipe, False) of ``pickle:Class`` from a base object and ops: targeted or generic."""
+    return st.builds(lambda b, o: (call(target, b, o), False), bases, st.one_of(ops, GENERIC_STATE_OPS))
 
 
 # --------------------------------------------------------------------------------------------
@@ -436,16 +495,54 @@ def _probe(t: tuple, how: str) -> tuple:
 entry("pickle:SailTensors", custom=st.builds(
     lambda bo, how: (_probe(call("pickle:SailTensors", bo[0], bo[1]), how), False),
     crafted_tensors_state(), st.sampled_from(["alone", "is_lit", "facet_sum", "unchecked"])), must_succeed=False)
-entry("pickle:Optics", custom=st.builds(
-    lambda i, x: (call("pickle:Optics", call("Optics", 0.9, 1.0, 0.8, 0.5, 0.05, 0.3), [("set", (i,), x)]), False),
-    st.integers(0, 5), bad_real), must_succeed=False)
-entry("pickle:SolarPressure", custom=st.builds(
-    lambda k, x: (call("pickle:SolarPressure", call(f"SolarPressure.{k}"), [("set", (0,), x)]), False),
-    st.sampled_from(["point_source", "finite_disk"]), bad_real), must_succeed=False)
-entry("pickle:Sail", custom=st.builds(
-    lambda x: (call("pickle:Sail", STUDY_SAIL, [("set", (0,), x)]), False),
-    st.sampled_from([[], None, [(1, 2)], [()], "x", [[call("SailTensors.flat_plate", 1.0)]],
-                     [(call("Optics.ideal"), call("SailTensors.flat_plate", 1.0))]])), must_succeed=False)
+OPTICS_FIELDS = ["rho", "s", "b_front", "b_back", "eps_front", "eps_back"]
+entry("pickle:Optics", custom=crafted_state(
+    "pickle:Optics", st.just(call("Optics", 0.9, 1.0, 0.8, 0.5, 0.05, 0.3)),
+    st.builds(lambda f, x: [("set", D + (f,), x)], st.sampled_from(OPTICS_FIELDS), bad_real)), must_succeed=False)
+entry("pickle:SolarPressure", custom=crafted_state(
+    "pickle:SolarPressure", st.sampled_from([call("SolarPressure.point_source"), call("SolarPressure.finite_disk")]),
+    st.one_of(st.builds(lambda x: [("set", D + ("p_1au_n_m2",), x)], bad_real),
+              st.builds(lambda x: [("set", D + ("kind",), x)], bad_choice))), must_succeed=False)
+PART0 = D + ("parts", 0)
+entry("pickle:Sail", custom=crafted_state(
+    "pickle:Sail", st.just(STUDY_SAIL),
+    st.one_of(st.builds(lambda x: [("set", D + ("parts",), x)], st.sampled_from([[], None, [[1, 2]], [[]], "x", [{}], [{"tensors": {}}]])),
+              st.builds(lambda f, x: [("set", PART0 + ("optics", f), x)], st.sampled_from(OPTICS_FIELDS), st.sampled_from(JSON_BAD)),
+              st.builds(lambda ops: [(op[0], PART0 + ("tensors",) + tuple(op[1][1:])) + tuple(op[2:]) for op in ops],
+                        st.sampled_from(STATE_OPS_TENSOR)),
+              st.builds(lambda x: [("set", D + ("pressure", "p_1au_n_m2"), x)], st.sampled_from(JSON_BAD)),
+              st.just([("set", D + ("parts", 1), {"tensors": {}, "optics": {}})]))), must_succeed=False)
+PLATE_FIELDS = ["a0", "area_to_mass", "sigma_n", "sigma_t", "vb_over_v"]
+entry("pickle:FlatPlate", custom=crafted_state(
+    "pickle:FlatPlate", st.sampled_from([call("FlatPlate", 2e-4, 25.79), call("FlatPlate", 1e-5, 2.0, 0.3, 1.0, 0.0)]),
+    st.builds(lambda f, x: [("set", D + (f,), x)], st.sampled_from(PLATE_FIELDS), st.one_of(bad_real, st.sampled_from(JSON_BAD)))),
+    must_succeed=False)
+entry("pickle:Nrlmsise00", custom=crafted_state(
+    "pickle:Nrlmsise00", st.just(call("Nrlmsise00")),
+    st.sampled_from([[("set", D + ("switches",), [1] * 24)], [("set", D + ("f107",), 150.0)], [("set", D, [])]])),
+    must_succeed=False)
+CENTRE_FIELDS = ["r_l", "residual_l", "r_l_iso", "lambda_l", "residual_l_iso", "r_k2", "residual_k2", "rank_k2", "r_k3", "residual_k3",
+                 "rank_k3"]
+entry("pickle:CentresOfPressure", custom=crafted_state(
+    "pickle:CentresOfPressure", good_tensors.map(lambda t: call("SailTensors.centres_of_pressure", recv=t)),
+    st.builds(lambda f, x: [("set", D + (f,), x)], st.sampled_from(CENTRE_FIELDS),
+              st.one_of(st.sampled_from(JSON_BAD), st.sampled_from([4, 2**64, -0.5, [NAN, 0.0, 0.0], [1.0, 2.0, 3.0, 4.0]])))),
+    must_succeed=False)
+RUN_COLUMNS = ["t_s", "r_m", "v_m_s", "a_m", "e", "energy_j_kg"]
+SHORT_RUN = call("heliocentric_run", STUDY_SAIL, mass_kg=80.0, days=0.5, law="flat_sail", sample_days=0.1)
+entry("pickle:HeliocentricRun", custom=crafted_state(
+    "pickle:HeliocentricRun", st.just(SHORT_RUN),
+    st.one_of(st.builds(lambda c, i, x: [("set", D + (c, i), x)], st.sampled_from(RUN_COLUMNS), st.integers(0, 5), st.sampled_from(JSON_BAD)),
+              st.builds(lambda c, n: [("set", D + (c,), [[1.0, 0.0, 0.0] if c in ("r_m", "v_m_s") else 0.0] * n)],
+                        st.sampled_from(RUN_COLUMNS), st.sampled_from([0, 1, 3, 9])),
+              st.builds(lambda f, x: [("set", D + (f,), x)], st.sampled_from(["mass_kg", "days"]), st.one_of(bad_real, st.sampled_from(JSON_BAD))),
+              st.builds(lambda f, x: [("set", D + ("summary", f), x)],
+                        st.sampled_from(["law", "final_t_s", "final_a_au", "final_e", "final_energy_km2_s2", "initial_energy_km2_s2",
+                                         "final_r_au", "stats"]), st.sampled_from(JSON_BAD)),
+              st.builds(lambda f, x: [("set", D + ("summary", "stats", f), x)], st.sampled_from(["accepted", "rejected", "failed", "evaluations"]),
+                        st.sampled_from([-1, 1.5, 2**64, None, "3"])),
+              st.just([("set", D + ("t_s", 2), 0.0)]))),
+    must_succeed=False, weight=0.5)
 
 # --- tensors: methods
 entry("SailTensors.about", V("point", -100, 100), recv=tensors)

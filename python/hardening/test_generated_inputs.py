@@ -279,23 +279,66 @@ def test_from_arrays_of_negated_tensors_is_refused(pool):
     assert_refused(o, *names)
 
 
-FACETS = (0, "regions", 0, "facets")
+FACETS = ("data", "regions", 0, "facets")
+CONE = ("data", "regions", 0, "normals")
+TRIANGLE = call("SailTensors.from_mesh", [[0, 0, 0], [1, 0, 0], [0, 1, 0.2]], [[0, 1, 2]])
+SHORT_RUN = call("heliocentric_run", STUDY_SAIL, mass_kg=80.0, days=0.5, law="flat_sail", sample_days=0.1)
 
 
 @pytest.mark.parametrize(
-    "base, ops",
+    "cls, base, ops, field",
     [
-        pytest.param(call("SailTensors.from_mesh", [[0, 0, 0], [1, 0, 0], [0, 1, 0.2]], [[0, 1, 2]]),
-                     [("set", FACETS + ("areas",), np.array([float("nan")]))], id="nan-facet-area"),
-        pytest.param(call("SailTensors.from_mesh", [[0, 0, 0], [1, 0, 0], [0, 1, 0.2]], [[0, 1, 2]]),
-                     [("set", FACETS + ("areas",), np.array([0.5, 0.5, 0.5]))], id="mismatched-facet-arrays"),
-        pytest.param(call("SailTensors.circular_billowed", 5.0, 0.2),
-                     [("set", (0, "regions", 0, "half_angle"), float("nan"))], id="nan-cone-half-angle"),
+        # a NaN is written as the token NaN (Python's json); the core reads no NaN from a state
+        pytest.param("SailTensors", TRIANGLE, [("set", FACETS + ("areas", 0), float("nan"))], "regions[0].facets.areas[0]",
+                     id="nan-facet-area"),
+        pytest.param("SailTensors", TRIANGLE, [("set", FACETS + ("areas", 0), 10**400)], "regions[0].facets.areas[0]",
+                     id="huge-facet-area"),
+        pytest.param("SailTensors", TRIANGLE, [("set", FACETS + ("areas", 0), -1.0)], "regions[0].facets.areas[0]",
+                     id="negative-facet-area"),
+        pytest.param("SailTensors", TRIANGLE, [("set", FACETS + ("areas",), [0.5, 0.5, 0.5])], "regions[0].facets",
+                     id="mismatched-facet-arrays"),
+        pytest.param("SailTensors", call("SailTensors.circular_billowed", 5.0, 0.2), [("set", CONE + ("half_angle",), float("nan"))],
+                     "regions[0].normals.half_angle", id="nan-cone-half-angle"),
+        pytest.param("SailTensors", call("SailTensors.circular_billowed", 5.0, 0.2), [("set", CONE + ("half_angle",), 2.0)],
+                     "regions[0].normals.half_angle", id="wide-cone-half-angle"),
+        pytest.param("SailTensors", TRIANGLE, [("set", ("schema_version",), 2)], "schema_version", id="another-schema"),
+        pytest.param("SailTensors", TRIANGLE, [("text", "{not json")], "state", id="garbage-text"),
+        pytest.param("Sail", STUDY_SAIL, [("set", ("data", "parts", 0, "optics", "rho"), 1.5)], "parts[0].optics.rho",
+                     id="sail-optics-rho"),
+        pytest.param("FlatPlate", call("FlatPlate", 2e-4, 25.79), [("set", ("data", "sigma_n"), float("inf"))], "sigma_n",
+                     id="plate-infinite-sigma_n"),
+        pytest.param("FlatPlate", call("FlatPlate", 2e-4, 25.79), [("set", ("data", "area_to_mass"), -2.0)], "area_to_mass",
+                     id="plate-negative-area_to_mass"),
+        pytest.param("Nrlmsise00", call("Nrlmsise00"), [("set", ("data", "switches"), [1] * 24)], "switches",
+                     id="msis-unknown-field"),
+        pytest.param("CentresOfPressure", call("SailTensors.centres_of_pressure", recv=call("SailTensors.four_quadrant", 100.0, 0.04)),
+                     [("set", ("data", "r_k3", 2), float("nan"))], "r_k3[2]", id="centres-nan"),
+        pytest.param("CentresOfPressure", call("SailTensors.centres_of_pressure", recv=call("SailTensors.four_quadrant", 100.0, 0.04)),
+                     [("set", ("data", "rank_k2"), 7)], "rank_k2", id="centres-rank"),
+        pytest.param("HeliocentricRun", SHORT_RUN, [("set", ("data", "e", 1), float("nan"))], "e[1]", id="run-nan"),
+        pytest.param("HeliocentricRun", SHORT_RUN, [("resize", 3, 2)], "r_m", id="run-mismatched-columns"),
+        pytest.param("HeliocentricRun", SHORT_RUN, [("set", ("data", "t_s", 2), 0.0)], "t_s[2]", id="run-time-backwards"),
     ],
 )
-def test_crafted_pickle_state_is_refused(pool, base, ops):
-    o = pool.run(call("pickle:SailTensors", base, ops))
-    assert_refused(o, *h.param_names("pickle:SailTensors"))
+def test_crafted_pickle_state_is_refused(pool, cls, base, ops, field):
+    o = pool.run(call(f"pickle:{cls}", base, ops))
+    assert_refused(o, *h.param_names(f"pickle:{cls}"), *h._crafted_keys((base, ops)))
+    # the very field: a path into the state (or the state itself)
+    assert f"`{field}`" in o["message"] or f"`{field}[" in o["message"] or f"`{field}." in o["message"], _show(o)
+
+
+def test_crafted_pickle_ops_change_the_json_document():
+    t = ss.SailTensors.from_mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0.2]], [[0, 1, 2]])
+    doc = h.state_of(t)
+    leaves = [p for p in h._json_paths(doc) if not isinstance(h._at(doc, p), (dict, list))]
+    assert leaves[0] == ("schema_version",) and ("data", "regions", 0, "facets", "exact") in leaves
+    # each op reaches the core: the state it writes is refused naming what it broke
+    for ops, field in [([("leaf", 0, 7)], "schema_version"), ([("leaf", 1, "optics")], "type"),
+                       ([("drop", 2)], "data"), ([("resize", 0, 2)], "j1")]:
+        with pytest.raises(ss.InvalidInputError, match=f"`{field}"):
+            h.rebuild(t, ops)
+    # an unchanged document reads back to the same tensors
+    assert np.array_equal(h.rebuild(t, []).k3, t.k3)
 
 
 def test_nrlmsise_with_ap_1e4_is_finite_or_refused(pool):
@@ -513,9 +556,13 @@ def test_harness_flags_a_silently_cast_complex_argument(pool):
 
 
 def test_crafted_pickle_reproducers_are_python():
-    r = call("pickle:Optics", call("Optics.ideal"), [("set", (0,), 0.5)])
-    assert h.render(r) == "fuzz_harness.rebuild(ss.Optics.ideal(), [('set', (0,), 0.5)])"
+    r = call("pickle:Optics", call("Optics.ideal"), [("set", ("data", "rho"), 0.5)])
+    assert h.render(r) == "fuzz_harness.rebuild(ss.Optics.ideal(), [('set', ('data', 'rho'), 0.5)])"
     assert eval(h.render(r), {"np": np, "ss": ss, "fuzz_harness": h}).rho == 0.5
+    bad = call("pickle:FlatPlate", call("FlatPlate", 2e-4, 25.79), [("set", ("data", "a0"), float("nan"))])
+    assert h.render(bad) == "fuzz_harness.rebuild(ss.FlatPlate(0.0002, 25.79), [('set', ('data', 'a0'), float('nan'))])"
+    with pytest.raises(ss.InvalidInputError, match="`a0`"):  # the reproducer makes the same call
+        eval(h.render(bad), {"np": np, "ss": ss, "fuzz_harness": h})
 
 
 def test_reproducers_are_python():
