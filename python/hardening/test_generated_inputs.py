@@ -382,20 +382,29 @@ def test_complex_arrays_are_refused(pool, recipe):
 
 
 @pytest.mark.parametrize(
-    "make",
+    "make, kind",
     [
-        pytest.param(call("SailTensors.centres_of_pressure", recv=call("SailTensors.four_quadrant", 100.0, 0.04)), id="CentresOfPressure"),
-        pytest.param(call("FlatPlate", 2e-4, 25.79), id="FlatPlate"),
-        pytest.param(call("Nrlmsise00"), id="Nrlmsise00"),
-        pytest.param(call("heliocentric_run", STUDY_SAIL, mass_kg=80.0, days=2.0, law="flat_sail"), id="HeliocentricRun"),
+        pytest.param(call("SailTensors.centres_of_pressure", recv=call("SailTensors.four_quadrant", 100.0, 0.04)), "centres_of_pressure",
+                     id="CentresOfPressure"),
+        pytest.param(call("FlatPlate", 2e-4, 25.79), "flat_plate", id="FlatPlate"),
+        pytest.param(call("FlatPlate", 1e-5, 2.0, 0.3, 1.0, 0.0), "flat_plate", id="FlatPlate-gas"),
+        pytest.param(call("Nrlmsise00"), "nrlmsise00", id="Nrlmsise00"),
+        pytest.param(call("heliocentric_run", STUDY_SAIL, mass_kg=80.0, days=2.0, law="flat_sail"), "heliocentric_run",
+                     id="HeliocentricRun"),
+        pytest.param(call("heliocentric_run", STUDY_SAIL, mass_kg=80.0, days=0.7, law="fixed", alpha=0.5, sample_days=0.3),
+                     "heliocentric_run", id="HeliocentricRun-fixed"),
+        pytest.param(STUDY_SAIL, "sail", id="Sail"),
     ],
 )
-def test_result_objects_pickle(pool, make):
+def test_result_objects_pickle(pool, make, kind):
     o = pool.run(call("h:roundtrip_snapshot", make))
     assert_rules(o, pickles=True)
     assert o["status"] == "ok", _show(o)
     before, after = o["snapshot"]
     assert h._snap_equal(before, after), f"{before}\n!=\n{after}"
+    # the state is the core's JSON document of that type
+    doc = pool.run(call("h:state_of", make))
+    assert doc["status"] == "ok" and doc["snapshot"]["type"] == kind and doc["snapshot"]["schema_version"] == 1, _show(doc)
 
 
 # messages
