@@ -34,6 +34,10 @@ fn nodes(n: &Bound<'_, PyAny>, name: &str) -> PyResult<usize> {
 /// The node counts of `parametric_tensors` (Python): each from 1 to the core's
 /// [`MAX_NODES_PER_AXIS`](core::shapes::parametric::MAX_NODES_PER_AXIS), and their product at
 /// most [`MAX_NODES`](core::shapes::parametric::MAX_NODES), as the core's quadratures take them.
+///
+/// # Errors
+/// As [`crate::convert::int_in`] for each count (naming `nodes_u` or `nodes_v`); an
+/// `InvalidInputError` naming `nodes_u, nodes_v` when their product is above the bound.
 #[pyfunction]
 pub fn quadrature_nodes(
     nodes_u: &Bound<'_, PyAny>,
