@@ -8,17 +8,14 @@ validity test work on them as on any sail.
 
 from __future__ import annotations
 
-from typing import Callable, Optional, Tuple
+from typing import Callable, Optional, SupportsIndex, Tuple
 
 import numpy as np
 
-from ._native import InvalidInputError, SailTensors
+from ._native import InvalidInputError, SailTensors, _quadrature_nodes
 
 Surface = Callable[[np.ndarray, np.ndarray], np.ndarray]
 
-#: Gauss-Legendre nodes per parameter and in all (the core's quadrature bounds).
-MAX_NODES_PER_AXIS = 4096
-MAX_NODES = 1 << 22
 #: Largest coordinate of a surface point, m, and the accepted total areas, m² (the core's
 #: bounds on sail geometry).
 MAX_COORDINATE_M = 1e7
@@ -34,19 +31,6 @@ def _range(r, name: str) -> Tuple[float, float]:
     if not (np.isfinite([lo, hi]).all() and hi > lo):
         raise InvalidInputError(f"invalid `{name}`: expected a finite range with hi > lo, got {r!r}")
     return lo, hi
-
-
-def _nodes(n, name: str) -> int:
-    """A node count: an integer (Python or numpy) in [1, MAX_NODES_PER_AXIS]."""
-    import operator
-
-    try:
-        k = operator.index(n)
-    except TypeError:
-        raise TypeError(f"`{name}` must be an integer, got {type(n).__name__}") from None
-    if not 1 <= k <= MAX_NODES_PER_AXIS:
-        raise InvalidInputError(f"invalid `{name}`: expected 1 to {MAX_NODES_PER_AXIS} nodes, got {k}")
-    return k
 
 
 def _points(x, m: int, name: str) -> np.ndarray:
@@ -74,8 +58,8 @@ def parametric_tensors(
     point: Surface,
     u_range: Tuple[float, float],
     v_range: Tuple[float, float],
-    nodes_u: int = 48,
-    nodes_v: int = 48,
+    nodes_u: SupportsIndex = 48,
+    nodes_v: SupportsIndex = 48,
     tangents: Optional[Callable[[np.ndarray, np.ndarray], Tuple[np.ndarray, np.ndarray]]] = None,
 ) -> SailTensors:
     """Tensors (about the origin) of the surface ``point(u, v) -> (M, 3)`` over
@@ -84,15 +68,15 @@ def parametric_tensors(
     ``tangents(u, v) -> (dx/du, dx/dv)``, each (M, 3), is used when given; otherwise the
     tangents come from fourth-order finite differences (relative accuracy ~1e-11).
 
-    Raises :class:`InvalidInputError` for empty ranges, too few nodes, or a surface that
-    returns the wrong shape, non-finite points or a zero area element.
+    ``nodes_u`` and ``nodes_v`` are integers (``operator.index``: Python or numpy ints, not
+    floats) from 1 to 4096 each, at most 4194304 nodes in all (the core's quadrature bounds).
+
+    Raises :class:`InvalidInputError` for empty ranges, node counts outside those bounds, or a
+    surface that returns the wrong shape, non-finite points or a zero area element;
+    ``TypeError`` for a node count that is not an integer.
     """
     (u0, u1), (v0, v1) = _range(u_range, "u_range"), _range(v_range, "v_range")
-    nu, nv = _nodes(nodes_u, "nodes_u"), _nodes(nodes_v, "nodes_v")
-    if nu * nv > MAX_NODES:
-        raise InvalidInputError(
-            f"invalid `nodes_u, nodes_v`: expected at most {MAX_NODES} nodes in all, got {nu} x {nv}"
-        )
+    nu, nv = _quadrature_nodes(nodes_u, nodes_v)
     xu_, wu = np.polynomial.legendre.leggauss(nu)
     xv_, wv = np.polynomial.legendre.leggauss(nv)
     u = u0 + 0.5 * (u1 - u0) * (xu_ + 1)

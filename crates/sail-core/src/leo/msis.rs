@@ -73,6 +73,9 @@ pub struct MsisOutput {
     pub number_densities: [f64; 8],
 }
 
+/// The days of the year [`Nrlmsise00::evaluate`] takes (366 in a leap year), inclusive.
+pub const DAY_OF_YEAR_RANGE: (u32, u32) = (1, 366);
+
 /// NRLMSISE-00 with every variation switched on (the reference's standard switches), SI units.
 #[derive(Debug, Clone, Default)]
 pub struct Nrlmsise00 {
@@ -97,7 +100,7 @@ impl Nrlmsise00 {
     /// [0, [`MAX_AP`]]); [`SailError::Numerical`] if the model returns a non-finite density
     /// (none is known inside this domain).
     pub fn evaluate(&self, input: &MsisInput) -> Result<MsisOutput> {
-        if !(1..=366).contains(&input.day_of_year) {
+        if !(DAY_OF_YEAR_RANGE.0..=DAY_OF_YEAR_RANGE.1).contains(&input.day_of_year) {
             return Err(SailError::invalid(
                 "day_of_year",
                 "1 to 366",
