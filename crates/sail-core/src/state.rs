@@ -46,7 +46,7 @@ use crate::math::{Mat3, Tensor3, Vec3};
 use crate::mission::{HeliocentricRecord, HeliocentricRun, Sample, Summary};
 use crate::optics::Optics;
 use crate::pressure::SolarPressure;
-use crate::propagation::integrator::Stats;
+use crate::propagation::integrator::{Stats, Stop};
 use crate::sail::{Sail, SailPart};
 use crate::surface::{FacetSet, NormalSet, Region};
 use crate::tensors::SailTensors;
@@ -757,7 +757,17 @@ struct SummaryState {
     final_energy_km2_s2: f64,
     initial_energy_km2_s2: f64,
     final_r_au: f64,
+    stop: StopState,
     stats: StatsState,
+}
+
+/// Why a run ended ([`Stop`]).
+#[derive(Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+enum StopState {
+    Completed,
+    StepBudget,
+    Event(usize),
 }
 
 /// A heliocentric run with its time series as columns (one entry per sample in each).
@@ -796,6 +806,11 @@ impl From<&HeliocentricRecord> for HeliocentricRecordState {
                 final_energy_km2_s2: m.final_energy_km2_s2,
                 initial_energy_km2_s2: m.initial_energy_km2_s2,
                 final_r_au: m.final_r_au,
+                stop: match m.stop {
+                    Stop::Completed => StopState::Completed,
+                    Stop::StepBudget => StopState::StepBudget,
+                    Stop::Event(i) => StopState::Event(i),
+                },
                 stats: StatsState {
                     accepted: m.stats.accepted,
                     rejected: m.stats.rejected,
@@ -858,6 +873,11 @@ impl SummaryState {
             final_energy_km2_s2: self.final_energy_km2_s2,
             initial_energy_km2_s2: self.initial_energy_km2_s2,
             final_r_au: self.final_r_au,
+            stop: match self.stop {
+                StopState::Completed => Stop::Completed,
+                StopState::StepBudget => Stop::StepBudget,
+                StopState::Event(i) => Stop::Event(i),
+            },
             stats: Stats {
                 accepted: s.accepted,
                 rejected: s.rejected,
