@@ -1,12 +1,12 @@
 #!/usr/bin/env python
-"""The long run of the generated-input suite (python/hardening/test_generated_inputs.py).
+"""The long run of the generated-input suite (python/tests/test_generated_inputs.py).
 
     .venv/bin/python scripts/fuzz_python.py --calls 1000000 [--workers 2] [--seed 1]
         [--report fuzz-report.md] [--only 'Sail.'] [--timeout 10] [--hard-cap 25]
 
-Draws calls for every entry of the strategy table (python/hardening/fuzz_strategies.py) in rounds,
+Draws calls for every entry of the strategy table (python/tests/fuzz_strategies.py) in rounds,
 with a new hypothesis seed each round, runs them in the isolated worker pool of
-python/hardening/fuzz_harness.py (RLIMIT_AS 2 GiB, a time bound per call) and writes a report of
+python/tests/fuzz_harness.py (RLIMIT_AS 2 GiB, a time bound per call) and writes a report of
 every distinct failure: function, kind (panic, crash, out of memory, timeout, wrong exception
 type, message names no argument, non-finite result, ...), exception type, message head, how
 often, and the shortest reproducer seen. The report is rewritten after every round, so an
@@ -21,7 +21,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "python" / "hardening"))
+sys.path.insert(0, str(ROOT / "python" / "tests"))
 
 import fuzz_harness as h  # noqa: E402
 from fuzz_strategies import ENTRIES, run_entry  # noqa: E402
@@ -35,7 +35,7 @@ def write_report(path: Path, book: h.FailureBook, stats: dict, made: int, starte
         f"{made} calls (seed {args.seed}, {args.workers} workers, {args.timeout:g} s per call, "
         f"RLIMIT_AS {args.memory_gib:g} GiB) in {time.time() - started:.0f} s; {len(rows)} distinct failure classes.",
         "",
-        "Reproducers assume `import numpy as np, solarsail as ss` and `fuzz_harness` from python/hardening on sys.path.",
+        "Reproducers assume `import numpy as np, solarsail as ss` and `fuzz_harness` from python/tests on sys.path.",
         "",
         "| function | kind | exception | count | message head |",
         "| --- | --- | --- | ---: | --- |",

@@ -36,8 +36,13 @@ def _range(r, name: str) -> Tuple[float, float]:
 def _points(x, m: int, name: str) -> np.ndarray:
     """The (m, 3) finite array a user's callable returned."""
     try:
-        a = np.asarray(x, dtype=float)
-    except (TypeError, ValueError):
+        raw = np.asarray(x)
+        if raw.dtype.kind == "c":  # numpy would drop the imaginary part with a warning only
+            raise InvalidInputError(f"invalid `{name}`: expected real ({m}, 3) points, got complex numbers")
+        a = np.asarray(raw, dtype=float)
+    except (TypeError, ValueError) as e:
+        if isinstance(e, InvalidInputError):
+            raise
         raise InvalidInputError(f"invalid `{name}`: expected an ({m}, 3) array of numbers") from None
     if a.shape != (m, 3) or not np.isfinite(a).all():
         raise InvalidInputError(f"invalid `{name}`: expected finite ({m}, 3) points, got shape {a.shape}")
@@ -86,7 +91,7 @@ def parametric_tensors(
     with np.errstate(all="ignore"):
         pts = _points(point(uu, vv), uu.size, "point")
         if tangents is None:
-            xu, xv = _fd(point, uu, vv, 1e-3 * (u1 - u0), 1e-3 * (v1 - v0))
+            xu, xv = (_points(t, uu.size, "point") for t in _fd(point, uu, vv, 1e-3 * (u1 - u0), 1e-3 * (v1 - v0)))
         else:
             got = tangents(uu, vv)
             if not (isinstance(got, (tuple, list)) and len(got) == 2):

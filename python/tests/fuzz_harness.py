@@ -1,6 +1,6 @@
 """Generated-input ("hardening") harness for the whole public Python API of solarsail.
 
-Shared by python/hardening/test_generated_inputs.py and scripts/fuzz_python.py (the
+Shared by python/tests/test_generated_inputs.py and scripts/fuzz_python.py (the
 long run). Three parts:
 
 * Recipes. A call is described by plain, picklable data, so that it can be sent to another
