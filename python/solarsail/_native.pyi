@@ -10,7 +10,7 @@ python/tests/test_domains.py probes each row on both sides of its bound.
 
 | argument | domain |
 |---|---|
-| ``area_m2``, facet ``areas`` (their sum) | [1e-12, 1e14] m² |
+| ``area_m2``, facet ``areas`` (their sum) | a flat plate's ``area_m2`` [1e-12, 1e14] m² (a square of side 1e-6 to 1e7 m); any sail's area, and facet ``areas`` summed, [1e-13, 1e15] m² |
 | sail lengths (``side``, ``radius``, ``width_m``, ``height_m``) | [1e-6, 1e7] m |
 | body-frame points (``vertices``, ``centroids``, ``centre``, ``point``, ``offset``, ``reference_point``) | coordinates within ±1e7 m |
 | tensors of ``SailTensors.from_arrays`` and of pickled states | the identities of a surface: J2 symmetric positive semidefinite with trace = area, J3 symmetric with J3_ijj = J1_i, tr K2 = 0, moment arms ≤ 4e7 m |
@@ -18,8 +18,9 @@ python/tests/test_domains.py probes each row on both sides of its bound.
 | ``p_1au_n_m2`` | (0, 1] N/m² |
 | ``distance_m`` (from the Sun) | (R_sun, 1e14] m |
 | ``mass_kg`` | [1e-6, 1e9] kg |
-| ``mu``, ``mu_m3_s2`` | (0, 1e22] m³/s² |
-| orbit states ``r``, ``v`` | \|r\| ≤ 1e14 m, \|v\| ≤ 1e6 m/s, not parallel; a Keplerian conversion needs e ≠ 1, bound-orbit rates e < 1 |
+| ``mu``, ``mu_m3_s2`` | [1e-6, 1e22] m³/s² |
+| orbit states ``r``, ``v`` | 1 m ≤ \|r\| ≤ 1e14 m, \|v\| ≤ 1e6 m/s, not parallel; a Keplerian conversion needs e ≠ 1, bound-orbit rates e < 1 |
+| element sets (``e``; ``f``, ``g``; ``h``, ``k``) | e ≤ 1e6; tan(i/2) = √(h² + k²) ≤ 1e8; a state within the bounds above |
 | ``r0_m``, ``v0_m_s`` (heliocentric start) | \|r\| in [1e3, 1e14] m, \|v\| ≤ 1e6 m/s, not parabolic |
 | ``acceleration`` (Gauss' equations) | \|a\| ≤ 1e4 m/s² |
 | ``omega`` (atmosphere rotation) | \|ω\| ≤ 1 rad/s |

@@ -237,8 +237,8 @@ ESC = math.sqrt(2 * ss.MU_SUN_M3_S2 / ss.AU_M)
 PROBES = {
     "``area_m2``, facet ``areas`` (their sum)": [
         ("area_m2", lambda: ss.SailTensors.flat_plate(1.1e14), lambda: ss.SailTensors.flat_plate(1e14)),
-        ("areas", lambda: ss.SailTensors.from_facets([[0, 0, 1.0]] * 2, [0.4e-12] * 2, [[0, 0, 0.0]] * 2),
-         lambda: ss.SailTensors.from_facets([[0, 0, 1.0]] * 2, [0.5e-12] * 2, [[0, 0, 0.0]] * 2)),
+        ("areas", lambda: ss.SailTensors.from_facets([[0, 0, 1.0]] * 2, [0.4e-13] * 2, [[0, 0, 0.0]] * 2),
+         lambda: ss.SailTensors.from_facets([[0, 0, 1.0]] * 2, [0.5e-13] * 2, [[0, 0, 0.0]] * 2)),
     ],
     "sail lengths (``side``, ``radius``, ``width_m``, ``height_m``)": [
         ("side", lambda: ss.SailTensors.quadrant(0.9e-6, 0.01), lambda: ss.SailTensors.quadrant(1e-6, 0.01)),
@@ -269,6 +269,7 @@ PROBES = {
     ],
     "``mu``, ``mu_m3_s2``": [
         ("mu", lambda: ss.keplerian_from_state(R, V, mu=1.1e22), lambda: ss.keplerian_from_state(R, V, mu=1e22)),
+        ("mu", lambda: ss.keplerian_from_state(R, V, mu=0.9e-6), lambda: ss.keplerian_from_state([1.0, 0, 0], [0, 1e-3, 0], mu=1e-6)),
         ("mu_m3_s2", lambda: _helio(mu_m3_s2=0.0), lambda: _helio(mu_m3_s2=1.327e20)),
     ],
     "orbit states ``r``, ``v``": [
@@ -283,6 +284,12 @@ PROBES = {
          lambda: _helio(r0_m=[ss.AU_M, 0, 0], v0_m_s=[0, 3e4, 0])),
         ("v0_m_s", lambda: _helio(r0_m=[ss.AU_M, 0, 0], v0_m_s=[0, ESC, 0]),
          lambda: _helio(r0_m=[ss.AU_M, 0, 0], v0_m_s=[0, 0.999 * ESC, 0])),
+    ],
+    "element sets (``e``; ``f``, ``g``; ``h``, ``k``)": [
+        ("e", lambda: ss.state_from_keplerian(-1e7, 1.1e6, 0.1, 0, 0, 0.0), lambda: ss.state_from_keplerian(-1e7, 1e6, 0.1, 0, 0, 0.0)),
+        ("h, k", lambda: ss.state_from_equinoctial(7e6, 0, 0, 0, 1.1e8, 0.3), lambda: ss.state_from_equinoctial(7e6, 0, 0, 0, 1e8, 0.3)),
+        ("f, g", lambda: ss.state_from_equinoctial(7e18, 1.1e6, 0, 0, 0, 0.0), lambda: ss.state_from_equinoctial(7e18, 1e6, 0, 0, 0, 0.0)),
+        ("a", lambda: ss.state_from_keplerian(7e20, 0.5, 0.1, 0, 0, 0.0), lambda: ss.state_from_keplerian(7e6, 0.5, 0.1, 0, 0, 0.0)),
     ],
     "``acceleration`` (Gauss' equations)": [
         ("acceleration", lambda: ss.keplerian_rates(R, V, [1.01e4, 0, 0]), lambda: ss.keplerian_rates(R, V, [1e4, 0, 0])),

@@ -10,7 +10,7 @@ import solarsail as ss
 import solarsail._native as native
 
 # The message the binding has always given: the exception classes do not change it.
-AREA_MESSAGE = "invalid `area_m2`: expected a number in [1e-12, 1e14] m², got -2.0"
+AREA_MESSAGE = "invalid `area_m2`: expected a number in [1e-12, 1e14] m² (a square of side in [1e-6, 1e7] m), got -2.0"
 
 
 def test_exception_hierarchy():

@@ -76,3 +76,56 @@ def test_many_mesh_groups_take_linear_time():
     groups = ss.SailTensors.from_mesh_groups(v, tri, np.arange(n))
     assert len(groups) == n
     assert math.isclose(sum(g.area_m2 for g in groups[:10]), 10 * 0.25, rel_tol=1e-12)
+
+
+# the findings of a 10^5-call long run (scripts/fuzz_python.py), each as it was called
+
+
+def test_a_huge_finite_longitude_is_reduced_before_degrees():
+    d = ss.Nrlmsise00().density(170, 0.0, 0, -0.6076593722204021, 1.7976931348623157e308, 61.0, 97.83836978141485, 54.384114086789836)
+    assert math.isfinite(d) and d > 0
+
+
+@pytest.mark.parametrize("make", [
+    lambda: ss.SailTensors.circular_billowed(1.0, 2.7396591921957825e-160),
+    lambda: ss.SailTensors.circular_billowed(1e7, -1e-300),
+    lambda: ss.SailTensors.four_quadrant(1e7, 0.07961698407149959),
+    lambda: ss.SailTensors.four_quadrant(np.float32(1e7), 0.06346075758615394).reduced(),
+])
+def test_shapes_at_the_ends_of_their_domains_pickle(make):
+    import pickle
+
+    t = make()
+    back = pickle.loads(pickle.dumps(t))
+    assert np.array_equal(back.j3, t.j3) and back.area_m2 == t.area_m2
+
+
+def test_facet_sum_without_facets_names_validity():
+    import json
+
+    t = ss.SailTensors.quadrant(1.0, 0.05)
+    rebuild, (state,) = t.__reduce__()
+    doc = json.loads(state)
+    doc["data"]["regions"][0]["facets"] = None  # the normals kept, the facets dropped
+    bare = rebuild(json.dumps(doc))
+    assert not bare.has_facets
+    with pytest.raises(ss.ModelValidityError, match="validity"):
+        ss.Sail(bare, ss.Optics.ideal()).force([0.0, 1.0, 0.0], AU, validity="facet_sum")  # edge-on: part back-lit
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda: ss.equinoctial_from_state([-36731132.06202137, 1.624131383069276e-147, -6614184.907489043],
+                                       [1.1798540463914721e-151, 2668.341689821711, 3.819676223522384e-298], 5e-324), "mu"),
+    (lambda: ss.keplerian_from_state([1e-100, 1e-100, 1e-100], [4519.512710774429, 3481.343100761031, -2064.041015959237],
+                                     500000000000000.0), "r"),
+    (lambda: ss.state_from_equinoctial(27273205.924140085, 0, 0.6, 0, 5.395316199835823e197, -1.3032360973633255e-131), "h, k"),
+])
+def test_orbit_inputs_beyond_their_domains(call, name):
+    with pytest.raises(ss.InvalidInputError) as info:
+        call()
+    assert f"`{name}`" in str(info.value), str(info.value)
+
+
+def test_the_no_drag_solution_of_a_sun_almost_along_t():
+    n = ss.no_drag_solution([1.9, 2.2250738585072014e-308, -2.225073858507203e-309])
+    assert np.isfinite(n).all() and abs(np.linalg.norm(n) - 1) < 1e-15 and n[0] == 0.0

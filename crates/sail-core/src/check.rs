@@ -10,15 +10,16 @@
 //! | argument | domain | where |
 //! |---|---|---|
 //! | spacecraft mass | [1e-6, 1e9] kg ([`MASS_RANGE_KG`]) | [`mass`] |
-//! | gravitational parameter μ | (0, 1e22] m³/s² ([`MAX_MU_M3_S2`]) | [`mu`] |
+//! | gravitational parameter μ | [1e-6, 1e22] m³/s² ([`MIN_MU_M3_S2`], [`MAX_MU_M3_S2`]) | [`mu`] |
 //! | optical ρ, s, B_f, B_b, ε_f, ε_b | [0, 1] each, ε_f + ε_b > 0 | [`crate::Optics::new`] |
 //! | sail lengths (sides, radii, vertex coordinates) | [1e-6, 1e7] m ([`LENGTH_RANGE_M`]) | [`length`] |
 //! | points of the body frame (vertices, reference points, offsets) | coordinates within ±1e7 m | [`coordinates`] |
-//! | sail areas | [1e-12, 1e14] m² ([`AREA_RANGE_M2`]) | [`area`] |
+//! | sail areas | [1e-13, 1e15] m² ([`AREA_RANGE_M2`]) | [`area`] |
 //! | distance from the Sun | above the solar radius, ≤ 1e14 m | [`crate::SolarPressure::pressure`] |
 //! | orbit radii of initial states | [1e3, 1e14] m ([`DISTANCE_RANGE_M`]) | [`distance`] |
 //! | speeds (flow, initial states) | [0, 1e6] m/s ([`MAX_SPEED_M_S`]) | [`speed`] |
-//! | orbit states given to element conversions and Gauss' equations | \|r\| ≤ 1e14 m, \|v\| ≤ 1e6 m/s | [`position`], [`velocity`] |
+//! | orbit states given to element conversions and Gauss' equations | 1 m ≤ \|r\| ≤ 1e14 m, \|v\| ≤ 1e6 m/s | [`position`], [`velocity`] |
+//! | element sets | e ≤ 1e6, tan(i/2) ≤ 1e8, a state within the bounds above | [`crate::orbit::Keplerian::new`], [`crate::orbit::Equinoctial::to_state`] |
 //! | perturbing accelerations (Gauss' equations) | \|a\| ≤ 1e4 m/s² ([`MAX_ACCELERATION_M_S2`]) | [`acceleration`] |
 //! | rotation rate of the atmosphere | \|ω\| ≤ 1 rad/s ([`MAX_ANGULAR_RATE_RAD_S`]) | [`angular_rate`] |
 //! | air density | [0, 1e3] kg/m³ ([`MAX_DENSITY_KG_M3`]) | [`density`] |
@@ -154,20 +155,23 @@ pub fn rotation(name: &str, q: &Mat3) -> Result<Mat3> {
 
 /// The largest gravitational parameter accepted, m³/s² (about 75 solar masses).
 pub const MAX_MU_M3_S2: f64 = 1e22;
+/// The smallest gravitational parameter accepted, m³/s² (a body of 15 kg; a 1 km asteroid's is
+/// about 50).
+pub const MIN_MU_M3_S2: f64 = 1e-6;
 /// The accepted spacecraft masses, kg.
 pub const MASS_RANGE_KG: (f64, f64) = (1e-6, 1e9);
 
-/// A gravitational parameter, named `mu_m3_s2`: finite, > 0 and at most [`MAX_MU_M3_S2`].
+/// A gravitational parameter, named `mu_m3_s2`, in [[`MIN_MU_M3_S2`], [`MAX_MU_M3_S2`]].
 ///
 /// # Errors
 /// [`SailError::InvalidArgument`] naming `mu_m3_s2` otherwise.
 pub fn mu(mu_m3_s2: f64) -> Result<f64> {
-    if mu_m3_s2.is_finite() && mu_m3_s2 > 0.0 && mu_m3_s2 <= MAX_MU_M3_S2 {
+    if mu_m3_s2.is_finite() && (MIN_MU_M3_S2..=MAX_MU_M3_S2).contains(&mu_m3_s2) {
         Ok(mu_m3_s2)
     } else {
         Err(SailError::invalid(
             "mu_m3_s2",
-            format!("a finite number in (0, {MAX_MU_M3_S2:e}] m³/s²"),
+            format!("a finite number in [{MIN_MU_M3_S2:e}, {MAX_MU_M3_S2:e}] m³/s²"),
             mu_m3_s2,
         ))
     }
@@ -175,8 +179,9 @@ pub fn mu(mu_m3_s2: f64) -> Result<f64> {
 
 /// The accepted lengths of a sail (sides, radii, vertex coordinates), m.
 pub const LENGTH_RANGE_M: (f64, f64) = (1e-6, 1e7);
-/// The accepted areas of a sail, m² (the squares of [`LENGTH_RANGE_M`]).
-pub const AREA_RANGE_M2: (f64, f64) = (1e-12, 1e14);
+/// The accepted areas of a sail, m² (from a quadrant of the shortest side in
+/// [`LENGTH_RANGE_M`] to a billowed disk or square of the longest).
+pub const AREA_RANGE_M2: (f64, f64) = (1e-13, 1e15);
 /// The accepted distances from the Sun and orbit radii, m (1 km to 670 AU).
 pub const DISTANCE_RANGE_M: (f64, f64) = (1e3, 1e14);
 /// The largest accepted speed, m/s (c / 300).
@@ -292,12 +297,23 @@ pub fn angular_rate(name: &str, omega_rad_s: f64) -> Result<f64> {
     within(name, omega_rad_s, (-hi, hi), "rad/s")
 }
 
-/// An orbit state's position named `name`: finite, |r| ≤ the largest of [`DISTANCE_RANGE_M`].
+/// An orbit state's position named `name`: finite, 1 m ≤ |r| ≤ the largest of
+/// [`DISTANCE_RANGE_M`] (an orbit closer than a metre to a point mass is no orbit a sail flies).
 ///
 /// # Errors
 /// [`SailError::InvalidArgument`] naming `name` otherwise.
 pub fn position(name: &str, r_m: &Vec3) -> Result<Vec3> {
-    bounded_vec(name, r_m, DISTANCE_RANGE_M.1, "m")
+    let hi = DISTANCE_RANGE_M.1;
+    let n = r_m.norm();
+    if r_m.iter().all(|x| x.is_finite()) && (1.0..=hi).contains(&n) {
+        Ok(*r_m)
+    } else {
+        Err(SailError::invalid(
+            name,
+            format!("a finite position with 1 m ≤ |r| ≤ {hi:e} m"),
+            [r_m.x, r_m.y, r_m.z],
+        ))
+    }
 }
 
 /// An orbit state's velocity named `name`: finite, |v| ≤ [`MAX_SPEED_M_S`].

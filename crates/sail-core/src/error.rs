@@ -30,7 +30,8 @@ pub enum SailError {
     },
     /// An exact facet-by-facet sum was requested but a part of the sail keeps no facets.
     #[error(
-        "no facet geometry is kept for part {part} (closed-form tensors); build it from a mesh"
+        "validity = facet_sum needs facets, but part {part} keeps none (closed-form tensors); build \
+         it from a mesh or use another validity"
     )]
     NoFacets {
         /// Index of the sail part without facets.

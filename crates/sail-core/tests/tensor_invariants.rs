@@ -175,3 +175,24 @@ fn parametric_tensors_satisfy_the_identities() {
     let t = parametric::integrate(&Dish, q).unwrap();
     t.check_invariants().unwrap();
 }
+
+/// Shapes at the ends of their domains keep the identities (a subnormal billow once lost
+/// J3_ijj = J1_i to the quotient ln(1 + x)/x of two subnormals; the largest disk and square
+/// once had areas above the accepted range).
+#[test]
+fn shapes_at_the_ends_of_their_domains_satisfy_the_identities() {
+    for (name, t) in [
+        (
+            "tiny billow",
+            shapes::circular_billowed(1.0, 2.7396591921957825e-160),
+        ),
+        ("largest disk", shapes::circular_billowed(1e7, -1e-300)),
+        ("largest billowed disk", shapes::circular_billowed(1e7, 0.9)),
+        ("largest square", shapes::four_quadrant(1e7, 0.0796)),
+        ("smallest square", shapes::quadrant(1e-6, 0.01)),
+    ] {
+        let t = t.unwrap_or_else(|e| panic!("{name}: {e}"));
+        t.check_invariants()
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+}

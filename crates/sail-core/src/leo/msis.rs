@@ -135,7 +135,11 @@ impl Nrlmsise00 {
                 MagneticActivity::History { ap: h }
             }
         };
-        let lon_deg = input.longitude_rad.to_degrees();
+        // reduced in radians first: a huge finite longitude overflows in degrees
+        let lon_deg = input
+            .longitude_rad
+            .rem_euclid(std::f64::consts::TAU)
+            .to_degrees();
         // the longitude into (−180, 180] keeps the derived local time in the model's range
         let lon_deg = lon_deg - 360.0 * ((lon_deg + 180.0) / 360.0).floor();
         let mut i = Input::consistent(

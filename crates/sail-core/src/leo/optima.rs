@@ -54,6 +54,14 @@ impl Extremum {
 /// sign = +1, evaluated without cancellation (for S·sign ≥ 0 the root form
 /// −8C²/(3S + √(9S² + 8C²)) is used and the common factor C dropped).
 fn plane_optimum(u: &Vec3, c: f64, s: f64, sign: f64) -> Vec3 {
+    // The optimum depends on c : s only: scale them to order one, so that components of the
+    // Sun near the smallest normal numbers neither underflow nor divide 0 by 0. With c = s = 0
+    // (the Sun along t̂) every normal of the plane gives a_h = 0: u is returned.
+    let m = c.abs().max(s.abs());
+    if m == 0.0 {
+        return *u;
+    }
+    let (c, s) = (c / m, s / m);
     // maximise sign·a_h; mirror h for sign = −1: min a_h(s) = −max a_h(−s) with N_h flipped.
     let sm = sign * s;
     let root = (9.0 * sm * sm + 8.0 * c * c).sqrt();

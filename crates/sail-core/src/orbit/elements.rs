@@ -61,6 +61,31 @@ pub fn wrap_angle(x: f64) -> f64 {
     }
 }
 
+/// The largest eccentricity of an element set (a hyperbola this open is a straight line to
+/// within 1e-6 rad).
+pub const MAX_ECCENTRICITY: f64 = 1e6;
+/// The largest tan(i/2) of equinoctial elements (h, k): inclinations up to π − 2e-8 rad, where
+/// the set is singular at π.
+pub const MAX_TAN_HALF_INCLINATION: f64 = 1e8;
+
+/// The state of elements, held to [`check::position`] and [`check::velocity`] (an element set
+/// far out on a hyperbola, or a tiny semi-latus rectum, can put it beyond them): errors name
+/// `name`.
+fn conic_state(name: &str, r: Vec3, v: Vec3) -> Result<OrbitState> {
+    let state = OrbitState::new(r, v);
+    check::position("r", &r)
+        .and_then(|_| check::velocity("v", &v))
+        .map_err(|e| match e {
+            SailError::InvalidArgument { expected, got, .. } => SailError::InvalidArgument {
+                name: name.to_string(),
+                expected: format!("elements whose state has {expected}"),
+                got,
+            },
+            other => other,
+        })?;
+    Ok(state)
+}
+
 impl Keplerian {
     /// Validated elements (Ω, ω and f are wrapped into [0, 2π)).
     ///
@@ -77,8 +102,12 @@ impl Keplerian {
         argp_rad: f64,
         true_anomaly_rad: f64,
     ) -> Result<Self> {
-        if !(e.is_finite() && e >= 0.0 && e != 1.0) {
-            return Err(SailError::invalid("e", "a finite eccentricity ≥ 0, ≠ 1", e));
+        if !(e.is_finite() && (0.0..=MAX_ECCENTRICITY).contains(&e) && e != 1.0) {
+            return Err(SailError::invalid(
+                "e",
+                format!("an eccentricity in [0, {MAX_ECCENTRICITY:e}], ≠ 1"),
+                e,
+            ));
         }
         let elliptic = e < 1.0;
         if !(a_m.is_finite() && a_m != 0.0 && (a_m > 0.0) == elliptic) {
@@ -188,10 +217,11 @@ impl Keplerian {
         let p = el.semi_latus_rectum_m();
         let r = p / (1.0 + el.e * cf);
         let vk = (mu / p).sqrt();
-        Ok(OrbitState::new(
+        conic_state(
+            "a_m",
             r * (cf * peri + sf * semi),
             vk * (-sf * peri + (el.e + cf) * semi),
-        ))
+        )
     }
 
     /// The equinoctial elements of these.
@@ -329,6 +359,20 @@ impl Equinoctial {
         ] {
             check::finite(n, x)?;
         }
+        if self.f.hypot(self.g) > MAX_ECCENTRICITY {
+            return Err(SailError::invalid(
+                "f, g",
+                format!("an eccentricity √(f² + g²) ≤ {MAX_ECCENTRICITY:e}"),
+                self.f.hypot(self.g),
+            ));
+        }
+        if self.h.hypot(self.k) > MAX_TAN_HALF_INCLINATION {
+            return Err(SailError::invalid(
+                "h, k",
+                format!("tan(i/2) = √(h² + k²) ≤ {MAX_TAN_HALF_INCLINATION:e} (i up to π − 2e-8)"),
+                self.h.hypot(self.k),
+            ));
+        }
         let Equinoctial {
             p_m: p,
             f,
@@ -360,7 +404,7 @@ impl Equinoctial {
             -cl + a2 * cl + 2.0 * h * k * sl - f + 2.0 * g * h * k + a2 * f,
             -2.0 * (h * cl + k * sl + f * h + g * k),
         ) * (-sq / s2);
-        Ok(OrbitState::new(pos, vel))
+        conic_state("p_m", pos, vel)
     }
 
     /// Eccentricity √(f² + g²).

@@ -185,8 +185,10 @@ pub fn circular_billowed(radius_m: f64, alpha_max: f64) -> Result<SailTensors> {
     let j2_11 = area_p * m * (s + 2.0) / (3.0 * (s + 1.0));
     let j2_33 = 2.0 * area_p / (s + 1.0);
     let j3_113 = area_p * x * s_j3(x);
-    let j3_333 = if x == 0.0 {
-        area_p
+    // ln(1 + x)/x by its series below 1e-6 (error below x³/4 < 1e-18): for a subnormal x the
+    // quotient of two subnormals keeps only a few bits
+    let j3_333 = if x < 1e-6 {
+        area_p * (1.0 - x / 2.0 + x * x / 3.0)
     } else {
         area_p * x.ln_1p() / x
     };

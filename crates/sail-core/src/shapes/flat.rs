@@ -34,9 +34,21 @@ pub fn flat_rectangle(width_m: f64, height_m: f64, centre: Vec3) -> Result<SailT
 /// A flat plate of `area_m2` centred on the origin, normal +z (a square, for the facet data).
 ///
 /// # Errors
-/// [`SailError::InvalidArgument`] naming `area_m2` if it is not finite and positive.
+/// [`SailError::InvalidArgument`] naming `area_m2` unless the square's side is in
+/// [`check::LENGTH_RANGE_M`] (an area in [1e-12, 1e14] m²).
 pub fn flat_plate(area_m2: f64) -> Result<SailTensors> {
-    check::area("area_m2", area_m2)?;
+    let (lo, hi) = check::LENGTH_RANGE_M;
+    if !(area_m2.is_finite() && (lo * lo..=hi * hi).contains(&area_m2)) {
+        return Err(SailError::invalid(
+            "area_m2",
+            format!(
+                "a number in [{:e}, {:e}] m² (a square of side in [{lo:e}, {hi:e}] m)",
+                lo * lo,
+                hi * hi
+            ),
+            area_m2,
+        ));
+    }
     let side = area_m2.sqrt();
     flat_rectangle(side, side, Vec3::zeros())
 }

@@ -42,9 +42,10 @@ impl SailTensors {
         check::coordinates("reference_point", &self.reference_point)?;
         let area = self.j2.trace();
         check::area("j2", area).map_err(|_| {
+            let (lo, hi) = check::AREA_RANGE_M2;
             broken(
                 "j2",
-                "a trace (the area) in [1e-12, 1e14] m²",
+                &format!("a trace (the area) in [{lo:e}, {hi:e}] m²"),
                 format!("trace {area:e}"),
             )
         })?;
