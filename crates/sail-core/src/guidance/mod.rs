@@ -20,7 +20,9 @@
 //! | `force` | maximum force: planar and 3-D stationary points, planar and 3-D maxima |
 //! | `directed` | [`max_dot_attitude`]: the attitude maximizing F·d |
 //! | `energy` | maximum energy: [`max_energy_alpha_planar`], the cubic of eq 105 |
+//! | `attitude` | paper 001's constrained flat-plate attitude in LEO: the Clarabel-based SQP solver ([`attitude::solve_attitude`]) |
 
+pub mod attitude;
 mod directed;
 mod domain;
 mod energy;

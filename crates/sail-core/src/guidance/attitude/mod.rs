@@ -1,0 +1,35 @@
+//! The constrained attitude of a flat plate in low Earth orbit (paper 001 §III-C–IV): the
+//! normal N̂ in t,n,h that maximizes a weighted sum of Gauss rates subject to bounds on named
+//! rates and to the sun-facing condition r̂_s⊙·N̂ ≥ 0 (eq 11), under SRP (eq 12) and
+//! free-molecular aerodynamics (eqs 4–10) together. The paper's law (§III) maximizes
+//! di/dt = (r cos θ / h) a_h subject to da/dt ≥ 0 (eq 18).
+//!
+//! ## Method
+//! A trust-region SQP method on the sphere (retraction), whose subproblems Clarabel solves
+//! with the trust region as a second-order cone. The aerodynamic force contains |t̂·N̂|: each
+//! smooth side (t̂·N̂ ≥ 0, ≤ 0) is solved with its sign as a constraint, and the seam t̂·N̂ = 0
+//! (where the no-drag solution lies) as a branch of its own. Global by construction: every
+//! branch is started from the analytic candidates (NDS, SRP-only and atmosphere-only optima),
+//! the previous solution and a fixed lattice; the best feasible point wins, and the NDS is
+//! returned, flagged, when nothing is feasible (as the paper does in §V).
+//!
+//! ## Files
+//! | file | what it holds |
+//! |---|---|
+//! | `problem` | rates, objective, bounds and conditions as data; the normalised [`AttitudeProblem`] |
+//! | `model` | the branch acceleration and any functional w·a(N̂) with gradient and Hessian |
+//! | `qp` | the Clarabel subproblem, built once per structure and updated in place |
+//! | `sqp` | the trust-region SQP method on one branch, and its [`Workspace`] |
+//! | `solve` | the global driver, [`AttitudeSolution`], statuses and regions |
+
+mod model;
+pub mod problem;
+mod qp;
+pub mod solve;
+pub mod sqp;
+
+pub use problem::{AttitudeProblem, Conditions, GaussRows, Objective, Rate, RateBound};
+pub use solve::{
+    solve_attitude, solve_attitude_warm, AttitudeSolution, SolutionBranch, SolveStatus,
+};
+pub use sqp::Workspace;

@@ -1,0 +1,182 @@
+//! The acceleration of a flat plate (paper 001 eqs 4–14, flow along t̂) on one smooth branch
+//! of |t̂·N̂|, and any linear functional w·a(N̂) with its gradient and Hessian in R³.
+//!
+//! On the branch σ = sign(t̂·N̂) (|c| = σc, c = t̂·N̂) and the sun-facing side u = r̂_s⊙·N̂ ≥ 0
+//! (eq 11, where eq 12's (r̂_s⊙·N̂)² is smooth), in units of the problem's scale:
+//!
+//! a_σ(N̂) = −k0 u² N̂ − kq [σ_t σ c t̂ + (ε1 + ε2 σ c) c N̂],  k0 = a0/scale, kq = 2q/scale,
+//!
+//! and with m = w·N̂, w_t = w·t̂, φ = w·a_σ:
+//! - ∇φ = −k0 (2um s + u² w) − kq [σ_t σ w_t t̂ + ε1 (m t̂ + c w) + ε2 σ (2cm t̂ + c² w)]
+//! - ∇²φ = −k0 (2m ssᵀ + 2u (swᵀ + wsᵀ)) − kq [ε1 (t̂wᵀ + wt̂ᵀ) + ε2 σ (2m t̂t̂ᵀ + 2c (t̂wᵀ + wt̂ᵀ))]
+//!
+//! (checked against finite differences in the tests).
+
+use super::problem::AttitudeProblem;
+use crate::{Mat3, Vec3};
+
+/// The normalised acceleration model of one problem.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Model {
+    pub k0: f64,
+    pub kq: f64,
+    pub sigma_t: f64,
+    pub e1: f64,
+    pub e2: f64,
+    pub sun: Vec3,
+}
+
+/// A value with its gradient and Hessian in R³.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Jet {
+    pub v: f64,
+    pub g: Vec3,
+    pub h: Mat3,
+}
+
+impl Jet {
+    /// The linear function x ↦ a·x − b.
+    pub fn linear(a: &Vec3, b: f64, n: &Vec3) -> Jet {
+        Jet {
+            v: a.dot(n) - b,
+            g: *a,
+            h: Mat3::zeros(),
+        }
+    }
+}
+
+impl Model {
+    pub fn of(p: &AttitudeProblem) -> Model {
+        let (k0, kq) = if p.scale > 0.0 {
+            (p.plate.a0 / p.scale, 2.0 * p.q / p.scale)
+        } else {
+            (0.0, 0.0)
+        };
+        Model {
+            k0,
+            kq,
+            sigma_t: p.plate.gas.sigma_t,
+            e1: p.plate.gas.eps1(),
+            e2: p.plate.gas.eps2(),
+            sun: p.conditions.sun_tnh,
+        }
+    }
+
+    /// a(N̂)/scale with the true |t̂·N̂| and the two-sided SRP of [`crate::leo::srp`].
+    pub fn accel(&self, n: &Vec3) -> Vec3 {
+        let c = n.x;
+        let u = self.sun.dot(n);
+        let t = Vec3::x();
+        -self.k0 * u * u.abs() * n
+            - self.kq * (self.sigma_t * c.abs() * t + (self.e1 + self.e2 * c.abs()) * c * n)
+    }
+
+    /// w·a_σ(N̂) − b with gradient and Hessian (module docs).
+    pub fn functional(&self, w: &Vec3, b: f64, sigma: f64, n: &Vec3) -> Jet {
+        let t = Vec3::x();
+        let s = &self.sun;
+        let (c, u, m, wt) = (n.x, s.dot(n), w.dot(n), w.x);
+        let (k0, kq, st, e1, e2) = (self.k0, self.kq, self.sigma_t, self.e1, self.e2);
+        let v = -k0 * u * u * m - kq * (st * sigma * c * wt + e1 * c * m + e2 * sigma * c * c * m);
+        let g = -k0 * (2.0 * u * m * s + u * u * w)
+            - kq * (st * sigma * wt * t
+                + e1 * (m * t + c * w)
+                + e2 * sigma * (2.0 * c * m * t + c * c * w));
+        let tw = t * w.transpose() + w * t.transpose();
+        let h = -k0
+            * (2.0 * m * s * s.transpose() + 2.0 * u * (s * w.transpose() + w * s.transpose()))
+            - kq * (e1 * tw + e2 * sigma * (2.0 * m * t * t.transpose() + 2.0 * c * tw));
+        Jet { v: v - b, g, h }
+    }
+}
+
+/// An orthonormal basis (u1, u2) of the plane ⊥ `n` (unit).
+pub(crate) fn tangent_basis(n: &Vec3) -> (Vec3, Vec3) {
+    let e = if n.x.abs() <= n.y.abs() && n.x.abs() <= n.z.abs() {
+        Vec3::x()
+    } else if n.y.abs() <= n.z.abs() {
+        Vec3::y()
+    } else {
+        Vec3::z()
+    };
+    let u1 = e.cross(n).normalize();
+    (u1, n.cross(&u1))
+}
+
+/// The retraction (N̂ + p1 u1 + p2 u2)/|·|.
+pub(crate) fn retract(n: &Vec3, b: &(Vec3, Vec3), p: &[f64; 2]) -> Vec3 {
+    let x = n + p[0] * b.0 + p[1] * b.1;
+    x / x.norm()
+}
+
+/// Gradient and Hessian of f ∘ retraction at p = 0, in the basis `b`: Uᵀ∇f and
+/// Uᵀ∇²f U − (∇f·N̂) I (the retraction is N̂ + Up − ½|p|² N̂ + O(p³)).
+pub(crate) fn pull_back(j: &Jet, n: &Vec3, b: &(Vec3, Vec3)) -> ([f64; 2], [[f64; 2]; 2]) {
+    let g = [b.0.dot(&j.g), b.1.dot(&j.g)];
+    let gn = j.g.dot(n);
+    let hu0 = j.h * b.0;
+    let hu1 = j.h * b.1;
+    let h01 = b.0.dot(&hu1);
+    (g, [[b.0.dot(&hu0) - gn, h01], [h01, b.1.dot(&hu1) - gn]])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model() -> Model {
+        Model {
+            k0: 0.4,
+            kq: 0.7,
+            sigma_t: 0.8,
+            e1: 0.04,
+            e2: 0.4,
+            sun: Vec3::new(0.3, -0.5, 0.8).normalize(),
+        }
+    }
+
+    #[test]
+    fn functional_matches_the_acceleration_and_finite_differences() {
+        let m = model();
+        let w = Vec3::new(0.2, -0.7, 0.5);
+        for n in [Vec3::new(0.4, 0.3, 0.8), Vec3::new(-0.5, -0.6, 0.4)] {
+            let n = n.normalize();
+            let sigma = n.x.signum();
+            let j = m.functional(&w, 0.0, sigma, &n);
+            assert!((j.v - w.dot(&m.accel(&n))).abs() < 1e-15);
+            let h = 1e-6;
+            for k in 0..3 {
+                let mut e = Vec3::zeros();
+                e[k] = h;
+                let jp = m.functional(&w, 0.0, sigma, &(n + e));
+                let jm = m.functional(&w, 0.0, sigma, &(n - e));
+                assert!(((jp.v - jm.v) / (2.0 * h) - j.g[k]).abs() < 1e-9);
+                let dg = (jp.g - jm.g) / (2.0 * h);
+                assert!((dg - j.h.column(k)).norm() < 1e-8);
+            }
+        }
+    }
+
+    #[test]
+    fn pull_back_matches_finite_differences_of_the_retraction() {
+        let m = model();
+        let w = Vec3::new(0.0, 0.3, 1.0);
+        let n = Vec3::new(-0.3, 0.5, 0.6).normalize();
+        let b = tangent_basis(&n);
+        let f = |p: [f64; 2]| m.functional(&w, 0.0, -1.0, &retract(&n, &b, &p)).v;
+        let (g, hh) = pull_back(&m.functional(&w, 0.0, -1.0, &n), &n, &b);
+        let h = 1e-4;
+        let f0 = f([0.0, 0.0]);
+        for i in 0..2 {
+            let mut e = [0.0; 2];
+            e[i] = h;
+            let fp = f(e);
+            e[i] = -h;
+            let fm = f(e);
+            assert!(((fp - fm) / (2.0 * h) - g[i]).abs() < 1e-8);
+            assert!(((fp - 2.0 * f0 + fm) / (h * h) - hh[i][i]).abs() < 1e-5);
+        }
+        let fpp = f([h, h]) - f([h, -h]) - f([-h, h]) + f([-h, -h]);
+        assert!((fpp / (4.0 * h * h) - hh[0][1]).abs() < 1e-5);
+    }
+}

@@ -1,0 +1,291 @@
+//! The global driver: the SQP method of [`super::sqp`] on each smooth branch from analytic and
+//! deterministic seeds, keeping the best feasible point.
+
+use super::model::Model;
+use super::problem::AttitudeProblem;
+use super::sqp::{solve_branch, Branch, Local, Workspace};
+use crate::error::Result;
+use crate::leo::optima::{self, Extremum};
+use crate::orbit::frames::unit_from_angles;
+use crate::Vec3;
+
+/// Largest constraint violation (normalised: rows of unit length, accelerations in units of
+/// the problem's scale) of a point called feasible.
+pub const FEASIBILITY_TOL: f64 = 1e-11;
+/// KKT residual (normalised) below which a solution is [`SolveStatus::Optimal`].
+pub const OPTIMALITY_TOL: f64 = 1e-7;
+/// |t̂·N̂| at or below which a solution is on the seam ([`SolutionBranch::NoDrag`]).
+pub const SEAM_TOL: f64 = 1e-9;
+/// Slack (normalised) at or below which a rate constraint is active.
+pub const ACTIVE_TOL: f64 = 1e-8;
+/// Subproblems per local solve.
+pub const MAX_LOCAL_ITERATIONS: usize = 60;
+/// Deterministic starts (a Fibonacci lattice over the sphere) of a cold solve.
+pub const LATTICE_STARTS: usize = 24;
+
+/// How a solve ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SolveStatus {
+    /// Feasible, with KKT residual ≤ [`OPTIMALITY_TOL`] on its branch.
+    Optimal,
+    /// Feasible, but the local method stopped (iteration limit or no further progress) with a
+    /// larger KKT residual.
+    Stalled,
+    /// No feasible point was found: the returned attitude is the no-drag solution
+    /// ([`AttitudeSolution::fallback`] is set and [`AttitudeSolution::max_violation`] says by how
+    /// much it misses the constraints, 0 when only the other constraints were infeasible).
+    Infeasible,
+}
+
+/// Which region of the paper's Fig 12 a solution lies in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SolutionBranch {
+    /// On the seam |t̂·N̂| ≤ [`SEAM_TOL`]: no drag, no lift, a_t = 0 — the no-drag solution
+    /// (NDS, §IV) or, for other objectives, the best edge-on attitude.
+    NoDrag,
+    /// Off the seam with at least one rate constraint active (slack ≤ [`ACTIVE_TOL`]): the
+    /// "full" solution of §IV, a compromise between the NDS and the SRP optimum on the
+    /// boundary (e.g. a_t = 0).
+    Full,
+    /// Off the seam with no rate constraint active: a stationary point of the combined
+    /// acceleration, the SRP-only optimum (eq 24) where drag vanishes — the SRP-dominated
+    /// region of Fig 12.
+    SrpDominated,
+}
+
+/// The attitude found for one problem.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AttitudeSolution {
+    /// Unit plate normal in t,n,h, sun-facing (r̂_s⊙·N̂ ≥ 0).
+    pub normal_tnh: Vec3,
+    /// The acceleration (SRP + aerodynamic), t,n,h, m/s².
+    pub a_tnh: Vec3,
+    /// The objective Σ wₖ rateₖ at `a_tnh` (units of the rates).
+    pub objective: f64,
+    /// How the solve ended.
+    pub status: SolveStatus,
+    /// `true` when nothing feasible was found and the NDS is returned instead.
+    pub fallback: bool,
+    /// The region of the solution.
+    pub branch: SolutionBranch,
+    /// KKT residual of the branch problem at the solution (normalised units).
+    pub kkt_residual: f64,
+    /// The largest constraint violation (normalised units; ≤ [`FEASIBILITY_TOL`] unless
+    /// [`SolveStatus::Infeasible`]).
+    pub max_violation: f64,
+    /// Subproblems (Clarabel solves) over all starts, plus closed-form candidates evaluated.
+    pub iterations: usize,
+}
+
+/// Points on the sphere: a Fibonacci lattice of `k` points.
+pub(crate) fn lattice(k: usize) -> impl Iterator<Item = Vec3> {
+    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+    (0..k).map(move |i| {
+        let z = 1.0 - (2.0 * i as f64 + 1.0) / k as f64;
+        let r = (1.0 - z * z).sqrt();
+        let phi = golden * i as f64;
+        Vec3::new(r * phi.cos(), r * phi.sin(), z)
+    })
+}
+
+/// The analytic candidates of the paper: NDS and SRP-only optimum (both extrema), the
+/// atmosphere-only optimum (both extrema, both plate orientations).
+pub(crate) fn analytic_seeds(p: &AttitudeProblem, out: &mut Vec<Vec3>) -> Result<()> {
+    let s = p.conditions.sun_tnh;
+    for e in [Extremum::Max, Extremum::Min] {
+        out.push(optima::no_drag_solution(&s, e)?);
+        out.push(optima::srp_only_optimum(&s, e)?);
+        if let Ok((a, b)) = optima::aero_only_optimum(&p.plate.gas, e) {
+            out.push(unit_from_angles(a, b)?);
+            out.push(unit_from_angles(a + std::f64::consts::PI, -b)?);
+        }
+    }
+    Ok(())
+}
+
+/// The no-drag solution for the objective: the NDS of the extremum of a_h the objective
+/// favours (maximum when its ĥ weight is ≥ 0).
+pub(crate) fn nds(p: &AttitudeProblem) -> Result<Vec3> {
+    let e = if p.objective.z >= 0.0 {
+        Extremum::Max
+    } else {
+        Extremum::Min
+    };
+    optima::no_drag_solution(&p.conditions.sun_tnh, e)
+}
+
+fn sun_side(n: Vec3, s: &Vec3) -> Vec3 {
+    if s.dot(&n) < 0.0 {
+        -n
+    } else {
+        n
+    }
+}
+
+/// The solution record for the unit normal `n` of `p`.
+pub(crate) fn finish(
+    p: &AttitudeProblem,
+    n: &Vec3,
+    kkt: f64,
+    iterations: usize,
+    fallback: bool,
+    converged: bool,
+) -> Result<AttitudeSolution> {
+    let model = Model::of(p);
+    let c = &p.conditions;
+    let a = p.plate.acceleration(n, &c.sun_tnh, c.density, c.speed)?;
+    let an = model.accel(n);
+    let mut viol = (-c.sun_tnh.dot(n)).max(0.0);
+    let mut active = false;
+    for (row, b) in &p.inequalities {
+        let g = row.dot(&an) - b;
+        viol = viol.max(-g);
+        active |= g <= ACTIVE_TOL;
+    }
+    let branch = if n.x.abs() <= SEAM_TOL {
+        SolutionBranch::NoDrag
+    } else if active {
+        SolutionBranch::Full
+    } else {
+        SolutionBranch::SrpDominated
+    };
+    let status = if fallback {
+        SolveStatus::Infeasible
+    } else if converged && kkt <= OPTIMALITY_TOL {
+        SolveStatus::Optimal
+    } else {
+        SolveStatus::Stalled
+    };
+    Ok(AttitudeSolution {
+        normal_tnh: *n,
+        a_tnh: a,
+        objective: p.objective_norm * p.objective.dot(&a),
+        status,
+        fallback,
+        branch,
+        kkt_residual: kkt,
+        max_violation: viol,
+        iterations,
+    })
+}
+
+/// The better of two local results: feasible first, then the larger objective.
+fn better(a: &Local, b: &Local) -> bool {
+    let fa = a.violation <= FEASIBILITY_TOL;
+    let fb = b.violation <= FEASIBILITY_TOL;
+    match (fa, fb) {
+        (true, false) => true,
+        (false, true) => false,
+        (true, true) => a.objective > b.objective + 1e-15 * (1.0 + b.objective.abs()),
+        (false, false) => a.violation < b.violation,
+    }
+}
+
+/// Runs the SQP method on every branch from every seed of `seeds`; the best local result.
+pub(crate) fn multistart(
+    p: &AttitudeProblem,
+    seeds: &[Vec3],
+    ws: &mut Workspace,
+    iterations: &mut usize,
+) -> Option<Local> {
+    let model = Model::of(p);
+    let s = p.conditions.sun_tnh;
+    let mut best: Option<Local> = None;
+    let mut starts: Vec<(Branch, Vec3)> = Vec::with_capacity(3 * seeds.len());
+    for seed in seeds {
+        let n = sun_side(*seed, &s);
+        if n.x >= 0.0 {
+            starts.push((Branch::Front, n));
+        }
+        if n.x <= 0.0 {
+            starts.push((Branch::Back, n));
+        }
+        let e = Vec3::new(0.0, n.y, n.z);
+        if e.norm() > 1e-12 {
+            starts.push((Branch::Seam, sun_side(e / e.norm(), &s)));
+        }
+    }
+    let mut done: Vec<(Branch, Vec3)> = Vec::with_capacity(starts.len());
+    for (branch, n) in starts {
+        if done
+            .iter()
+            .any(|(b, m)| *b == branch && (m - n).norm() < 1e-9)
+        {
+            continue;
+        }
+        done.push((branch, n));
+        let r = solve_branch(&model, p, branch, &n, ws, MAX_LOCAL_ITERATIONS);
+        *iterations += r.iterations;
+        if best.as_ref().is_none_or(|b| better(&r, b)) {
+            best = Some(r);
+        }
+    }
+    best
+}
+
+/// The best feasible attitude for `p` (a cold, global solve): the SQP method on the front and
+/// back branches and on the seam, from the analytic candidates (NDS, SRP-only and
+/// atmosphere-only optima), `previous` (if any) and [`LATTICE_STARTS`] lattice points. When no
+/// start reaches a feasible point the NDS is returned with [`SolveStatus::Infeasible`].
+///
+/// # Errors
+/// None for a validated problem; [`crate::SailError::InvalidArgument`] naming `previous` if
+/// it is zero or not finite.
+pub fn solve_attitude(
+    p: &AttitudeProblem,
+    previous: Option<&Vec3>,
+    ws: &mut Workspace,
+) -> Result<AttitudeSolution> {
+    let mut seeds = Vec::with_capacity(LATTICE_STARTS + 9);
+    if let Some(prev) = previous {
+        seeds.push(crate::check::unit("previous", prev)?);
+    }
+    analytic_seeds(p, &mut seeds)?;
+    seeds.extend(lattice(LATTICE_STARTS));
+    let mut iterations = 0;
+    let best = multistart(p, &seeds, ws, &mut iterations);
+    conclude(p, best, iterations)
+}
+
+/// A warm solve: the SQP method from `previous` on its branch (and the seam), keeping the NDS
+/// as a candidate; a cold [`solve_attitude`] when that does not end [`SolveStatus::Optimal`].
+/// Along a trajectory the previous optimum is one to three subproblems from the next.
+///
+/// # Errors
+/// As [`solve_attitude`].
+pub fn solve_attitude_warm(
+    p: &AttitudeProblem,
+    previous: &Vec3,
+    ws: &mut Workspace,
+) -> Result<AttitudeSolution> {
+    let prev = crate::check::unit("previous", previous)?;
+    let mut iterations = 0;
+    let seeds = [prev, nds(p)?];
+    let best = multistart(p, &seeds, ws, &mut iterations);
+    let sol = conclude(p, best, iterations)?;
+    if sol.status == SolveStatus::Optimal {
+        return Ok(sol);
+    }
+    let mut cold = solve_attitude(p, Some(&prev), ws)?;
+    cold.iterations += iterations;
+    Ok(cold)
+}
+
+fn conclude(
+    p: &AttitudeProblem,
+    best: Option<Local>,
+    iterations: usize,
+) -> Result<AttitudeSolution> {
+    match best {
+        Some(b) if b.violation <= FEASIBILITY_TOL => {
+            let mut n = b.n;
+            if n.x.abs() <= SEAM_TOL {
+                // on the seam: exactly edge-on to the flow
+                n.x = 0.0;
+                n /= n.norm();
+            }
+            finish(p, &n, b.kkt, iterations, false, b.converged)
+        }
+        _ => finish(p, &nds(p)?, f64::INFINITY, iterations, true, false),
+    }
+}

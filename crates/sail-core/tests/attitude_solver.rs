@@ -1,0 +1,355 @@
+//! The constrained flat-plate attitude solver (paper 001 §III-C–IV) against independent
+//! routes: a dense grid over (α_N, β_N) polished by a compass search, random conditions over
+//! the Sun sphere, altitude 300–1000 km and a0 0.05–0.5 mm/s², both signs of cos θ and both
+//! constraint sets; bad input and infeasible constraint sets.
+
+use sail_core::guidance::attitude::{
+    solve_attitude, AttitudeProblem, Conditions, GaussRows, Objective, Rate, RateBound,
+    SolveStatus, Workspace,
+};
+use sail_core::leo::{ExponentialAtmosphere, FlatPlate, FreeMolecular, MU_EARTH, R_EARTH_M};
+use sail_core::orbit::frames::unit_from_angles;
+use sail_core::orbit::Keplerian;
+use sail_core::{SailError, Vec3};
+use std::f64::consts::{PI, TAU};
+
+/// A small deterministic generator (SplitMix64).
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * self.next()
+    }
+    fn sphere(&mut self) -> Vec3 {
+        let z = self.range(-1.0, 1.0);
+        let phi = self.range(0.0, TAU);
+        let r = (1.0 - z * z).sqrt();
+        Vec3::new(r * phi.cos(), r * phi.sin(), z)
+    }
+}
+
+/// One random case of the paper's law.
+struct Case {
+    plate: FlatPlate,
+    cond: Conditions,
+    radius: f64,
+    cos_theta: f64,
+    constraint: &'static str,
+}
+
+fn random_case(rng: &mut Rng, k: usize) -> Case {
+    let alt = rng.range(300e3, 1000e3);
+    let a0 = rng.range(0.05e-3, 0.5e-3);
+    let am = a0 / (2.0 * 0.85 * 4.56e-6);
+    let plate = FlatPlate::new(a0, am, FreeMolecular::default()).unwrap();
+    let radius = R_EARTH_M + alt;
+    let cond = Conditions {
+        sun_tnh: rng.sphere(),
+        density: ExponentialAtmosphere.density(alt).unwrap(),
+        speed: (MU_EARTH / radius).sqrt(),
+    };
+    let cos_theta = rng.range(0.05, 1.0) * if k.is_multiple_of(2) { 1.0 } else { -1.0 };
+    let constraint = if (k / 2).is_multiple_of(2) {
+        "sma_nondecreasing"
+    } else {
+        "perigee_nondecreasing"
+    };
+    Case {
+        plate,
+        cond,
+        radius,
+        cos_theta,
+        constraint,
+    }
+}
+
+/// Objective (normalised) and feasibility of a normal, straight from the plate's
+/// accelerations (not the solver's model).
+fn evaluate(p: &AttitudeProblem, n: &Vec3) -> (f64, f64) {
+    let c = &p.conditions;
+    let a = p
+        .plate
+        .acceleration(n, &c.sun_tnh, c.density, c.speed)
+        .unwrap()
+        / p.scale;
+    let mut viol = (-c.sun_tnh.dot(n)).max(0.0);
+    for (row, b) in &p.inequalities {
+        viol = viol.max(b - row.dot(&a));
+    }
+    (p.objective.dot(&a), viol)
+}
+
+/// The best of a 720 × 360 grid over (α_N, β_N), polished by a compass search (8
+/// directions, step halved to 1e-13 rad) that keeps every constraint within `tol`.
+fn grid_optimum(p: &AttitudeProblem, tol: f64) -> f64 {
+    let f = |al: f64, be: f64| {
+        let n = unit_from_angles(al, be.clamp(-PI / 2.0, PI / 2.0)).unwrap();
+        let (v, viol) = evaluate(p, &n);
+        if viol <= tol {
+            v
+        } else {
+            f64::NEG_INFINITY
+        }
+    };
+    let (na, nb) = (720, 360);
+    let mut best = (f64::NEG_INFINITY, 0.0, 0.0);
+    for i in 0..na {
+        let al = TAU * i as f64 / na as f64;
+        for j in 0..=nb {
+            let be = -PI / 2.0 + PI * j as f64 / nb as f64;
+            let v = f(al, be);
+            if v > best.0 {
+                best = (v, al, be);
+            }
+        }
+    }
+    let (mut v, mut al, mut be) = best;
+    let mut h = TAU / na as f64;
+    let dirs = [
+        (1.0, 0.0),
+        (-1.0, 0.0),
+        (0.0, 1.0),
+        (0.0, -1.0),
+        (1.0, 1.0),
+        (1.0, -1.0),
+        (-1.0, 1.0),
+        (-1.0, -1.0),
+    ];
+    while h > 1e-13 {
+        let mut moved = false;
+        for (da, db) in dirs {
+            let w = f(al + h * da, be + h * db);
+            if w > v {
+                (v, al, be) = (w, al + h * da, be + h * db);
+                moved = true;
+            }
+        }
+        if !moved {
+            h *= 0.5;
+        }
+    }
+    v
+}
+
+fn problem(c: &Case) -> AttitudeProblem {
+    AttitudeProblem::inclination(&c.plate, &c.cond, c.radius, c.cos_theta, c.constraint).unwrap()
+}
+
+#[test]
+fn solver_beats_the_polished_grid_on_random_conditions() {
+    let mut rng = Rng(9);
+    let mut ws = Workspace::new();
+    let cases = 24;
+    let mut worst: f64 = f64::NEG_INFINITY;
+    for k in 0..cases {
+        let case = random_case(&mut rng, k);
+        let p = problem(&case);
+        let sol = solve_attitude(&p, None, &mut ws).unwrap();
+        assert!(!sol.fallback, "case {k}: {sol:?}");
+        let (v, viol) = evaluate(&p, &sol.normal_tnh);
+        assert!(viol <= 1e-10, "case {k}: violation {viol:e}");
+        assert!((sol.normal_tnh.norm() - 1.0).abs() < 1e-14);
+        let g = grid_optimum(&p, 1e-12);
+        let gap = (g - v) / g.abs().max(1e-300);
+        worst = worst.max(gap);
+        assert!(
+            v >= g - 1e-9 * g.abs(),
+            "case {k}: solver {v:e} < grid {g:e}; {sol:?}"
+        );
+    }
+    eprintln!("worst relative shortfall against the grid: {worst:e}");
+}
+
+fn name_of(e: &SailError) -> String {
+    match e {
+        SailError::InvalidArgument { name, .. } => name.clone(),
+        other => panic!("not InvalidArgument: {other:?}"),
+    }
+}
+
+#[test]
+fn general_objectives_beat_the_grid_on_an_eccentric_orbit() {
+    let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+    let el = Keplerian::new(R_EARTH_M + 800e3, 0.05, 0.9, 0.3, 1.1, 2.0).unwrap();
+    let rows = GaussRows::from_elements(&el, MU_EARTH).unwrap();
+    let r = el.radius_m();
+    let cond = Conditions {
+        sun_tnh: unit_from_angles(3.6, -0.3).unwrap(),
+        density: ExponentialAtmosphere.density(r - R_EARTH_M).unwrap(),
+        speed: 7400.0,
+    };
+    let sets: Vec<(Objective, Vec<RateBound>)> = vec![
+        (Objective::maximize(Rate::SemiMajorAxis), vec![]),
+        (
+            Objective::from_name("-e").unwrap(),
+            vec![RateBound::non_decreasing(Rate::SemiMajorAxis)],
+        ),
+        (
+            Objective::maximize(Rate::Eccentricity),
+            vec![RateBound::non_decreasing(Rate::PerigeeRadius)],
+        ),
+        (
+            Objective::maximize(Rate::Raan),
+            vec![RateBound::non_decreasing(Rate::PerigeeRadius)],
+        ),
+        (
+            Objective::new(vec![
+                (Rate::Inclination, 1.0),
+                (Rate::ArgumentOfPerigee, -0.01),
+            ])
+            .unwrap(),
+            vec![RateBound {
+                rate: Rate::SemiMajorAxis,
+                lower: 0.0,
+                upper: 0.05,
+            }],
+        ),
+    ];
+    let mut ws = Workspace::new();
+    for (k, (obj, bounds)) in sets.iter().enumerate() {
+        let p = AttitudeProblem::new(&plate, &cond, &rows, obj, bounds).unwrap();
+        let sol = solve_attitude(&p, None, &mut ws).unwrap();
+        assert_eq!(sol.status, SolveStatus::Optimal, "set {k}: {sol:?}");
+        let (v, viol) = evaluate(&p, &sol.normal_tnh);
+        assert!(viol <= 1e-10, "set {k}: violation {viol:e}");
+        let g = grid_optimum(&p, 1e-12);
+        assert!(
+            v >= g - 1e-9 * g.abs(),
+            "set {k}: solver {v:e} < grid {g:e}; {sol:?}"
+        );
+        // the reported objective is the rate itself
+        let rate = obj.row(&rows).unwrap().dot(&sol.a_tnh);
+        assert!((sol.objective - rate).abs() <= 1e-12 * rate.abs().max(1e-30));
+    }
+}
+
+#[test]
+fn bad_input_is_an_invalid_argument_naming_it() {
+    let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+    let good = Conditions {
+        sun_tnh: Vec3::new(0.6, 0.0, 0.8),
+        density: 1e-13,
+        speed: 7500.0,
+    };
+    let r = R_EARTH_M + 700e3;
+    let bad = |c: Conditions| {
+        AttitudeProblem::inclination(&plate, &c, r, 0.5, "sma_nondecreasing").unwrap_err()
+    };
+    assert_eq!(
+        name_of(&bad(Conditions {
+            sun_tnh: Vec3::new(0.6, 0.0, 0.9),
+            ..good
+        })),
+        "sun_tnh"
+    );
+    assert_eq!(
+        name_of(&bad(Conditions {
+            sun_tnh: Vec3::new(f64::NAN, 0.0, 0.8),
+            ..good
+        })),
+        "sun_tnh"
+    );
+    assert_eq!(
+        name_of(&bad(Conditions {
+            density: -1e-13,
+            ..good
+        })),
+        "density"
+    );
+    assert_eq!(
+        name_of(&bad(Conditions {
+            density: f64::NAN,
+            ..good
+        })),
+        "density"
+    );
+    assert_eq!(
+        name_of(&bad(Conditions {
+            speed: -1.0,
+            ..good
+        })),
+        "speed"
+    );
+    assert_eq!(
+        name_of(&Objective::from_name("inclinaton").unwrap_err()),
+        "objective"
+    );
+    assert_eq!(
+        name_of(&RateBound::set_from_name("sma").unwrap_err()),
+        "constraint"
+    );
+    let e = AttitudeProblem::inclination(&plate, &good, r, 1.5, "none").unwrap_err();
+    assert_eq!(name_of(&e), "cos_theta");
+    // ω is undefined on a circular orbit
+    let rows = GaussRows::circular(r, MU_EARTH, 0.3).unwrap();
+    let e = AttitudeProblem::new(
+        &plate,
+        &good,
+        &rows,
+        &Objective::maximize(Rate::ArgumentOfPerigee),
+        &[],
+    )
+    .unwrap_err();
+    assert_eq!(name_of(&e), "rate");
+    let e = AttitudeProblem::new(
+        &plate,
+        &good,
+        &rows,
+        &Objective::maximize(Rate::Inclination),
+        &[RateBound {
+            rate: Rate::SemiMajorAxis,
+            lower: 1.0,
+            upper: 0.0,
+        }],
+    )
+    .unwrap_err();
+    assert_eq!(name_of(&e), "bounds");
+    let p = AttitudeProblem::inclination(&plate, &good, r, 0.5, "none").unwrap();
+    let e = solve_attitude(
+        &p,
+        Some(&Vec3::new(f64::NAN, 0.0, 1.0)),
+        &mut Workspace::new(),
+    )
+    .unwrap_err();
+    assert_eq!(name_of(&e), "previous");
+}
+
+#[test]
+fn an_infeasible_constraint_set_is_a_status_with_the_nds_flagged() {
+    let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+    let r = R_EARTH_M + 700e3;
+    let cond = Conditions {
+        sun_tnh: Vec3::new(0.6, 0.0, 0.8),
+        density: 1e-13,
+        speed: 7500.0,
+    };
+    let rows = GaussRows::circular(r, MU_EARTH, 0.5).unwrap();
+    // da/dt ≥ 1 m/s is beyond any attitude of this plate (|a| ≤ 0.2 mm/s² gives ≲ 0.5 m/s)
+    let p = AttitudeProblem::new(
+        &plate,
+        &cond,
+        &rows,
+        &Objective::maximize(Rate::Inclination),
+        &[RateBound {
+            rate: Rate::SemiMajorAxis,
+            lower: 1.0,
+            upper: f64::INFINITY,
+        }],
+    )
+    .unwrap();
+    let sol = solve_attitude(&p, None, &mut Workspace::new()).unwrap();
+    assert_eq!(sol.status, SolveStatus::Infeasible);
+    assert!(sol.fallback && sol.max_violation > 0.0);
+    let nds = sail_core::leo::optima::no_drag_solution(
+        &cond.sun_tnh,
+        sail_core::leo::optima::Extremum::Max,
+    )
+    .unwrap();
+    assert!((sol.normal_tnh - nds).norm() < 1e-15);
+}
