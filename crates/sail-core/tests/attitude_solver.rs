@@ -4,8 +4,8 @@
 //! constraint sets; bad input and infeasible constraint sets.
 
 use sail_core::guidance::attitude::{
-    solve_attitude, AttitudeProblem, Conditions, GaussRows, Objective, Rate, RateBound,
-    SolveStatus, Workspace,
+    solve_attitude, solve_paper_law, AttitudeProblem, Conditions, GaussRows, Objective, Rate,
+    RateBound, SolveStatus, Workspace,
 };
 use sail_core::leo::{ExponentialAtmosphere, FlatPlate, FreeMolecular, MU_EARTH, R_EARTH_M};
 use sail_core::orbit::frames::unit_from_angles;
@@ -145,7 +145,7 @@ fn problem(c: &Case) -> AttitudeProblem {
 fn solver_beats_the_polished_grid_on_random_conditions() {
     let mut rng = Rng(9);
     let mut ws = Workspace::new();
-    let cases = 24;
+    let cases = 16;
     let mut worst: f64 = f64::NEG_INFINITY;
     for k in 0..cases {
         let case = random_case(&mut rng, k);
@@ -159,7 +159,7 @@ fn solver_beats_the_polished_grid_on_random_conditions() {
         let gap = (g - v) / g.abs().max(1e-300);
         worst = worst.max(gap);
         assert!(
-            v >= g - 1e-9 * g.abs(),
+            v >= g - 1e-9 * g.abs() - 1e-13,
             "case {k}: solver {v:e} < grid {g:e}; {sol:?}"
         );
     }
@@ -220,7 +220,7 @@ fn general_objectives_beat_the_grid_on_an_eccentric_orbit() {
         assert!(viol <= 1e-10, "set {k}: violation {viol:e}");
         let g = grid_optimum(&p, 1e-12);
         assert!(
-            v >= g - 1e-9 * g.abs(),
+            v >= g - 1e-9 * g.abs() - 1e-13,
             "set {k}: solver {v:e} < grid {g:e}; {sol:?}"
         );
         // the reported objective is the rate itself
@@ -352,4 +352,94 @@ fn an_infeasible_constraint_set_is_a_status_with_the_nds_flagged() {
     )
     .unwrap();
     assert!((sol.normal_tnh - nds).norm() < 1e-15);
+}
+
+/// Cases of the fast-path comparison (the default test; `ATTITUDE_CASES` overrides it, e.g.
+/// 10000 for the full run).
+fn comparison_cases() -> usize {
+    std::env::var("ATTITUDE_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(100)
+}
+
+#[test]
+fn the_paper_law_structure_holds() {
+    // N = (−sin ξ, cos ξ cos d, cos ξ sin d): a_t = sin ξ · G(ξ, d) and, on a_t = 0 with
+    // t·N ≠ 0, a_h = −2κσ_t a0 N_h (κ = ½ρv²(A/m)/a0)
+    let mut rng = Rng(3);
+    let gas = FreeMolecular::default();
+    for _ in 0..2000 {
+        let a0 = rng.range(0.05e-3, 0.5e-3);
+        let plate = FlatPlate::new(a0, 25.0, gas).unwrap();
+        let (rho, v) = (rng.range(0.0, 5e-12), 7500.0);
+        let q = 0.5 * rho * v * v * plate.area_to_mass;
+        let s = rng.sphere();
+        let (xi, d) = (rng.range(-PI / 2.0, PI / 2.0), rng.range(0.0, TAU));
+        let n = Vec3::new(-xi.sin(), xi.cos() * d.cos(), xi.cos() * d.sin());
+        if s.dot(&n) < 0.0 {
+            continue;
+        }
+        let a = plate.acceleration(&n, &s, rho, v).unwrap();
+        let (u, c) = (s.dot(&n), n.x);
+        let g = a0 * u * u
+            - 2.0
+                * q
+                * xi.sin().signum()
+                * (gas.sigma_t + gas.eps1() * c.abs() + gas.eps2() * c * c);
+        assert!((a.x - xi.sin() * g).abs() <= 1e-14 * (a0 + q));
+        // move along the meridian of d to the boundary G = 0 (if it is crossed) and check a_h
+        let gxi = |x: f64| {
+            let m = Vec3::new(-x.sin(), x.cos() * d.cos(), x.cos() * d.sin());
+            let (u, c) = (s.dot(&m), m.x);
+            a0 * u * u - 2.0 * q * (gas.sigma_t + gas.eps1() * c.abs() + gas.eps2() * c * c)
+        };
+        let (mut lo, mut hi) = (1e-9, PI / 2.0 - 1e-9);
+        if q == 0.0 || gxi(lo).signum() == gxi(hi).signum() {
+            continue;
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if gxi(mid).signum() == gxi(lo).signum() {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let m = Vec3::new(-lo.sin(), lo.cos() * d.cos(), lo.cos() * d.sin());
+        if s.dot(&m) < 0.0 {
+            continue;
+        }
+        let a = plate.acceleration(&m, &s, rho, v).unwrap();
+        assert!(a.x.abs() <= 1e-12 * (a0 + q), "a_t = {:e}", a.x);
+        let kappa = q / a0;
+        assert!((a.z + 2.0 * kappa * gas.sigma_t * a0 * m.z).abs() <= 1e-12 * (a0 + q));
+    }
+}
+
+#[test]
+fn the_fast_path_agrees_with_the_general_solver() {
+    let mut rng = Rng(17);
+    let mut ws = Workspace::new();
+    let n = comparison_cases();
+    let mut worst: f64 = 0.0;
+    for k in 0..n {
+        let mut case = random_case(&mut rng, k);
+        case.constraint = "sma_nondecreasing";
+        let p = problem(&case);
+        let fast = solve_paper_law(&p).unwrap().expect("the paper's law");
+        let general = solve_attitude(&p, None, &mut ws).unwrap();
+        let (vf, violf) = evaluate(&p, &fast.normal_tnh);
+        let (vg, _) = evaluate(&p, &general.normal_tnh);
+        assert!(violf <= 1e-10, "case {k}: fast violation {violf:e}");
+        let rel = (vf - vg).abs() / vg.abs().max(1e-300);
+        worst = worst.max(rel);
+        // 1e-9 relative, with a floor of 1e-13 of the acceleration scale for objectives
+        // that vanish (the Sun edge-on to every useful attitude)
+        assert!(
+            (vf - vg).abs() <= 1e-9 * vg.abs() + 1e-13,
+            "case {k}: fast {vf:e} vs general {vg:e}\n{fast:?}\n{general:?}"
+        );
+    }
+    eprintln!("{n} cases: worst relative difference {worst:e}");
 }

@@ -21,13 +21,16 @@
 //! | `qp` | the Clarabel subproblem, built once per structure and updated in place |
 //! | `sqp` | the trust-region SQP method on one branch, and its [`Workspace`] |
 //! | `solve` | the global driver, [`AttitudeSolution`], statuses and regions |
+//! | `fast` | the paper's law from the structure of the plate's acceleration (closed forms and 1-D searches) |
 
+pub mod fast;
 mod model;
 pub mod problem;
 mod qp;
 pub mod solve;
 pub mod sqp;
 
+pub use fast::solve_paper_law;
 pub use problem::{AttitudeProblem, Conditions, GaussRows, Objective, Rate, RateBound};
 pub use solve::{
     solve_attitude, solve_attitude_warm, AttitudeSolution, SolutionBranch, SolveStatus,

@@ -19,9 +19,13 @@ pub const SEAM_TOL: f64 = 1e-9;
 /// Slack (normalised) at or below which a rate constraint is active.
 pub const ACTIVE_TOL: f64 = 1e-8;
 /// Subproblems per local solve.
-pub const MAX_LOCAL_ITERATIONS: usize = 60;
-/// Deterministic starts (a Fibonacci lattice over the sphere) of a cold solve.
-pub const LATTICE_STARTS: usize = 24;
+pub const MAX_LOCAL_ITERATIONS: usize = 30;
+/// Points of the Fibonacci lattice over the sphere screened for the starts of a cold solve.
+pub const LATTICE_POINTS: usize = 64;
+/// Lattice starts per side of t̂·N̂ = 0 kept by the screening.
+pub const SCREENED_STARTS: usize = 4;
+/// Evenly spaced starts on the seam t̂·N̂ = 0 of a cold solve.
+pub const SEAM_STARTS: usize = 4;
 
 /// How a solve ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -176,33 +180,48 @@ fn better(a: &Local, b: &Local) -> bool {
     match (fa, fb) {
         (true, false) => true,
         (false, true) => false,
-        (true, true) => a.objective > b.objective + 1e-15 * (1.0 + b.objective.abs()),
+        (true, true) => a.objective > b.objective,
         (false, false) => a.violation < b.violation,
     }
 }
 
-/// Runs the SQP method on every branch from every seed of `seeds`; the best local result.
+/// Runs the SQP method on the front and back branches from every seed of `seeds` (each on
+/// the branch of its sign of t̂·N̂ once turned sun-facing), and on the seam from the NDS (both
+/// extrema) and [`SEAM_STARTS`] evenly spaced sun-facing edge-on normals; the best result.
 pub(crate) fn multistart(
     p: &AttitudeProblem,
     seeds: &[Vec3],
+    seam_starts: bool,
     ws: &mut Workspace,
     iterations: &mut usize,
-) -> Option<Local> {
+) -> Result<Option<Local>> {
     let model = Model::of(p);
     let s = p.conditions.sun_tnh;
     let mut best: Option<Local> = None;
-    let mut starts: Vec<(Branch, Vec3)> = Vec::with_capacity(3 * seeds.len());
+    let mut starts: Vec<(Branch, Vec3)> = Vec::with_capacity(seeds.len() + SEAM_STARTS + 4);
     for seed in seeds {
         let n = sun_side(*seed, &s);
-        if n.x >= 0.0 {
+        if n.x > 0.0 {
             starts.push((Branch::Front, n));
-        }
-        if n.x <= 0.0 {
+        } else if n.x < 0.0 {
             starts.push((Branch::Back, n));
         }
-        let e = Vec3::new(0.0, n.y, n.z);
-        if e.norm() > 1e-12 {
-            starts.push((Branch::Seam, sun_side(e / e.norm(), &s)));
+    }
+    for e in [Extremum::Max, Extremum::Min] {
+        starts.push((Branch::Seam, optima::no_drag_solution(&s, e)?));
+    }
+    if seam_starts {
+        // the sun-facing half of the circle t̂·N̂ = 0, centred on the Sun's projection
+        let proj = Vec3::new(0.0, s.y, s.z);
+        let centre = if proj.norm() > 1e-12 {
+            proj / proj.norm()
+        } else {
+            Vec3::y()
+        };
+        let side = Vec3::x().cross(&centre);
+        for k in 0..SEAM_STARTS {
+            let ang = std::f64::consts::PI * ((k as f64 + 0.5) / SEAM_STARTS as f64 - 0.5);
+            starts.push((Branch::Seam, ang.cos() * centre + ang.sin() * side));
         }
     }
     let mut done: Vec<(Branch, Vec3)> = Vec::with_capacity(starts.len());
@@ -220,12 +239,43 @@ pub(crate) fn multistart(
             best = Some(r);
         }
     }
-    best
+    Ok(best)
+}
+
+/// The lattice points most promising for `p`: on each side of t̂·N̂ = 0, the
+/// [`SCREENED_STARTS`] sun-facing points of a [`LATTICE_POINTS`] lattice with the best
+/// penalty value objective − 10·violation (evaluated, not solved).
+pub(crate) fn screened_lattice(p: &AttitudeProblem, out: &mut Vec<Vec3>) {
+    let model = Model::of(p);
+    let s = p.conditions.sun_tnh;
+    let mut scored: Vec<(f64, Vec3)> = lattice(LATTICE_POINTS)
+        .map(|n| {
+            let n = sun_side(n, &s);
+            let a = model.accel(&n);
+            let viol = p
+                .inequalities
+                .iter()
+                .fold(0.0_f64, |v, (row, b)| v.max(b - row.dot(&a)));
+            (p.objective.dot(&a) - 10.0 * viol, n)
+        })
+        .collect();
+    scored.sort_by(|a, b| b.0.total_cmp(&a.0));
+    for side in [1.0, -1.0] {
+        out.extend(
+            scored
+                .iter()
+                .filter(|(_, n)| side * n.x > 0.0)
+                .take(SCREENED_STARTS)
+                .map(|(_, n)| *n),
+        );
+    }
 }
 
 /// The best feasible attitude for `p` (a cold, global solve): the SQP method on the front and
 /// back branches and on the seam, from the analytic candidates (NDS, SRP-only and
-/// atmosphere-only optima), `previous` (if any) and [`LATTICE_STARTS`] lattice points. When no
+/// atmosphere-only optima), `previous` (if any) and the screened lattice
+/// ([`SCREENED_STARTS`] per side of t̂·N̂ = 0), and on the seam from the NDS and
+/// [`SEAM_STARTS`] edge-on normals. When no
 /// start reaches a feasible point the NDS is returned with [`SolveStatus::Infeasible`].
 ///
 /// # Errors
@@ -236,14 +286,14 @@ pub fn solve_attitude(
     previous: Option<&Vec3>,
     ws: &mut Workspace,
 ) -> Result<AttitudeSolution> {
-    let mut seeds = Vec::with_capacity(LATTICE_STARTS + 9);
+    let mut seeds = Vec::with_capacity(2 * SCREENED_STARTS + 9);
     if let Some(prev) = previous {
         seeds.push(crate::check::unit("previous", prev)?);
     }
     analytic_seeds(p, &mut seeds)?;
-    seeds.extend(lattice(LATTICE_STARTS));
+    screened_lattice(p, &mut seeds);
     let mut iterations = 0;
-    let best = multistart(p, &seeds, ws, &mut iterations);
+    let best = multistart(p, &seeds, true, ws, &mut iterations)?;
     conclude(p, best, iterations)
 }
 
@@ -260,8 +310,7 @@ pub fn solve_attitude_warm(
 ) -> Result<AttitudeSolution> {
     let prev = crate::check::unit("previous", previous)?;
     let mut iterations = 0;
-    let seeds = [prev, nds(p)?];
-    let best = multistart(p, &seeds, ws, &mut iterations);
+    let best = multistart(p, &[prev], false, ws, &mut iterations)?;
     let sol = conclude(p, best, iterations)?;
     if sol.status == SolveStatus::Optimal {
         return Ok(sol);
@@ -284,8 +333,61 @@ fn conclude(
                 n.x = 0.0;
                 n /= n.norm();
             }
-            finish(p, &n, b.kkt, iterations, false, b.converged)
+            let kkt = kkt_estimate(p, &n, b.branch).min(b.kkt);
+            finish(
+                p,
+                &n,
+                kkt,
+                iterations,
+                false,
+                b.converged || kkt <= OPTIMALITY_TOL,
+            )
         }
         _ => finish(p, &nds(p)?, f64::INFINITY, iterations, true, false),
     }
+}
+
+/// The KKT residual at `n` of the problem on `branch`, with least-squares multipliers of the
+/// active constraints (slack ≤ 1e-9, the seam equality on [`Branch::Seam`]); a negative
+/// multiplier of an inequality counts in the residual.
+pub(crate) fn kkt_estimate(p: &AttitudeProblem, n: &Vec3, branch: Branch) -> f64 {
+    let model = Model::of(p);
+    let sg = branch.sigma();
+    let tang = |g: Vec3| g - g.dot(n) * n;
+    let f = tang(model.functional(&p.objective, 0.0, sg, n).g);
+    let mut cols: Vec<(Vec3, bool)> = Vec::new();
+    let mut viol: f64 = 0.0;
+    for (c, b) in &p.inequalities {
+        let j = model.functional(c, *b, sg, n);
+        viol = viol.max(-j.v);
+        if j.v.abs() <= 1e-9 {
+            cols.push((tang(j.g), true));
+        }
+    }
+    let u = p.conditions.sun_tnh.dot(n);
+    viol = viol.max(-u);
+    if u.abs() <= 1e-9 {
+        cols.push((tang(p.conditions.sun_tnh), true));
+    }
+    match branch {
+        Branch::Seam => cols.push((tang(Vec3::x()), false)),
+        _ if n.x.abs() <= 1e-9 => cols.push((tang(sg * Vec3::x()), true)),
+        _ => {}
+    }
+    if cols.is_empty() {
+        return f.norm() + viol;
+    }
+    let a = nalgebra::DMatrix::from_fn(3, cols.len(), |r, k| cols[k].0[r]);
+    let rhs = nalgebra::DVector::from_column_slice(&[-f.x, -f.y, -f.z]);
+    let Ok(lam) = a.clone().svd(true, true).solve(&rhs, 1e-14) else {
+        return f.norm() + viol;
+    };
+    let res = (&a * &lam - &rhs).norm();
+    let neg: f64 = cols
+        .iter()
+        .zip(lam.iter())
+        .filter(|((_, ineq), l)| *ineq && **l < 0.0)
+        .map(|(_, l)| -l)
+        .sum();
+    res + neg + viol
 }

@@ -17,9 +17,9 @@ use crate::Vec3;
 /// Smallest eigenvalue of the model Hessian.
 pub const HESSIAN_FLOOR: f64 = 1e-10;
 /// Step length below which the method stops.
-pub const STEP_TOL: f64 = 1e-13;
+pub const STEP_TOL: f64 = 1e-11;
 /// KKT residual (normalised units) below which the method stops.
-pub const KKT_TOL: f64 = 1e-12;
+pub const KKT_TOL: f64 = 1e-11;
 /// Largest trust radius (rad).
 const MAX_RADIUS: f64 = 1.0;
 
@@ -58,6 +58,7 @@ pub struct Workspace {
 /// The end of one local solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Local {
+    pub branch: Branch,
     pub n: Vec3,
     pub objective: f64,
     pub violation: f64,
@@ -161,6 +162,72 @@ fn kkt(f: &Jet, cons: &[Jet], seam: &Option<Jet>, lambda: &[f64], ls: f64, n: &V
     tangential.norm() + violation(cons, seam) + comp
 }
 
+/// The second-order correction: moves `n` by the least-norm tangent step that zeroes the
+/// linearization of every violated constraint (and the seam), up to three times, so that an
+/// accepted point lies on the curved boundary it reached (no Maratos effect) and final
+/// points are feasible to rounding. Only small violations (≤ 1e-2) are corrected.
+fn restore(
+    model: &Model,
+    p: &AttitudeProblem,
+    branch: Branch,
+    n: &Vec3,
+    buf: &mut Vec<Jet>,
+) -> Vec3 {
+    let mut n = *n;
+    for _ in 0..3 {
+        let seam = constraints(model, p, branch, &n, buf);
+        let v = violation(buf, &seam);
+        if v == 0.0 || v > 1e-2 {
+            break;
+        }
+        let tang = |g: &Vec3| g - g.dot(&n) * n;
+        // at most two rows in the 2-D tangent plane: the two most violated
+        let mut rows: [(f64, Vec3); 2] = [(0.0, Vec3::zeros()); 2];
+        let mut k = 0;
+        let mut consider = |val: f64, g: Vec3| {
+            if k < 2 {
+                rows[k] = (val, g);
+                k += 1;
+            } else if val.abs() > rows[1].0.abs() {
+                rows[1] = (val, g);
+            }
+        };
+        if let Some(s) = seam {
+            if s.v != 0.0 {
+                consider(s.v, tang(&s.g));
+            }
+        }
+        for j in buf.iter().filter(|j| j.v < 0.0) {
+            consider(j.v, tang(&j.g));
+        }
+        let d = match k {
+            0 => break,
+            1 => {
+                let (val, g) = rows[0];
+                let gg = g.norm_squared();
+                if gg == 0.0 {
+                    break;
+                }
+                -val / gg * g
+            }
+            _ => {
+                let (a, b) = (rows[0].1, rows[1].1);
+                let m = nalgebra::Matrix2::new(a.dot(&a), a.dot(&b), a.dot(&b), b.dot(&b));
+                let Some(inv) = m.try_inverse() else { break };
+                let y = inv * nalgebra::Vector2::new(-rows[0].0, -rows[1].0);
+                y[0] * a + y[1] * b
+            }
+        };
+        let x = n + d;
+        n = x / x.norm();
+        if let Branch::Seam = branch {
+            n.x = 0.0;
+            n /= n.norm();
+        }
+    }
+    n
+}
+
 /// Runs the SQP method from `start` (unit) on `branch` for at most `max_iter` subproblems.
 pub(crate) fn solve_branch(
     model: &Model,
@@ -240,6 +307,10 @@ pub(crate) fn solve_branch(
         };
         let sum_l: f64 = lambda_new[..m].iter().sum::<f64>() + ls_new.abs();
         mu = mu.max(2.0 * sum_l + 1.0);
+        if step.tau > 1e-13 && mu < 1e10 {
+            // the subproblem chose to stay infeasible: the penalty is below the multipliers
+            mu *= 10.0;
+        }
         let pp = step.p;
         let plen = (pp[0] * pp[0] + pp[1] * pp[1]).sqrt();
         // predicted decrease of the merit model
@@ -252,14 +323,14 @@ pub(crate) fn solve_branch(
             * (h[0][0] * pp[0] * pp[0] + 2.0 * h[0][1] * pp[0] * pp[1] + h[1][1] * pp[1] * pp[1]);
         let v0 = violation(&jets, &seam);
         let pred = (gf[0] * pp[0] + gf[1] * pp[1]) - quad + mu * (v0 - viol_model);
-        if plen < STEP_TOL {
+        if plen < STEP_TOL || (pred.abs() < 1e-20 && plen < 1e-6) {
             lambda[..=m].copy_from_slice(&lambda_new[..=m]);
             ls = ls_new;
             residual = kkt(&f, &jets, &seam, &lambda, ls, &n);
             converged = true;
             break;
         }
-        let n_new = retract(&n, &basis, &pp);
+        let n_new = restore(model, p, branch, &retract(&n, &basis, &pp), &mut trial);
         let f_new = model.functional(&p.objective, 0.0, sg, &n_new);
         let seam_new = constraints(model, p, branch, &n_new, &mut trial);
         let ared = (f_new.v - f.v) + mu * (v0 - violation(&trial, &seam_new));
@@ -289,6 +360,7 @@ pub(crate) fn solve_branch(
         }
     }
     let out = Local {
+        branch,
         n,
         objective: f.v,
         violation: violation(&jets, &seam),

@@ -1,0 +1,206 @@
+//! The fast path of the paper's law: maximize S·a_h (S = ±1, the sign of di/dt per unit
+//! a_h) subject to a_t ≥ 0 (eq 18) and r̂_s⊙·N̂ ≥ 0 (eq 11), from the structure of the
+//! flat plate's acceleration rather than an interior-point solve.
+//!
+//! ## The structure (proved in the tests against the acceleration itself)
+//! With c = t̂·N̂, u = r̂_s⊙·N̂ and, in units of the scale, k0 = a0, kq = 2·½ρv²A/m:
+//! - a_t = −k0u²c − kq(σ_t|c| + (ε1 + ε2|c|)c²); writing N̂ = (−sin ξ, cos ξ cos d,
+//!   cos ξ sin d), c = −sin ξ and a_t = sin ξ · G(ξ, d) with
+//!   G = k0u² − kq sgn(sin ξ)(σ_t + ε1|c| + ε2c²). With drag (kq > 0)
+//!   a_t ≥ 0 holds exactly on the seam c = 0 and where c < 0 and k0u² ≥ kq(σ_t + ε1|c| + ε2c²).
+//! - a_h = −N_h [k0u² + kq(ε1 + ε2|c|)c]; on the boundary a_t = 0 with c ≠ 0,
+//!   k0u² = kq(σ_t + ε1|c| + ε2c²), so a_h = −kq σ_t N_h.
+//!
+//! So the optimum is one of: the no-drag solution (the best point of the seam, closed form,
+//! [`crate::leo::optima::no_drag_solution`]); the best point of the boundary a_t = 0, c < 0 —
+//! for each c the boundary holds the two normals with u = u_req(c), and S·N_h is a function
+//! of c alone, minimized by a scan and a golden-section search; or an interior stationary
+//! point of S·a_h (c < 0, a_t > 0), found by Newton's method on the sphere from the SRP-only
+//! optimum (eq 24) and from the best boundary point.
+
+use super::model::{pull_back, retract, tangent_basis, Model};
+use super::problem::AttitudeProblem;
+use super::solve::{finish, kkt_estimate, AttitudeSolution};
+use super::sqp::Branch;
+use crate::error::Result;
+use crate::leo::optima::{self, Extremum};
+use crate::Vec3;
+
+/// Samples of the boundary scan over c ∈ (−1, 0).
+const SCAN: usize = 96;
+
+/// `Some(S)` when `p` is the paper's law: the objective is ±ĥ and the only bound is
+/// a_t ≥ 0 (da/dt ≥ 0 on any orbit).
+pub fn paper_law_sign(p: &AttitudeProblem) -> Option<f64> {
+    let w = p.objective;
+    let on_h = w.x == 0.0 && w.y == 0.0 && w.z.abs() == 1.0;
+    let sma = matches!(p.inequalities.as_slice(), [(row, b)] if *row == Vec3::x() && *b == 0.0);
+    (on_h && sma).then_some(w.z)
+}
+
+/// The boundary point(s) at `c`: the normal with u = u_req(c) minimizing S·N_h, if any.
+fn boundary_point(m: &Model, sg: f64, c: f64) -> Option<Vec3> {
+    let s = m.sun;
+    let sp2 = s.y * s.y + s.z * s.z;
+    if sp2 < 1e-24 || m.k0 <= 0.0 {
+        return None;
+    }
+    let ac = c.abs();
+    let ureq = (m.kq * (m.sigma_t + m.e1 * ac + m.e2 * c * c) / m.k0).sqrt();
+    let rho2 = 1.0 - c * c;
+    // N = (c, y, z) with s_y y + s_z z = ureq − s_x c =: d and y² + z² = ρ²
+    let d = ureq - s.x * c;
+    let disc = rho2 - d * d / sp2;
+    if disc < 0.0 {
+        return None;
+    }
+    let r = disc.max(0.0).sqrt() / sp2.sqrt();
+    // the two points: d (s_y, s_z)/|s⊥|² ± r (−s_z, s_y)
+    let (y0, z0) = (d * s.y / sp2, d * s.z / sp2);
+    let a = Vec3::new(c, y0 - r * s.z, z0 + r * s.y);
+    let b = Vec3::new(c, y0 + r * s.z, z0 - r * s.y);
+    Some(if sg * a.z <= sg * b.z { a } else { b })
+}
+
+fn boundary_value(m: &Model, sg: f64, c: f64) -> f64 {
+    boundary_point(m, sg, c).map_or(f64::NEG_INFINITY, |n| -sg * n.z)
+}
+
+/// The best point of the boundary a_t = 0, c < 0: scan, then golden section around the best
+/// sample. Returns (normal, evaluations).
+fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
+    if m.kq <= 0.0 || m.k0 <= 0.0 {
+        return (None, 0);
+    }
+    let x = |i: usize| -1.0 + i as f64 / SCAN as f64;
+    let mut best = (f64::NEG_INFINITY, 0);
+    for i in 1..SCAN {
+        let v = boundary_value(m, sg, x(i));
+        if v > best.0 {
+            best = (v, i);
+        }
+    }
+    if best.0 == f64::NEG_INFINITY {
+        return (None, SCAN);
+    }
+    let (mut a, mut b) = (x(best.1 - 1), x(best.1 + 1).min(-1e-300));
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let mut x1 = b - g * (b - a);
+    let mut x2 = a + g * (b - a);
+    let (mut f1, mut f2) = (boundary_value(m, sg, x1), boundary_value(m, sg, x2));
+    let mut evals = SCAN + 2;
+    while b - a > 1e-13 {
+        if f1 >= f2 {
+            b = x2;
+            (x2, f2) = (x1, f1);
+            x1 = b - g * (b - a);
+            f1 = boundary_value(m, sg, x1);
+        } else {
+            a = x1;
+            (x1, f1) = (x2, f2);
+            x2 = a + g * (b - a);
+            f2 = boundary_value(m, sg, x2);
+        }
+        evals += 1;
+    }
+    let c = if f1 >= f2 { x1 } else { x2 };
+    let n = boundary_point(m, sg, c).or_else(|| boundary_point(m, sg, x(best.1)));
+    (n.map(|n| n / n.norm()), evals)
+}
+
+/// a_t·(1/scale) of the model (true |c|).
+fn a_t(m: &Model, n: &Vec3) -> f64 {
+    m.accel(n).x
+}
+
+/// Newton's method for a stationary point of S·a_h on the back branch from `start`, kept
+/// where a_t > 0 and c < 0; `Some` if it converges there.
+fn interior(m: &Model, sg: f64, start: &Vec3, iters: &mut usize) -> Option<Vec3> {
+    let w = Vec3::new(0.0, 0.0, sg);
+    let mut n = *start;
+    if n.x >= 0.0 || a_t(m, &n) < -1e-12 {
+        return None;
+    }
+    for _ in 0..40 {
+        *iters += 1;
+        let j = m.functional(&w, 0.0, -1.0, &n);
+        let b = tangent_basis(&n);
+        let (g, h) = pull_back(&j, &n, &b);
+        let gn = (g[0] * g[0] + g[1] * g[1]).sqrt();
+        if gn < 1e-14 {
+            return Some(n);
+        }
+        // Newton for a maximum: needs h negative definite; otherwise a gradient step
+        let det = h[0][0] * h[1][1] - h[0][1] * h[1][0];
+        let mut p = if h[0][0] < 0.0 && det > 0.0 {
+            [
+                -(h[1][1] * g[0] - h[0][1] * g[1]) / det,
+                -(-h[1][0] * g[0] + h[0][0] * g[1]) / det,
+            ]
+        } else {
+            [0.1 * g[0] / gn, 0.1 * g[1] / gn]
+        };
+        let mut accepted = false;
+        for _ in 0..30 {
+            let plen = (p[0] * p[0] + p[1] * p[1]).sqrt();
+            if plen > 0.5 {
+                p = [0.5 * p[0] / plen, 0.5 * p[1] / plen];
+            }
+            let t = retract(&n, &b, &p);
+            let v = m.functional(&w, 0.0, -1.0, &t).v;
+            if t.x < 0.0 && a_t(m, &t) > 0.0 && m.sun.dot(&t) >= 0.0 && v >= j.v - 1e-15 * j.v.abs()
+            {
+                n = t;
+                accepted = true;
+                break;
+            }
+            p = [0.5 * p[0], 0.5 * p[1]];
+        }
+        if !accepted {
+            return None;
+        }
+    }
+    None
+}
+
+/// The paper's law solved from its structure (module docs), or `None` when `p` is not the
+/// paper's law ([`paper_law_sign`]).
+///
+/// # Errors
+/// None for a validated problem.
+pub fn solve_paper_law(p: &AttitudeProblem) -> Result<Option<AttitudeSolution>> {
+    let Some(sg) = paper_law_sign(p) else {
+        return Ok(None);
+    };
+    let m = Model::of(p);
+    let ext = if sg > 0.0 {
+        Extremum::Max
+    } else {
+        Extremum::Min
+    };
+    let value = |n: &Vec3| sg * m.accel(n).z;
+    let nds = optima::no_drag_solution(&m.sun, ext)?;
+    let mut best = (value(&nds), nds, Branch::Seam);
+    let mut iters = 1;
+    let (bnd, evals) = best_boundary(&m, sg);
+    iters += evals;
+    let mut starts = vec![optima::srp_only_optimum(&m.sun, ext)?];
+    if let Some(n) = bnd {
+        let v = value(&n);
+        if v > best.0 {
+            best = (v, n, Branch::Back);
+        }
+        starts.push(n);
+    }
+    for s in &starts {
+        if let Some(n) = interior(&m, sg, s, &mut iters) {
+            let v = value(&n);
+            if v > best.0 {
+                best = (v, n, Branch::Back);
+            }
+        }
+    }
+    let (_, n, branch) = best;
+    let kkt = kkt_estimate(p, &n, branch);
+    Ok(Some(finish(p, &n, kkt, iters, false, true)?))
+}
