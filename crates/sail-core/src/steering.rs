@@ -6,13 +6,18 @@
 //!   from a [`LawContext`]): [`FixedSunAngle`], [`FlatSailMaxEnergy`] (eq 107), [`MaxEnergy`]
 //!   (eqs 102–104, planar or over all attitudes).
 //! - [`PlateSteering`] (paper 001's flat plate: its normal in t,n,h, from a [`LeoContext`]):
-//!   [`FixedNormal`], [`InclinationOptimum`].
+//!   [`FixedNormal`], [`InclinationOptimum`], [`ConstrainedAttitude`] (the combined SRP +
+//!   atmosphere law of paper 001 §III-C and any objective over Gauss rates, in `constrained`).
 //!
 //! Local orbit frame (heliocentric laws): r̂ radial (from the central body to the sail), ĥ the
 //! orbit normal (r × v), θ̂ = ĥ × r̂ transverse. A planar law with sun-line angle α (eq 73,
 //! δ = 0) puts the Sun-to-sail direction at r̂_body = (−sin α, 0, −cos α); eq 103's T then maps
 //! body components to (radial, out-of-plane, transverse) = (F_r, F_{r×θ}, F_θ), with the
 //! body y axis along −ĥ.
+
+pub mod constrained;
+
+pub use constrained::ConstrainedAttitude;
 
 use crate::check;
 use crate::error::{Result, SailError};

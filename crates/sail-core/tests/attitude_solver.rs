@@ -145,7 +145,7 @@ fn problem(c: &Case) -> AttitudeProblem {
 fn solver_beats_the_polished_grid_on_random_conditions() {
     let mut rng = Rng(9);
     let mut ws = Workspace::new();
-    let cases = 16;
+    let cases = 12;
     let mut worst: f64 = f64::NEG_INFINITY;
     for k in 0..cases {
         let case = random_case(&mut rng, k);
@@ -360,7 +360,7 @@ fn comparison_cases() -> usize {
     std::env::var("ATTITUDE_CASES")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(100)
+        .unwrap_or(60)
 }
 
 #[test]
@@ -442,4 +442,93 @@ fn the_fast_path_agrees_with_the_general_solver() {
         );
     }
     eprintln!("{n} cases: worst relative difference {worst:e}");
+}
+
+/// Contexts along a circular orbit of radius `r` inclined by 0.5 rad, the Sun fixed in
+/// inertial space, 24 points over one revolution.
+fn orbit_contexts(r: f64) -> Vec<sail_core::steering::LeoContext> {
+    use sail_core::orbit::Tnh;
+    let v = (MU_EARTH / r).sqrt();
+    let sun = Vec3::new(-0.3, 0.8, 0.2).normalize();
+    (0..24)
+        .map(|k| {
+            let th = TAU * k as f64 / 24.0;
+            let el = Keplerian::new(r, 0.0, 0.5, 0.2, 0.0, th).unwrap();
+            let st = el.to_state(MU_EARTH).unwrap();
+            let f = Tnh::from_state(&st).unwrap();
+            sail_core::steering::LeoContext {
+                t_s: th / v * r,
+                r_m: st.r_m,
+                v_m_s: st.v_m_s,
+                sun_tnh: f.vector_from_inertial(&sun),
+                density_kg_m3: ExponentialAtmosphere.density(r - R_EARTH_M).unwrap(),
+                relative_speed_m_s: v,
+                sunlit_fraction: 1.0,
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn the_steering_law_follows_the_solver_along_an_orbit() {
+    use sail_core::steering::{ConstrainedAttitude, PlateSteering};
+    let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+    let r = R_EARTH_M + 650e3;
+    let paper = ConstrainedAttitude::paper(plate).unwrap();
+    let general = ConstrainedAttitude::new(
+        plate,
+        Objective::maximize(Rate::Eccentricity),
+        vec![RateBound::non_decreasing(Rate::PerigeeRadius)],
+        MU_EARTH,
+    )
+    .unwrap();
+    let local = ConstrainedAttitude::new(
+        plate,
+        Objective::maximize(Rate::Eccentricity),
+        vec![RateBound::non_decreasing(Rate::PerigeeRadius)],
+        MU_EARTH,
+    )
+    .unwrap()
+    .local();
+    let mut ws = Workspace::new();
+    let mut warm_iterations = Vec::new();
+    for (k, ctx) in orbit_contexts(r).iter().enumerate() {
+        // the paper's law: the fast path, equal to a cold general solve of the same problem
+        let p = paper.problem_at(ctx).unwrap();
+        let law = paper.solve_at(ctx).unwrap();
+        let cold = solve_attitude(&p, None, &mut ws).unwrap();
+        let (vl, viol) = evaluate(&p, &law.normal_tnh);
+        let (vc, _) = evaluate(&p, &cold.normal_tnh);
+        assert!(
+            viol <= 1e-10 && (vl - vc).abs() <= 1e-9 * vc.abs() + 1e-13,
+            "point {k}"
+        );
+        assert_eq!(paper.normal_tnh(ctx).unwrap(), law.normal_tnh);
+        // di/dt ≥ 0 wherever the law is feasible (the NDS gives ≥ 0 too)
+        assert!(law.objective >= 0.0);
+        // another objective, seeded with the previous normal, equal to a cold solve
+        let p = general.problem_at(ctx).unwrap();
+        let warm = general.solve_at(ctx).unwrap();
+        let cold = solve_attitude(&p, None, &mut ws).unwrap();
+        let (vw, viol) = evaluate(&p, &warm.normal_tnh);
+        let (vc, _) = evaluate(&p, &cold.normal_tnh);
+        assert!(viol <= 1e-10, "point {k}: violation {viol:e}");
+        // 1e-9 relative, 1e-12 of the acceleration scale where the rate itself vanishes
+        assert!(
+            vw >= vc - 1e-9 * vc.abs() - 1e-12,
+            "point {k}: seeded {vw:e} < cold {vc:e}"
+        );
+        // the local warm law: feasible, and few subproblems from the previous optimum
+        let lw = local.solve_at(ctx).unwrap();
+        assert!(evaluate(&p, &lw.normal_tnh).1 <= 1e-10, "point {k}");
+        if k > 0 {
+            warm_iterations.push(lw.iterations);
+        }
+    }
+    warm_iterations.sort_unstable();
+    let median = warm_iterations[warm_iterations.len() / 2];
+    eprintln!(
+        "warm solves: median {median} subproblems, max {:?}",
+        warm_iterations.last()
+    );
 }

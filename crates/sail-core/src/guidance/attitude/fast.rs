@@ -29,13 +29,19 @@ use crate::Vec3;
 /// Samples of the boundary scan over c ∈ (−1, 0).
 const SCAN: usize = 96;
 
+/// Largest departure of the objective row from ±ĥ, and of the bound's row from t̂, taken as
+/// the paper's law (rounding in the Gauss rows of an osculating orbit).
+pub const ROW_TOLERANCE: f64 = 1e-12;
+
 /// `Some(S)` when `p` is the paper's law: the objective is ±ĥ and the only bound is
-/// a_t ≥ 0 (da/dt ≥ 0 on any orbit).
+/// a_t ≥ 0 (da/dt ≥ 0 on any orbit), each row to [`ROW_TOLERANCE`].
 pub fn paper_law_sign(p: &AttitudeProblem) -> Option<f64> {
     let w = p.objective;
-    let on_h = w.x == 0.0 && w.y == 0.0 && w.z.abs() == 1.0;
-    let sma = matches!(p.inequalities.as_slice(), [(row, b)] if *row == Vec3::x() && *b == 0.0);
-    (on_h && sma).then_some(w.z)
+    let s = w.z.signum();
+    let on_h = (w - s * Vec3::z()).amax() <= ROW_TOLERANCE && w.z != 0.0;
+    let sma = matches!(p.inequalities.as_slice(),
+        [(row, b)] if (row - Vec3::x()).amax() <= ROW_TOLERANCE && *b == 0.0);
+    (on_h && sma).then_some(s)
 }
 
 /// The boundary point(s) at `c`: the normal with u = u_req(c) minimizing S·N_h, if any.

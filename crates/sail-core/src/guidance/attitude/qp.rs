@@ -61,6 +61,9 @@ fn settings() -> DefaultSettings<f64> {
         verbose: false,
         presolve_enable: false,
         input_sparse_dropzeros: false,
+        // the data are normalised; a scaling fixed at the first build would make every later
+        // solve depend on the first problem this solver saw
+        equilibrate_enable: false,
         tol_gap_abs: 1e-11,
         tol_gap_rel: 1e-11,
         tol_feas: 1e-11,

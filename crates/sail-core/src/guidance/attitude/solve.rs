@@ -191,7 +191,6 @@ fn better(a: &Local, b: &Local) -> bool {
 pub(crate) fn multistart(
     p: &AttitudeProblem,
     seeds: &[Vec3],
-    seam_starts: bool,
     ws: &mut Workspace,
     iterations: &mut usize,
 ) -> Result<Option<Local>> {
@@ -210,7 +209,7 @@ pub(crate) fn multistart(
     for e in [Extremum::Max, Extremum::Min] {
         starts.push((Branch::Seam, optima::no_drag_solution(&s, e)?));
     }
-    if seam_starts {
+    {
         // the sun-facing half of the circle t̂·N̂ = 0, centred on the Sun's projection
         let proj = Vec3::new(0.0, s.y, s.z);
         let centre = if proj.norm() > 1e-12 {
@@ -293,13 +292,15 @@ pub fn solve_attitude(
     analytic_seeds(p, &mut seeds)?;
     screened_lattice(p, &mut seeds);
     let mut iterations = 0;
-    let best = multistart(p, &seeds, true, ws, &mut iterations)?;
+    let best = multistart(p, &seeds, ws, &mut iterations)?;
     conclude(p, best, iterations)
 }
 
-/// A warm solve: the SQP method from `previous` on its branch (and the seam), keeping the NDS
-/// as a candidate; a cold [`solve_attitude`] when that does not end [`SolveStatus::Optimal`].
-/// Along a trajectory the previous optimum is one to three subproblems from the next.
+/// A warm solve: the SQP method from `previous` on its branch (the seam if it is edge-on);
+/// a cold [`solve_attitude`] when that does not end [`SolveStatus::Optimal`] or when a
+/// feasible point of the analytic candidates or the [`LATTICE_POINTS`] lattice (evaluated,
+/// not solved) beats it — the optimum has jumped to another region. Along a trajectory the
+/// previous optimum is one to three subproblems from the next.
 ///
 /// # Errors
 /// As [`solve_attitude`].
@@ -310,14 +311,43 @@ pub fn solve_attitude_warm(
 ) -> Result<AttitudeSolution> {
     let prev = crate::check::unit("previous", previous)?;
     let mut iterations = 0;
-    let best = multistart(p, &[prev], false, ws, &mut iterations)?;
+    let prev = sun_side(prev, &p.conditions.sun_tnh);
+    let branch = if prev.x.abs() <= SEAM_TOL {
+        Branch::Seam
+    } else if prev.x > 0.0 {
+        Branch::Front
+    } else {
+        Branch::Back
+    };
+    let r = solve_branch(&Model::of(p), p, branch, &prev, ws, MAX_LOCAL_ITERATIONS);
+    iterations += r.iterations;
+    let best = Some(r);
     let sol = conclude(p, best, iterations)?;
-    if sol.status == SolveStatus::Optimal {
+    if sol.status == SolveStatus::Optimal && !beaten(p, &sol.normal_tnh)? {
         return Ok(sol);
     }
     let mut cold = solve_attitude(p, Some(&prev), ws)?;
     cold.iterations += iterations;
     Ok(cold)
+}
+
+/// Whether a feasible analytic candidate or lattice point has a larger objective than `n`.
+fn beaten(p: &AttitudeProblem, n: &Vec3) -> Result<bool> {
+    let model = Model::of(p);
+    let s = p.conditions.sun_tnh;
+    let value = |m: &Vec3| {
+        let a = model.accel(m);
+        let feasible = p.inequalities.iter().all(|(row, b)| row.dot(&a) >= *b);
+        (feasible, p.objective.dot(&a))
+    };
+    let (_, v0) = value(n);
+    let mut seeds = Vec::with_capacity(8);
+    analytic_seeds(p, &mut seeds)?;
+    Ok(seeds
+        .into_iter()
+        .chain(lattice(LATTICE_POINTS))
+        .map(|m| value(&sun_side(m, &s)))
+        .any(|(f, v)| f && v > v0 + 1e-12))
 }
 
 fn conclude(

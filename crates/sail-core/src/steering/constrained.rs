@@ -1,0 +1,154 @@
+//! The constrained locally optimal law of paper 001 (§III-C–V) and of any objective over
+//! Gauss rates: at each instant the plate normal of
+//! [`crate::guidance::attitude`], warm-started from the previous solution.
+
+use super::{LeoContext, PlateSteering};
+use crate::check;
+use crate::error::Result;
+use crate::guidance::attitude::{
+    fast::paper_law_sign, solve_attitude, solve_attitude_warm, solve_paper_law, AttitudeProblem,
+    AttitudeSolution, Conditions, GaussRows, Objective, Rate, RateBound, Workspace,
+};
+use crate::leo::FlatPlate;
+use crate::orbit::{Keplerian, OrbitState};
+use crate::Vec3;
+use std::cell::RefCell;
+use std::sync::Mutex;
+
+thread_local! {
+    /// The solver's workspace of this thread (Clarabel solvers are reused across calls).
+    static WORKSPACE: RefCell<Workspace> = RefCell::new(Workspace::new());
+}
+
+/// Maximize Σ wₖ d(elementₖ)/dt of the osculating orbit subject to bounds on rates and the
+/// sun-facing condition. [`ConstrainedAttitude::paper`] is the paper's law: maximize di/dt
+/// (the largest a_h where cos θ > 0, the smallest where cos θ < 0, eq 15) subject to
+/// da/dt ≥ 0 (eq 18), solved by the fast path of
+/// [`crate::guidance::attitude::fast`]; other objectives use the SQP solver with the previous
+/// normal as a start: by default a global solve seeded with it ([`solve_attitude`]), or, after
+/// [`ConstrainedAttitude::local`], a local warm solve ([`solve_attitude_warm`]: the previous
+/// optimum's branch, falling back to a global solve when it is not optimal or is beaten by a
+/// sampled point — faster, but it can stay in a region the optimum has left through a
+/// thin one). When nothing is feasible the NDS is used, as in §V.
+#[derive(Debug)]
+pub struct ConstrainedAttitude {
+    plate: FlatPlate,
+    objective: Objective,
+    bounds: Vec<RateBound>,
+    mu: f64,
+    local: bool,
+    previous: Mutex<Option<Vec3>>,
+}
+
+impl ConstrainedAttitude {
+    /// The law for `plate` maximizing `objective` under `bounds` about a body of parameter
+    /// `mu` (m³/s²).
+    ///
+    /// # Errors
+    /// [`crate::SailError::InvalidArgument`] naming a plate parameter, `mu_m3_s2`, or
+    /// `bounds` (NaN, lower > upper).
+    pub fn new(
+        plate: FlatPlate,
+        objective: Objective,
+        bounds: Vec<RateBound>,
+        mu: f64,
+    ) -> Result<Self> {
+        let plate = FlatPlate::new(plate.a0, plate.area_to_mass, plate.gas)?;
+        check::mu(mu)?;
+        for b in &bounds {
+            if b.lower.is_nan() || b.upper.is_nan() || b.lower > b.upper {
+                return Err(crate::SailError::invalid(
+                    "bounds",
+                    "lower ≤ upper, neither NaN",
+                    [b.lower, b.upper],
+                ));
+            }
+        }
+        Ok(ConstrainedAttitude {
+            plate,
+            objective,
+            bounds,
+            mu,
+            local: false,
+            previous: Mutex::new(None),
+        })
+    }
+
+    /// The same law with local warm solves ([`solve_attitude_warm`]) after the first call.
+    pub fn local(self) -> Self {
+        ConstrainedAttitude {
+            local: true,
+            ..self
+        }
+    }
+
+    /// The paper's law for `plate` about the Earth ([`crate::leo::MU_EARTH`]).
+    ///
+    /// # Errors
+    /// As [`ConstrainedAttitude::new`].
+    pub fn paper(plate: FlatPlate) -> Result<Self> {
+        ConstrainedAttitude::new(
+            plate,
+            Objective::maximize(Rate::Inclination),
+            vec![RateBound::non_decreasing(Rate::SemiMajorAxis)],
+            crate::leo::MU_EARTH,
+        )
+    }
+
+    /// The problem at `ctx`: the rates of the osculating orbit, the Sun and flow of `ctx`,
+    /// the SRP scaled by the visible fraction of the Sun.
+    ///
+    /// # Errors
+    /// [`crate::SailError::InvalidArgument`] naming `r, v` (no orbit), `e` (not an ellipse),
+    /// `sun_tnh`, `density`, `speed`, `sunlit_fraction` (outside [0, 1]) or a rate undefined
+    /// on this orbit.
+    pub fn problem_at(&self, ctx: &LeoContext) -> Result<AttitudeProblem> {
+        let el = Keplerian::from_state(&OrbitState::new(ctx.r_m, ctx.v_m_s), self.mu)?;
+        let rows = GaussRows::from_elements(&el, self.mu)?;
+        let lit = check::in_range("sunlit_fraction", ctx.sunlit_fraction, 0.0, 1.0)?;
+        let plate = FlatPlate {
+            a0: self.plate.a0 * lit,
+            ..self.plate
+        };
+        let cond = Conditions {
+            sun_tnh: ctx.sun_tnh,
+            density: ctx.density_kg_m3,
+            speed: ctx.relative_speed_m_s,
+        };
+        AttitudeProblem::new(&plate, &cond, &rows, &self.objective, &self.bounds)
+    }
+
+    /// The solution at `ctx` (and remembers its normal for the next warm start).
+    ///
+    /// # Errors
+    /// As [`ConstrainedAttitude::problem_at`].
+    pub fn solve_at(&self, ctx: &LeoContext) -> Result<AttitudeSolution> {
+        let p = self.problem_at(ctx)?;
+        let prev = *self.previous.lock().unwrap_or_else(|e| e.into_inner());
+        let sol = match (paper_law_sign(&p), prev) {
+            (Some(_), _) => solve_paper_law(&p)?.ok_or_else(|| crate::SailError::Numerical {
+                what: "the paper's law fast path".into(),
+            })?,
+            (None, Some(n)) if self.local => {
+                WORKSPACE.with(|w| solve_attitude_warm(&p, &n, &mut w.borrow_mut()))?
+            }
+            (None, n) => WORKSPACE.with(|w| solve_attitude(&p, n.as_ref(), &mut w.borrow_mut()))?,
+        };
+        *self.previous.lock().unwrap_or_else(|e| e.into_inner()) = Some(sol.normal_tnh);
+        Ok(sol)
+    }
+}
+
+impl PlateSteering for ConstrainedAttitude {
+    /// The optimal normal at `ctx` ([`ConstrainedAttitude::solve_at`]).
+    ///
+    /// # Errors
+    /// As [`ConstrainedAttitude::problem_at`].
+    fn normal_tnh(&self, ctx: &LeoContext) -> Result<Vec3> {
+        Ok(self.solve_at(ctx)?.normal_tnh)
+    }
+
+    fn name(&self) -> &str {
+        "constrained_attitude"
+    }
+}
