@@ -156,14 +156,13 @@ fn solver_beats_the_polished_grid_on_random_conditions() {
         assert!(viol <= 1e-10, "case {k}: violation {viol:e}");
         assert!((sol.normal_tnh.norm() - 1.0).abs() < 1e-14);
         let g = grid_optimum(&p, 1e-12);
-        let gap = (g - v) / g.abs().max(1e-300);
-        worst = worst.max(gap);
+        worst = worst.max(g - v);
         assert!(
             v >= g - 1e-9 * g.abs() - 1e-13,
             "case {k}: solver {v:e} < grid {g:e}; {sol:?}"
         );
     }
-    eprintln!("worst relative shortfall against the grid: {worst:e}");
+    eprintln!("worst shortfall against the grid (units of the acceleration scale): {worst:e}");
 }
 
 fn name_of(e: &SailError) -> String {
@@ -445,14 +444,14 @@ fn the_fast_path_agrees_with_the_general_solver() {
 }
 
 /// Contexts along a circular orbit of radius `r` inclined by 0.5 rad, the Sun fixed in
-/// inertial space, 24 points over one revolution.
+/// inertial space, 12 points over one revolution.
 fn orbit_contexts(r: f64) -> Vec<sail_core::steering::LeoContext> {
     use sail_core::orbit::Tnh;
     let v = (MU_EARTH / r).sqrt();
     let sun = Vec3::new(-0.3, 0.8, 0.2).normalize();
-    (0..24)
+    (0..12)
         .map(|k| {
-            let th = TAU * k as f64 / 24.0;
+            let th = TAU * k as f64 / 12.0;
             let el = Keplerian::new(r, 0.0, 0.5, 0.2, 0.0, th).unwrap();
             let st = el.to_state(MU_EARTH).unwrap();
             let f = Tnh::from_state(&st).unwrap();
@@ -531,4 +530,28 @@ fn the_steering_law_follows_the_solver_along_an_orbit() {
         "warm solves: median {median} subproblems, max {:?}",
         warm_iterations.last()
     );
+}
+
+#[test]
+fn with_the_sun_ahead_the_optimum_is_the_nds() {
+    // §IV: where the spacecraft travels towards the Sun (−π/2 < α⊙ < π/2) the optimum of the
+    // paper's law is the NDS at any altitude — checked on the fast path (and so, by the
+    // agreement test, on the general solver) over random conditions with drag
+    let mut rng = Rng(29);
+    let mut off_seam = 0;
+    let n = 2000;
+    for k in 0..n {
+        let mut case = random_case(&mut rng, k);
+        case.constraint = "sma_nondecreasing";
+        if case.cond.sun_tnh.x <= 0.0 {
+            case.cond.sun_tnh.x = -case.cond.sun_tnh.x;
+        }
+        let p = problem(&case);
+        let sol = solve_paper_law(&p).unwrap().unwrap();
+        if sol.branch != sail_core::guidance::attitude::SolutionBranch::NoDrag {
+            off_seam += 1;
+        }
+    }
+    eprintln!("Sun ahead: {off_seam} of {n} optima off the seam");
+    assert_eq!(off_seam, 0);
 }

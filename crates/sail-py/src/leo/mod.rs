@@ -2,6 +2,7 @@
 //! aerodynamics, analytic optima, frames and elements, Gauss' equations, atmosphere, Sun,
 //! shadow and J2. Conversions only; the computation is in `sail_core::leo`.
 
+mod attitude;
 mod environment;
 mod orbit;
 mod plate;
@@ -85,5 +86,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("J2_EARTH", l::j2::J2_EARTH)?;
     m.add("OBLIQUITY_PAPER_RAD", l::sun::OBLIQUITY_PAPER_RAD)?;
     m.add("TROPICAL_YEAR_S", l::sun::TROPICAL_YEAR_S)?;
+    m.add_class::<attitude::AttitudeResult>()?;
+    m.add_function(wrap_pyfunction!(attitude::optimal_attitude, m)?)?;
     Ok(())
 }
