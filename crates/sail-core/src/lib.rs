@@ -46,7 +46,7 @@
 //! | sail | [`partials`] | analytic partial derivatives of force and moment (§III) |
 //! | orbit | [`orbit`] | two-body state, Keplerian and equinoctial elements, frames, Gauss' equations |
 //! | environment | [`leo`] | paper 001's flat plate, free-molecular flow, SRP, analytic optima, atmospheres, Sun, shadow, J2 |
-//! | guidance | [`guidance`] | locally optimal attitudes: maximum force, maximum F·d, maximum energy |
+//! | guidance | [`guidance`] | locally optimal attitudes: maximum force, maximum F·d, maximum energy; paper 001's constrained LEO attitude (Clarabel-based SQP) |
 //! | steering | [`steering`] | the steering-law traits and every law, heliocentric and LEO |
 //! | propagation | [`propagation`] | DOP853 with dense output and events, force-model sums: generic, no sail and no Earth |
 //! | mission | [`mission`] | the force models of a sail under a law, Sun ephemerides, heliocentric and LEO runs |

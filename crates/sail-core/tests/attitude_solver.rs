@@ -145,24 +145,43 @@ fn problem(c: &Case) -> AttitudeProblem {
 fn solver_beats_the_polished_grid_on_random_conditions() {
     let mut rng = Rng(9);
     let mut ws = Workspace::new();
-    let cases = 12;
+    // ATTITUDE_GRID_CASES overrides the sample (e.g. 10000 for the full run, in release)
+    let cases = std::env::var("ATTITUDE_GRID_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(12);
     let mut worst: f64 = f64::NEG_INFINITY;
+    let mut worst_rel: f64 = f64::NEG_INFINITY;
+    // ATTITUDE_GRID_FIRST skips the cases before it (to rerun one case of the full run)
+    let first: usize = std::env::var("ATTITUDE_GRID_FIRST")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0);
     for k in 0..cases {
         let case = random_case(&mut rng, k);
+        if k < first {
+            continue;
+        }
         let p = problem(&case);
         let sol = solve_attitude(&p, None, &mut ws).unwrap();
         assert!(!sol.fallback, "case {k}: {sol:?}");
         let (v, viol) = evaluate(&p, &sol.normal_tnh);
         assert!(viol <= 1e-10, "case {k}: violation {viol:e}");
         assert!((sol.normal_tnh.norm() - 1.0).abs() < 1e-14);
-        let g = grid_optimum(&p, 1e-12);
+        let g = grid_optimum(&p, 0.0);
         worst = worst.max(g - v);
+        if g.abs() > 1e-6 {
+            worst_rel = worst_rel.max((g - v) / g.abs());
+        }
         assert!(
             v >= g - 1e-9 * g.abs() - 1e-13,
             "case {k}: solver {v:e} < grid {g:e}; {sol:?}"
         );
     }
-    eprintln!("worst shortfall against the grid (units of the acceleration scale): {worst:e}");
+    eprintln!(
+        "{cases} cases: worst shortfall against the grid {worst:e} (units of the acceleration \
+         scale), {worst_rel:e} relative where the optimum exceeds 1e-6"
+    );
 }
 
 fn name_of(e: &SailError) -> String {
@@ -217,7 +236,7 @@ fn general_objectives_beat_the_grid_on_an_eccentric_orbit() {
         assert_eq!(sol.status, SolveStatus::Optimal, "set {k}: {sol:?}");
         let (v, viol) = evaluate(&p, &sol.normal_tnh);
         assert!(viol <= 1e-10, "set {k}: violation {viol:e}");
-        let g = grid_optimum(&p, 1e-12);
+        let g = grid_optimum(&p, 0.0);
         assert!(
             v >= g - 1e-9 * g.abs() - 1e-13,
             "set {k}: solver {v:e} < grid {g:e}; {sol:?}"

@@ -20,6 +20,8 @@ pub const SEAM_TOL: f64 = 1e-9;
 pub const ACTIVE_TOL: f64 = 1e-8;
 /// Subproblems per local solve.
 pub const MAX_LOCAL_ITERATIONS: usize = 30;
+/// Subproblems of the final polish of a best start that stopped short.
+pub const POLISH_ITERATIONS: usize = 400;
 /// Points of the Fibonacci lattice over the sphere screened for the starts of a cold solve.
 pub const LATTICE_POINTS: usize = 64;
 /// Lattice starts per side of t̂·N̂ = 0 kept by the screening.
@@ -292,7 +294,15 @@ pub fn solve_attitude(
     analytic_seeds(p, &mut seeds)?;
     screened_lattice(p, &mut seeds);
     let mut iterations = 0;
-    let best = multistart(p, &seeds, ws, &mut iterations)?;
+    let mut best = multistart(p, &seeds, ws, &mut iterations)?;
+    if let Some(b) = best.filter(|b| !b.converged) {
+        // the best start stopped short: carry it on with a longer budget
+        let r = solve_branch(&Model::of(p), p, b.branch, &b.n, ws, POLISH_ITERATIONS);
+        iterations += r.iterations;
+        if better(&r, &b) || r.objective >= b.objective && r.violation <= FEASIBILITY_TOL {
+            best = Some(r);
+        }
+    }
     conclude(p, best, iterations)
 }
 
