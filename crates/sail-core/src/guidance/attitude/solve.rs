@@ -23,7 +23,7 @@ pub const MAX_LOCAL_ITERATIONS: usize = 30;
 /// Subproblems of the final polish of a best start that stopped short.
 pub const POLISH_ITERATIONS: usize = 400;
 /// Points of the Fibonacci lattice over the sphere screened for the starts of a cold solve.
-pub const LATTICE_POINTS: usize = 64;
+pub const LATTICE_POINTS: usize = 256;
 /// Lattice starts per side of t̂·N̂ = 0 kept by the screening.
 pub const SCREENED_STARTS: usize = 4;
 /// Evenly spaced starts on the seam t̂·N̂ = 0 of a cold solve.
@@ -94,12 +94,18 @@ pub(crate) fn lattice(k: usize) -> impl Iterator<Item = Vec3> {
     })
 }
 
-/// The analytic candidates of the paper: NDS and SRP-only optimum (both extrema), the
-/// atmosphere-only optimum (both extrema, both plate orientations).
+/// The analytic candidates of the paper: the NDS (both extrema, moved 1e-3 rad to either side
+/// of the seam), the SRP-only optimum (both extrema), the atmosphere-only optimum (both
+/// extrema, both plate orientations).
 pub(crate) fn analytic_seeds(p: &AttitudeProblem, out: &mut Vec<Vec3>) -> Result<()> {
     let s = p.conditions.sun_tnh;
     for e in [Extremum::Max, Extremum::Min] {
-        out.push(optima::no_drag_solution(&s, e)?);
+        let nds = optima::no_drag_solution(&s, e)?;
+        // the NDS lies on the seam: start both smooth branches just beside it
+        for side in [1e-3, -1e-3] {
+            let m = nds + side * Vec3::x();
+            out.push(m / m.norm());
+        }
         out.push(optima::srp_only_optimum(&s, e)?);
         if let Ok((a, b)) = optima::aero_only_optimum(&p.plate.gas, e) {
             out.push(unit_from_angles(a, b)?);
