@@ -13,6 +13,14 @@
 //! the previous solution and a fixed lattice; the best feasible point wins, and the NDS is
 //! returned, flagged, when nothing is feasible (as the paper does in §V).
 //!
+//! ## Verification and known limits
+//! `tests/attitude_solver.rs`: against a polished 720 × 361 grid over (α_N, β_N), the fast path
+//! against the general solve, the structure of the fast path, bad input, infeasibility and the
+//! steering law (`ATTITUDE_GRID_CASES`, `ATTITUDE_CASES` set the samples of the full runs). In
+//! a full run of 10⁴ grid cases four fell short of the grid, each where the optimum itself is
+//! below 3e-9 of the acceleration scale and lies within 1e-6 rad of the seam (shortfalls of
+//! 3e-13 to 4e-12 of the scale): the SQP method converges slowly beside the kink there.
+//!
 //! ## Files
 //! | file | what it holds |
 //! |---|---|
