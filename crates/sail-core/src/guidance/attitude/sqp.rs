@@ -1,7 +1,7 @@
 //! The trust-region SQP method on one smooth branch (front σ = +1, back σ = −1, or the seam
 //! t̂·N̂ = 0), with the unit norm kept by retraction onto the sphere.
 //!
-//! At N̂ₖ, in a basis (u1, u2) of the tangent plane, the subproblem ([`super::qp`]) uses the
+//! At N̂ₖ, in a basis (u1, u2) of the tangent plane, the subproblem (module `qp`) uses the
 //! pulled-back gradients of the objective and constraints and the Riemannian Hessian of the
 //! Lagrangian L = −F − Σλⱼgⱼ (multipliers of the previous subproblem), projected onto the
 //! positive semidefinite cone (eigenvalues clamped at [`HESSIAN_FLOOR`]). Steps are accepted on
