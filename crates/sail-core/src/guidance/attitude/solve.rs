@@ -1,0 +1,439 @@
+//! The global driver: the SQP method of [`super::sqp`] on each smooth branch from analytic and
+//! deterministic seeds, keeping the best feasible point.
+
+use super::model::Model;
+use super::problem::AttitudeProblem;
+use super::sqp::{solve_branch, Branch, Local, Workspace};
+use crate::error::Result;
+use crate::leo::optima::{self, Extremum};
+use crate::orbit::frames::unit_from_angles;
+use crate::Vec3;
+
+/// Largest constraint violation (normalised: rows of unit length, accelerations in units of
+/// the problem's scale) of a point called feasible.
+pub const FEASIBILITY_TOL: f64 = 1e-11;
+/// KKT residual (normalised) below which a solution is [`SolveStatus::Optimal`].
+pub const OPTIMALITY_TOL: f64 = 1e-7;
+/// |t̂·N̂| at or below which a solution is on the seam ([`SolutionBranch::NoDrag`]).
+pub const SEAM_TOL: f64 = 1e-9;
+/// Slack (normalised) at or below which a rate constraint is active.
+pub const ACTIVE_TOL: f64 = 1e-8;
+/// Subproblems per local solve.
+pub const MAX_LOCAL_ITERATIONS: usize = 30;
+/// Subproblems of the final polish of a best start that stopped short.
+pub const POLISH_ITERATIONS: usize = 400;
+/// Points of the Fibonacci lattice over the sphere screened for the starts of a cold solve.
+pub const LATTICE_POINTS: usize = 256;
+/// Lattice starts per side of t̂·N̂ = 0 kept by the screening.
+pub const SCREENED_STARTS: usize = 4;
+/// Evenly spaced starts on the seam t̂·N̂ = 0 of a cold solve.
+pub const SEAM_STARTS: usize = 4;
+
+/// How a solve ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SolveStatus {
+    /// Feasible, with KKT residual ≤ [`OPTIMALITY_TOL`] on its branch.
+    Optimal,
+    /// Feasible, but the local method stopped (iteration limit or no further progress) with a
+    /// larger KKT residual.
+    Stalled,
+    /// No feasible point was found: the returned attitude is the no-drag solution
+    /// ([`AttitudeSolution::fallback`] is set and [`AttitudeSolution::max_violation`] says by how
+    /// much it misses the constraints, 0 when only the other constraints were infeasible).
+    Infeasible,
+}
+
+/// Which region of the paper's Fig 12 a solution lies in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SolutionBranch {
+    /// On the seam |t̂·N̂| ≤ [`SEAM_TOL`]: no drag, no lift, a_t = 0 — the no-drag solution
+    /// (NDS, §IV) or, for other objectives, the best edge-on attitude.
+    NoDrag,
+    /// Off the seam with at least one rate constraint active (slack ≤ [`ACTIVE_TOL`]): the
+    /// "full" solution of §IV, a compromise between the NDS and the SRP optimum on the
+    /// boundary (e.g. a_t = 0).
+    Full,
+    /// Off the seam with no rate constraint active: a stationary point of the combined
+    /// acceleration, the SRP-only optimum (eq 24) where drag vanishes — the SRP-dominated
+    /// region of Fig 12.
+    SrpDominated,
+}
+
+/// The attitude found for one problem.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AttitudeSolution {
+    /// Unit plate normal in t,n,h, sun-facing (r̂_s⊙·N̂ ≥ 0).
+    pub normal_tnh: Vec3,
+    /// The acceleration (SRP + aerodynamic), t,n,h, m/s².
+    pub a_tnh: Vec3,
+    /// The objective Σ wₖ rateₖ at `a_tnh` (units of the rates).
+    pub objective: f64,
+    /// How the solve ended.
+    pub status: SolveStatus,
+    /// `true` when nothing feasible was found and the NDS is returned instead.
+    pub fallback: bool,
+    /// The region of the solution.
+    pub branch: SolutionBranch,
+    /// KKT residual of the branch problem at the solution (normalised units).
+    pub kkt_residual: f64,
+    /// The largest constraint violation (normalised units; ≤ [`FEASIBILITY_TOL`] unless
+    /// [`SolveStatus::Infeasible`]).
+    pub max_violation: f64,
+    /// Subproblems (Clarabel solves) over all starts, plus closed-form candidates evaluated.
+    pub iterations: usize,
+}
+
+/// Points on the sphere: a Fibonacci lattice of `k` points.
+pub(crate) fn lattice(k: usize) -> impl Iterator<Item = Vec3> {
+    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+    (0..k).map(move |i| {
+        let z = 1.0 - (2.0 * i as f64 + 1.0) / k as f64;
+        let r = (1.0 - z * z).sqrt();
+        let phi = golden * i as f64;
+        Vec3::new(r * phi.cos(), r * phi.sin(), z)
+    })
+}
+
+/// The analytic candidates of the paper: the NDS (both extrema, moved 1e-3 rad to either side
+/// of the seam), the SRP-only optimum (both extrema), the atmosphere-only optimum (both
+/// extrema, both plate orientations).
+pub(crate) fn analytic_seeds(p: &AttitudeProblem, out: &mut Vec<Vec3>) -> Result<()> {
+    let s = p.conditions.sun_tnh;
+    for e in [Extremum::Max, Extremum::Min] {
+        let nds = optima::no_drag_solution(&s, e)?;
+        // the NDS lies on the seam: start both smooth branches just beside it
+        for side in [1e-3, -1e-3] {
+            let m = nds + side * Vec3::x();
+            out.push(m / m.norm());
+        }
+        out.push(optima::srp_only_optimum(&s, e)?);
+        if let Ok((a, b)) = optima::aero_only_optimum(&p.plate.gas, e) {
+            out.push(unit_from_angles(a, b)?);
+            out.push(unit_from_angles(a + std::f64::consts::PI, -b)?);
+        }
+    }
+    Ok(())
+}
+
+/// The no-drag solution for the objective: the NDS of the extremum of a_h the objective
+/// favours (maximum when its ĥ weight is ≥ 0).
+pub(crate) fn nds(p: &AttitudeProblem) -> Result<Vec3> {
+    let e = if p.objective.z >= 0.0 {
+        Extremum::Max
+    } else {
+        Extremum::Min
+    };
+    optima::no_drag_solution(&p.conditions.sun_tnh, e)
+}
+
+fn sun_side(n: Vec3, s: &Vec3) -> Vec3 {
+    if s.dot(&n) < 0.0 {
+        -n
+    } else {
+        n
+    }
+}
+
+/// The solution record for the unit normal `n` of `p`.
+pub(crate) fn finish(
+    p: &AttitudeProblem,
+    n: &Vec3,
+    kkt: f64,
+    iterations: usize,
+    fallback: bool,
+    converged: bool,
+) -> Result<AttitudeSolution> {
+    let model = Model::of(p);
+    let c = &p.conditions;
+    let a = p.plate.acceleration(n, &c.sun_tnh, c.density, c.speed)?;
+    let an = model.accel(n);
+    let mut viol = (-c.sun_tnh.dot(n)).max(0.0);
+    let mut active = false;
+    for (row, b) in &p.inequalities {
+        let g = row.dot(&an) - b;
+        viol = viol.max(-g);
+        active |= g <= ACTIVE_TOL;
+    }
+    let branch = if n.x.abs() <= SEAM_TOL {
+        SolutionBranch::NoDrag
+    } else if active {
+        SolutionBranch::Full
+    } else {
+        SolutionBranch::SrpDominated
+    };
+    let status = if fallback {
+        SolveStatus::Infeasible
+    } else if converged && kkt <= OPTIMALITY_TOL {
+        SolveStatus::Optimal
+    } else {
+        SolveStatus::Stalled
+    };
+    Ok(AttitudeSolution {
+        normal_tnh: *n,
+        a_tnh: a,
+        objective: p.objective_norm * p.objective.dot(&a),
+        status,
+        fallback,
+        branch,
+        kkt_residual: kkt,
+        max_violation: viol,
+        iterations,
+    })
+}
+
+/// The better of two local results: feasible first, then the larger objective.
+fn better(a: &Local, b: &Local) -> bool {
+    let fa = a.violation <= FEASIBILITY_TOL;
+    let fb = b.violation <= FEASIBILITY_TOL;
+    match (fa, fb) {
+        (true, false) => true,
+        (false, true) => false,
+        (true, true) => a.objective > b.objective,
+        (false, false) => a.violation < b.violation,
+    }
+}
+
+/// Runs the SQP method on the front and back branches from every seed of `seeds` (each on
+/// the branch of its sign of t̂·N̂ once turned sun-facing), and on the seam from the NDS (both
+/// extrema) and [`SEAM_STARTS`] evenly spaced sun-facing edge-on normals; the best result.
+pub(crate) fn multistart(
+    p: &AttitudeProblem,
+    seeds: &[Vec3],
+    ws: &mut Workspace,
+    iterations: &mut usize,
+) -> Result<Option<Local>> {
+    let model = Model::of(p);
+    let s = p.conditions.sun_tnh;
+    let mut best: Option<Local> = None;
+    let mut starts: Vec<(Branch, Vec3)> = Vec::with_capacity(seeds.len() + SEAM_STARTS + 4);
+    for seed in seeds {
+        let n = sun_side(*seed, &s);
+        if n.x > 0.0 {
+            starts.push((Branch::Front, n));
+        } else if n.x < 0.0 {
+            starts.push((Branch::Back, n));
+        }
+    }
+    for e in [Extremum::Max, Extremum::Min] {
+        starts.push((Branch::Seam, optima::no_drag_solution(&s, e)?));
+    }
+    {
+        // the sun-facing half of the circle t̂·N̂ = 0, centred on the Sun's projection
+        let proj = Vec3::new(0.0, s.y, s.z);
+        let centre = if proj.norm() > 1e-12 {
+            proj / proj.norm()
+        } else {
+            Vec3::y()
+        };
+        let side = Vec3::x().cross(&centre);
+        for k in 0..SEAM_STARTS {
+            let ang = std::f64::consts::PI * ((k as f64 + 0.5) / SEAM_STARTS as f64 - 0.5);
+            starts.push((Branch::Seam, ang.cos() * centre + ang.sin() * side));
+        }
+    }
+    let mut done: Vec<(Branch, Vec3)> = Vec::with_capacity(starts.len());
+    for (branch, n) in starts {
+        if done
+            .iter()
+            .any(|(b, m)| *b == branch && (m - n).norm() < 1e-9)
+        {
+            continue;
+        }
+        done.push((branch, n));
+        let r = solve_branch(&model, p, branch, &n, ws, MAX_LOCAL_ITERATIONS);
+        *iterations += r.iterations;
+        if best.as_ref().is_none_or(|b| better(&r, b)) {
+            best = Some(r);
+        }
+    }
+    Ok(best)
+}
+
+/// The lattice points most promising for `p`: on each side of t̂·N̂ = 0, the
+/// [`SCREENED_STARTS`] sun-facing points of a [`LATTICE_POINTS`] lattice with the best
+/// penalty value objective − 10·violation (evaluated, not solved).
+pub(crate) fn screened_lattice(p: &AttitudeProblem, out: &mut Vec<Vec3>) {
+    let model = Model::of(p);
+    let s = p.conditions.sun_tnh;
+    let mut scored: Vec<(f64, Vec3)> = lattice(LATTICE_POINTS)
+        .map(|n| {
+            let n = sun_side(n, &s);
+            let a = model.accel(&n);
+            let viol = p
+                .inequalities
+                .iter()
+                .fold(0.0_f64, |v, (row, b)| v.max(b - row.dot(&a)));
+            (p.objective.dot(&a) - 10.0 * viol, n)
+        })
+        .collect();
+    scored.sort_by(|a, b| b.0.total_cmp(&a.0));
+    for side in [1.0, -1.0] {
+        out.extend(
+            scored
+                .iter()
+                .filter(|(_, n)| side * n.x > 0.0)
+                .take(SCREENED_STARTS)
+                .map(|(_, n)| *n),
+        );
+    }
+}
+
+/// The best feasible attitude for `p` (a cold, global solve): the SQP method on the front and
+/// back branches and on the seam, from the analytic candidates (NDS, SRP-only and
+/// atmosphere-only optima), `previous` (if any) and the screened lattice
+/// ([`SCREENED_STARTS`] per side of t̂·N̂ = 0), and on the seam from the NDS and
+/// [`SEAM_STARTS`] edge-on normals. When no
+/// start reaches a feasible point the NDS is returned with [`SolveStatus::Infeasible`].
+///
+/// # Errors
+/// None for a validated problem; [`crate::SailError::InvalidArgument`] naming `previous` if
+/// it is zero or not finite.
+pub fn solve_attitude(
+    p: &AttitudeProblem,
+    previous: Option<&Vec3>,
+    ws: &mut Workspace,
+) -> Result<AttitudeSolution> {
+    let mut seeds = Vec::with_capacity(2 * SCREENED_STARTS + 9);
+    if let Some(prev) = previous {
+        seeds.push(crate::check::unit("previous", prev)?);
+    }
+    analytic_seeds(p, &mut seeds)?;
+    screened_lattice(p, &mut seeds);
+    let mut iterations = 0;
+    let mut best = multistart(p, &seeds, ws, &mut iterations)?;
+    if let Some(b) = best.filter(|b| !b.converged) {
+        // the best start stopped short: carry it on with a longer budget
+        let r = solve_branch(&Model::of(p), p, b.branch, &b.n, ws, POLISH_ITERATIONS);
+        iterations += r.iterations;
+        if better(&r, &b) || r.objective >= b.objective && r.violation <= FEASIBILITY_TOL {
+            best = Some(r);
+        }
+    }
+    conclude(p, best, iterations)
+}
+
+/// A warm solve: the SQP method from `previous` on its branch (the seam if it is edge-on);
+/// a cold [`solve_attitude`] when that does not end [`SolveStatus::Optimal`] or when a
+/// feasible point of the analytic candidates or the [`LATTICE_POINTS`] lattice (evaluated,
+/// not solved) beats it — the optimum has jumped to another region. Along a trajectory the
+/// previous optimum is one to three subproblems from the next.
+///
+/// # Errors
+/// As [`solve_attitude`].
+pub fn solve_attitude_warm(
+    p: &AttitudeProblem,
+    previous: &Vec3,
+    ws: &mut Workspace,
+) -> Result<AttitudeSolution> {
+    let prev = crate::check::unit("previous", previous)?;
+    let mut iterations = 0;
+    let prev = sun_side(prev, &p.conditions.sun_tnh);
+    let branch = if prev.x.abs() <= SEAM_TOL {
+        Branch::Seam
+    } else if prev.x > 0.0 {
+        Branch::Front
+    } else {
+        Branch::Back
+    };
+    let r = solve_branch(&Model::of(p), p, branch, &prev, ws, MAX_LOCAL_ITERATIONS);
+    iterations += r.iterations;
+    let best = Some(r);
+    let sol = conclude(p, best, iterations)?;
+    if sol.status == SolveStatus::Optimal && !beaten(p, &sol.normal_tnh)? {
+        return Ok(sol);
+    }
+    let mut cold = solve_attitude(p, Some(&prev), ws)?;
+    cold.iterations += iterations;
+    Ok(cold)
+}
+
+/// Whether a feasible analytic candidate or lattice point has a larger objective than `n`.
+fn beaten(p: &AttitudeProblem, n: &Vec3) -> Result<bool> {
+    let model = Model::of(p);
+    let s = p.conditions.sun_tnh;
+    let value = |m: &Vec3| {
+        let a = model.accel(m);
+        let feasible = p.inequalities.iter().all(|(row, b)| row.dot(&a) >= *b);
+        (feasible, p.objective.dot(&a))
+    };
+    let (_, v0) = value(n);
+    let mut seeds = Vec::with_capacity(8);
+    analytic_seeds(p, &mut seeds)?;
+    Ok(seeds
+        .into_iter()
+        .chain(lattice(LATTICE_POINTS))
+        .map(|m| value(&sun_side(m, &s)))
+        .any(|(f, v)| f && v > v0 + 1e-12))
+}
+
+fn conclude(
+    p: &AttitudeProblem,
+    best: Option<Local>,
+    iterations: usize,
+) -> Result<AttitudeSolution> {
+    match best {
+        Some(b) if b.violation <= FEASIBILITY_TOL => {
+            let mut n = b.n;
+            if n.x.abs() <= SEAM_TOL {
+                // on the seam: exactly edge-on to the flow
+                n.x = 0.0;
+                n /= n.norm();
+            }
+            let kkt = kkt_estimate(p, &n, b.branch).min(b.kkt);
+            finish(
+                p,
+                &n,
+                kkt,
+                iterations,
+                false,
+                b.converged || kkt <= OPTIMALITY_TOL,
+            )
+        }
+        _ => finish(p, &nds(p)?, f64::INFINITY, iterations, true, false),
+    }
+}
+
+/// The KKT residual at `n` of the problem on `branch`, with least-squares multipliers of the
+/// active constraints (slack ≤ 1e-9, the seam equality on [`Branch::Seam`]); a negative
+/// multiplier of an inequality counts in the residual.
+pub(crate) fn kkt_estimate(p: &AttitudeProblem, n: &Vec3, branch: Branch) -> f64 {
+    let model = Model::of(p);
+    let sg = branch.sigma();
+    let tang = |g: Vec3| g - g.dot(n) * n;
+    let f = tang(model.functional(&p.objective, 0.0, sg, n).g);
+    let mut cols: Vec<(Vec3, bool)> = Vec::new();
+    let mut viol: f64 = 0.0;
+    for (c, b) in &p.inequalities {
+        let j = model.functional(c, *b, sg, n);
+        viol = viol.max(-j.v);
+        if j.v.abs() <= 1e-9 {
+            cols.push((tang(j.g), true));
+        }
+    }
+    let u = p.conditions.sun_tnh.dot(n);
+    viol = viol.max(-u);
+    if u.abs() <= 1e-9 {
+        cols.push((tang(p.conditions.sun_tnh), true));
+    }
+    match branch {
+        Branch::Seam => cols.push((tang(Vec3::x()), false)),
+        _ if n.x.abs() <= 1e-9 => cols.push((tang(sg * Vec3::x()), true)),
+        _ => {}
+    }
+    if cols.is_empty() {
+        return f.norm() + viol;
+    }
+    let a = nalgebra::DMatrix::from_fn(3, cols.len(), |r, k| cols[k].0[r]);
+    let rhs = nalgebra::DVector::from_column_slice(&[-f.x, -f.y, -f.z]);
+    let Ok(lam) = a.clone().svd(true, true).solve(&rhs, 1e-14) else {
+        return f.norm() + viol;
+    };
+    let res = (&a * &lam - &rhs).norm();
+    let neg: f64 = cols
+        .iter()
+        .zip(lam.iter())
+        .filter(|((_, ineq), l)| *ineq && **l < 0.0)
+        .map(|(_, l)| -l)
+        .sum();
+    res + neg + viol
+}
