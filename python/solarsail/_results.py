@@ -18,6 +18,7 @@ import numpy.typing as npt
 _F = npt.NDArray[np.float64]
 
 __all__ = [
+    "AttitudeResult",
     "MaxDotAttitude",
     "StationaryPoint",
     "OpticsDependences",
@@ -111,6 +112,27 @@ class _Result(Mapping):
 
     def __reduce__(self) -> Tuple[Any, Tuple[Any, ...]]:
         return (type(self), tuple(getattr(self, f) for f in self._fields))
+
+
+class AttitudeResult(_Result):
+    """The constrained plate attitude (:func:`optimal_attitude`): the unit normal and the SRP +
+    aerodynamic acceleration in t, n, h [m/s²], the objective (the rate's units: rad/s for
+    "inclination"), the status ("optimal", "stalled", or "infeasible" with the no-drag solution
+    returned as a ``fallback``), the region of Fig 12 (``branch``: "nds", "full" or
+    "srp_dominated"), the subproblems solved, and the KKT residual and largest constraint
+    violation (normalised units)."""
+
+    __slots__ = ("normal_tnh", "a_tnh", "objective", "status", "fallback", "branch", "iterations",
+                 "kkt_residual", "max_violation")
+    normal_tnh: _F
+    a_tnh: _F
+    objective: float
+    status: Literal["optimal", "stalled", "infeasible"]
+    fallback: bool
+    branch: Literal["nds", "full", "srp_dominated"]
+    iterations: int
+    kkt_residual: float
+    max_violation: float
 
 
 class MaxDotAttitude(_Result):

@@ -68,7 +68,7 @@ def lazy(fn: str, *args: Any) -> tuple:
 
 
 def is_recipe(x: Any) -> bool:
-    return type(x) is tuple and len(x) >= 2 and x[0] in ("call", "np", "file", "fn")
+    return type(x) is tuple and len(x) >= 2 and isinstance(x[0], str) and x[0] in ("call", "np", "file", "fn")
 
 
 def _render_float(x: float) -> str:

@@ -652,6 +652,12 @@ entry("Nrlmsise00.evaluate", *MSIS, recv=st.just(call("Nrlmsise00")))
 SIGN = P("sign", st.sampled_from([1, -1]), bad_int, optional=True)
 entry("srp_only_optimum", P("sun_tnh", UNIT, bad_array((3,))), SIGN)
 entry("no_drag_solution", P("sun_tnh", UNIT, bad_array((3,))), SIGN)
+entry("optimal_attitude", P("plate", PLATES, bad_object), P("sun_tnh", UNIT1, bad_array((3,))),
+      P("density", good_real(0, 1e-10), bad_real, keyword=True), P("speed", good_real(6e3, 8e3), bad_real, keyword=True),
+      P("radius", good_real(6.7e6, 7.4e6), bad_real, keyword=True), P("cos_theta", good_real(-1, 1), bad_real, keyword=True),
+      C("objective", ["inclination", "-inclination", "a", "e", "perigee_radius", "raan"], optional=True, keyword=True),
+      C("constraint", ["sma_nondecreasing", "perigee_nondecreasing", "none"], optional=True, keyword=True),
+      weight=0.3)
 entry("aero_only_optimum", R("sigma_n", 0, 1, optional=True), R("sigma_t", 0, 1, optional=True), R("vb_over_v", 0, 0.5, optional=True), SIGN)
 
 # --- LEO: frames and elements

@@ -40,6 +40,8 @@ def make_results(optics):
         (ss.EquinoctialRates, ss.equinoctial_rates(r, v, [1e-6, 2e-6, 3e-6])),
         (ss.Nrlmsise00Output, msis.evaluate(*args)),
         (ss.Nrlmsise00Output, msis.evaluate(172, [0.0, 3600.0], [300e3, 400e3], 0.1, 0.2, 150.0, 150.0, 4.0)),
+        (ss.AttitudeResult, ss.optimal_attitude(ss.FlatPlate(2e-4, 25.8), [-0.6, 0.5, 0.62449979983984], density=1e-13,
+                                                speed=7.5e3, radius=7.07e6, cos_theta=0.5)),
     ]
 
 

@@ -5,83 +5,37 @@ use super::plate::FlatPlate;
 use crate::convert::{vec_out, vector};
 use crate::errors::{invalid, IntoPy};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 use sail_core::guidance::attitude as att;
 use sail_core::leo as l;
 
-/// The attitude found by `optimal_attitude`.
-#[pyclass(module = "solarsail._native", name = "AttitudeResult", frozen)]
-pub struct AttitudeResult {
-    inner: att::AttitudeSolution,
-}
-
-#[pymethods]
-impl AttitudeResult {
-    /// Unit plate normal, t,n,h (sun-facing).
-    #[getter]
-    fn normal_tnh<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
-        vec_out(py, &self.inner.normal_tnh)
-    }
-    /// SRP + aerodynamic acceleration, t,n,h, m/s^2.
-    #[getter]
-    fn a_tnh<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
-        vec_out(py, &self.inner.a_tnh)
-    }
-    /// The objective (units of the rate: rad/s for "inclination").
-    #[getter]
-    fn objective(&self) -> f64 {
-        self.inner.objective
-    }
-    /// "optimal", "stalled" or "infeasible" (the NDS returned as a fallback).
-    #[getter]
-    fn status(&self) -> &'static str {
-        match self.inner.status {
+/// The record `AttitudeResult` (`solarsail._results`) of a solution.
+fn result<'py>(py: Python<'py>, sol: &att::AttitudeSolution) -> PyResult<Bound<'py, PyAny>> {
+    let d = PyDict::new(py);
+    d.set_item("normal_tnh", vec_out(py, &sol.normal_tnh))?;
+    d.set_item("a_tnh", vec_out(py, &sol.a_tnh))?;
+    d.set_item("objective", sol.objective)?;
+    d.set_item(
+        "status",
+        match sol.status {
             att::SolveStatus::Optimal => "optimal",
             att::SolveStatus::Stalled => "stalled",
             att::SolveStatus::Infeasible => "infeasible",
-        }
-    }
-    /// True when nothing feasible was found and the no-drag solution is returned.
-    #[getter]
-    fn fallback(&self) -> bool {
-        self.inner.fallback
-    }
-    /// The region of Fig 12: "nds", "full" or "srp_dominated".
-    #[getter]
-    fn branch(&self) -> &'static str {
-        match self.inner.branch {
+        },
+    )?;
+    d.set_item("fallback", sol.fallback)?;
+    d.set_item(
+        "branch",
+        match sol.branch {
             att::SolutionBranch::NoDrag => "nds",
             att::SolutionBranch::Full => "full",
             att::SolutionBranch::SrpDominated => "srp_dominated",
-        }
-    }
-    /// Subproblems solved (or closed-form candidates evaluated on the fast path).
-    #[getter]
-    fn iterations(&self) -> usize {
-        self.inner.iterations
-    }
-    /// KKT residual at the solution (normalised units).
-    #[getter]
-    fn kkt_residual(&self) -> f64 {
-        self.inner.kkt_residual
-    }
-    /// Largest constraint violation (normalised units).
-    #[getter]
-    fn max_violation(&self) -> f64 {
-        self.inner.max_violation
-    }
-    fn __repr__(&self) -> String {
-        let n = self.inner.normal_tnh;
-        format!(
-            "AttitudeResult(normal_tnh=[{}, {}, {}], status='{}', branch='{}', fallback={}, iterations={})",
-            n.x,
-            n.y,
-            n.z,
-            self.status(),
-            self.branch(),
-            self.inner.fallback,
-            self.inner.iterations
-        )
-    }
+        },
+    )?;
+    d.set_item("iterations", sol.iterations)?;
+    d.set_item("kkt_residual", sol.kkt_residual)?;
+    d.set_item("max_violation", sol.max_violation)?;
+    crate::results::record(py, "AttitudeResult", &d)
 }
 
 /// The plate normal maximizing `objective` (a rate name: a, e, i / inclination, raan, argp,
@@ -92,17 +46,17 @@ impl AttitudeResult {
 #[pyfunction]
 #[pyo3(signature = (plate, sun_tnh, *, density, speed, radius, cos_theta, objective = "inclination", constraint = "sma_nondecreasing"))]
 #[allow(clippy::too_many_arguments)]
-pub(super) fn optimal_attitude(
-    py: Python<'_>,
-    plate: &Bound<'_, PyAny>,
-    sun_tnh: &Bound<'_, PyAny>,
+pub(super) fn optimal_attitude<'py>(
+    py: Python<'py>,
+    plate: &Bound<'py, PyAny>,
+    sun_tnh: &Bound<'py, PyAny>,
     density: f64,
     speed: f64,
     radius: f64,
     cos_theta: f64,
     objective: &str,
     constraint: &str,
-) -> PyResult<AttitudeResult> {
+) -> PyResult<Bound<'py, PyAny>> {
     if plate.cast::<FlatPlate>().is_err() {
         return Err(invalid("plate", "a FlatPlate", "another type"));
     }
@@ -125,5 +79,5 @@ pub(super) fn optimal_attitude(
             None => att::solve_attitude(&problem, None, &mut att::Workspace::new()),
         })
         .py()?;
-    Ok(AttitudeResult { inner: sol })
+    result(py, &sol)
 }

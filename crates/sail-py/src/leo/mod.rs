@@ -86,7 +86,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("J2_EARTH", l::j2::J2_EARTH)?;
     m.add("OBLIQUITY_PAPER_RAD", l::sun::OBLIQUITY_PAPER_RAD)?;
     m.add("TROPICAL_YEAR_S", l::sun::TROPICAL_YEAR_S)?;
-    m.add_class::<attitude::AttitudeResult>()?;
     m.add_function(wrap_pyfunction!(attitude::optimal_attitude, m)?)?;
     Ok(())
 }
