@@ -282,6 +282,34 @@ pub trait PlateSteering: Send + Sync {
 
     /// A short name for reports.
     fn name(&self) -> &str;
+
+    /// How many switching functions the law has (see [`PlateSteering::switching_value`]);
+    /// 0 by default: a law that does not say where its normal jumps.
+    fn switching_count(&self) -> usize {
+        0
+    }
+
+    /// Switching function `index` (< [`PlateSteering::switching_count`]) at `ctx`: a function
+    /// continuous along the trajectory whose sign is constant wherever the law's normal is
+    /// continuous and changes where the normal jumps. The mission layer locates its zeros as
+    /// events (restarting the integrator there) and splits its orbit-averaging quadrature at
+    /// them. The default is 0 (no switch).
+    ///
+    /// # Errors
+    /// Whatever the law cannot evaluate at `ctx` (the default never fails).
+    fn switching_value(&self, _index: usize, _ctx: &LeoContext) -> Result<f64> {
+        Ok(0.0)
+    }
+
+    /// The name of the law's active region at `ctx` (e.g. which solution branch it uses),
+    /// for the time series and the share of time in each region; `None` (the default) for a
+    /// law with one region.
+    ///
+    /// # Errors
+    /// Whatever the law cannot evaluate at `ctx` (the default never fails).
+    fn region(&self, _ctx: &LeoContext) -> Result<Option<&'static str>> {
+        Ok(None)
+    }
 }
 
 /// A normal fixed in t,n,h (t̂: face-on to the flow; n̂ or ĥ: edge-on, no drag).
@@ -393,6 +421,24 @@ impl PlateSteering for InclinationOptimum {
             OptimumKind::SrpOnly => optima::srp_only_optimum(&ctx.sun_tnh, extremum),
             OptimumKind::NoDrag => optima::no_drag_solution(&ctx.sun_tnh, extremum),
         }
+    }
+
+    /// One switching function: r·(ẑ × h)/(|r|²|v|) = cos θ sin i cos γ (γ the flight-path
+    /// angle), whose sign is that of cos θ for an inclined orbit; it equals
+    /// (|r|² v_z − z (r·v))/(|r|²|v|), smooth in the state.
+    fn switching_count(&self) -> usize {
+        1
+    }
+
+    /// The function of [`InclinationOptimum::switching_count`] (any `index`).
+    ///
+    /// # Errors
+    /// None (0 for a zero state).
+    fn switching_value(&self, _index: usize, ctx: &LeoContext) -> Result<f64> {
+        let (r, v) = (ctx.r_m, ctx.v_m_s);
+        let scale = r.norm_squared() * v.norm();
+        let g = r.norm_squared() * v.z - r.z * r.dot(&v);
+        Ok(if scale > 0.0 { g / scale } else { 0.0 })
     }
 
     fn name(&self) -> &str {

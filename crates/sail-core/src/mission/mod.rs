@@ -1,12 +1,26 @@
 //! What a run is made of, above the generic integrator: the force models of a sail under a
 //! steering law ([`SailForce`] for a tensor sail about any body, [`FlatPlateLeo`] for paper
 //! 001's plate in low Earth orbit, [`J2Gravity`]), the Sun ephemerides they see, and the
-//! heliocentric run of paper 000's Figs 2–3 ([`heliocentric_run`]).
+//! heliocentric run of paper 000's Figs 2–3 ([`heliocentric_run`]), and the LEO missions of
+//! paper 001 §V ([`LeoMission`]: a full Cartesian run, [`run_full`], and an orbit-averaged
+//! one, [`run_averaged`]).
 
+pub mod averaged;
 pub mod ephemeris;
 pub mod heliocentric;
 pub mod leo;
+pub mod leo_mission;
+pub mod leo_results;
+pub mod leo_run;
 pub mod sail_force;
+
+pub use averaged::{averaged_rates, run_averaged, AveragedRates, Quadrature};
+pub use leo_mission::{
+    AttitudeMode, InitialOrbit, LeoAtmosphere, LeoMission, Propagation, SunStart, Switches,
+    PAPER_YEAR_S,
+};
+pub use leo_results::{LeoEnd, LeoRun, LeoSample, LeoSummary, SampleAttitude};
+pub use leo_run::{run_full, Progress};
 
 pub use ephemeris::{CircularSun, LowPrecisionSun, SunAtOrigin, SunEphemeris};
 pub use heliocentric::{

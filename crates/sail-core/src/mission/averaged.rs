@@ -1,0 +1,354 @@
+//! The orbit-averaged LEO run: the Gauss rates of the equinoctial elements (p, f, g, h, k)
+//! under the mission's law, averaged over one revolution with the Sun and the elements frozen,
+//! integrated with DOP853 in steps of many revolutions.
+//!
+//! The average of a rate ẋ over a revolution is (1/T)∫ẋ dt = (1/2π)∫₀^{2π} ẋ (1 − e cos E) dE
+//! in the eccentric anomaly E. The interval is cut into [`Quadrature::panels`] equal panels
+//! (starting at perigee, E = 0); on each panel the law's switching functions
+//! ([`crate::steering::PlateSteering::switching_value`]) are evaluated at the ends and every
+//! sign change is located by Brent's method; each sub-interval between cuts then gets a
+//! Gauss–Legendre rule of [`Quadrature::nodes`] nodes, so the integrand is smooth on every
+//! sub-interval (for the inclination law: cos θ = 0, θ = ±π/2). For a circular equatorial
+//! orbit, where the switching function of [`crate::steering::InclinationOptimum`] vanishes and
+//! the law measures θ from +x, the panels with an even count start at θ = 0 and cut at
+//! θ = ±π/2 anyway. Jumps the law does not expose (and the rows of the exponential table, and
+//! the edges of an Earth shadow) are integrated across, at the cost of accuracy.
+//!
+//! The mean elements start equal to the initial osculating ones; the summary's gains are final
+//! mean minus initial osculating elements. Impact is the mean perigee altitude reaching the
+//! floor. J2 is averaged like the plate's acceleration.
+
+use super::leo::{FlatPlateLeo, J2Gravity};
+use super::leo_mission::LeoMission;
+use super::leo_results::{summarize, Counters, LeoEnd, LeoRun, LeoSample};
+use super::leo_run::{run_full, Progress};
+use crate::error::{Result, SailError};
+use crate::orbit::gauss::equinoctial_rates;
+use crate::orbit::{Equinoctial, OrbitState, Rth};
+use crate::propagation::events::brent;
+use crate::propagation::{
+    integrate, Crossing, Event, ForceModel, IntegratorOptions, OdeSystem, Output, Stop,
+};
+use gauss_quad::legendre::GaussLegendre;
+use std::f64::consts::TAU;
+use std::num::NonZeroUsize;
+
+/// Shortest segment of the averaged run between two calls of the progress callback, s
+/// (a segment boundary bounds the step).
+pub const MIN_AVERAGED_SEGMENT_S: f64 = 10.0 * 86_400.0;
+
+/// The quadrature over a revolution.
+#[derive(Debug, Clone)]
+pub struct Quadrature {
+    panels: usize,
+    nodes: Vec<(f64, f64)>,
+}
+
+impl Quadrature {
+    /// `panels` equal panels in E, `nodes` Gauss–Legendre nodes per sub-interval.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `panels` or `nodes` outside 1..=256.
+    pub fn new(panels: usize, nodes: usize) -> Result<Self> {
+        for (name, n) in [("panels", panels), ("nodes", nodes)] {
+            if !(1..=256).contains(&n) {
+                return Err(SailError::invalid(name, "1 to 256", n));
+            }
+        }
+        let rule = GaussLegendre::new(NonZeroUsize::new(nodes).unwrap_or(NonZeroUsize::MIN));
+        Ok(Quadrature {
+            panels,
+            nodes: rule.as_node_weight_pairs().to_vec(),
+        })
+    }
+
+    /// The panels.
+    pub fn panels(&self) -> usize {
+        self.panels
+    }
+
+    /// The nodes per sub-interval.
+    pub fn nodes(&self) -> usize {
+        self.nodes.len()
+    }
+}
+
+impl Default for Quadrature {
+    /// 8 panels of 8 nodes.
+    fn default() -> Self {
+        Quadrature::new(8, 8).unwrap_or_else(|_| unreachable!("8 and 8 are in range"))
+    }
+}
+
+/// The averaged rates of (p, f, g, h, k) (m/s and 1/s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AveragedRates {
+    /// ⟨dp/dt⟩, m/s.
+    pub p: f64,
+    /// ⟨df/dt⟩, 1/s.
+    pub f: f64,
+    /// ⟨dg/dt⟩, 1/s.
+    pub g: f64,
+    /// ⟨dh/dt⟩, 1/s.
+    pub h: f64,
+    /// ⟨dk/dt⟩, 1/s.
+    pub k: f64,
+    /// Cuts found from the switching functions.
+    pub cuts: usize,
+}
+
+/// The frozen orbit of one average.
+struct Frozen {
+    el: Equinoctial,
+    e: f64,
+    varpi: f64,
+    mu: f64,
+}
+
+impl Frozen {
+    /// The elements at eccentric anomaly `ecc` (true longitude from it).
+    fn at(&self, ecc: f64) -> Equinoctial {
+        let e = self.e;
+        let nu = 2.0
+            * ((1.0 + e).sqrt() * (0.5 * ecc).sin()).atan2((1.0 - e).sqrt() * (0.5 * ecc).cos());
+        Equinoctial {
+            l_rad: self.varpi + nu,
+            ..self.el
+        }
+    }
+
+    fn state(&self, ecc: f64) -> Result<OrbitState> {
+        self.at(ecc).to_state(self.mu)
+    }
+}
+
+/// The rates of the equinoctial elements `el` (its `l_rad` is ignored) averaged over one
+/// revolution at time `t_s` under `model` (and `j2`), about a body of parameter `mu_m3_s2`.
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `p_m` (not > 0), `f, g` (not an ellipse) or the
+/// error of the model or of the law at a node.
+pub fn averaged_rates(
+    model: &FlatPlateLeo,
+    j2: Option<&J2Gravity>,
+    mu_m3_s2: f64,
+    t_s: f64,
+    el: &Equinoctial,
+    quad: &Quadrature,
+) -> Result<AveragedRates> {
+    let e = el.f.hypot(el.g);
+    if e.is_nan() || e >= 1.0 {
+        return Err(SailError::invalid("f, g", "an ellipse (e < 1)", e));
+    }
+    let orbit = Frozen {
+        el: *el,
+        e,
+        varpi: el.g.atan2(el.f),
+        mu: mu_m3_s2,
+    };
+    let cuts = cuts(model, t_s, &orbit, quad.panels)?;
+    let mut sum = [0.0; 5];
+    for w in cuts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if b <= a {
+            continue;
+        }
+        let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+        for &(x, wt) in &quad.nodes {
+            let ecc = mid + half * x;
+            let local = orbit.at(ecc);
+            let s = local.to_state(mu_m3_s2)?;
+            let mut acc = model.acceleration(t_s, &s)?;
+            if let Some(j) = j2 {
+                acc += j.acceleration(t_s, &s)?;
+            }
+            let a_rth = Rth::from_state(&s)?.vector_from_inertial(&acc);
+            let r = equinoctial_rates(&local, mu_m3_s2, &a_rth)?;
+            let weight = wt * half * (1.0 - e * ecc.cos());
+            for (acc_k, rate) in sum.iter_mut().zip([r.p, r.f, r.g, r.h, r.k]) {
+                *acc_k += weight * rate;
+            }
+        }
+    }
+    let n_cuts = cuts.len() - quad.panels - 1;
+    let [p, f, g, h, k] = sum.map(|x| x / TAU);
+    Ok(AveragedRates {
+        p,
+        f,
+        g,
+        h,
+        k,
+        cuts: n_cuts,
+    })
+}
+
+/// The panel ends and the zeros of the switching functions in [0, 2π], sorted.
+fn cuts(model: &FlatPlateLeo, t: f64, orbit: &Frozen, panels: usize) -> Result<Vec<f64>> {
+    let law = model.law();
+    let mut out: Vec<f64> = (0..=panels)
+        .map(|j| TAU * j as f64 / panels as f64)
+        .collect();
+    for k in 0..law.switching_count() {
+        let g = |ecc: f64| -> Result<f64> {
+            let ctx = model.context(t, &orbit.state(ecc)?)?;
+            law.switching_value(k, &ctx)
+        };
+        let mut g0 = g(0.0)?;
+        for j in 0..panels {
+            let (a, b) = (out[j], out[j + 1]);
+            let g1 = g(b)?;
+            if (g0 < 0.0 && g1 > 0.0) || (g0 > 0.0 && g1 < 0.0) {
+                out.push(brent(&g, a, b, g0, g1, 1e-13)?);
+            }
+            g0 = g1;
+        }
+    }
+    out.sort_by(f64::total_cmp);
+    Ok(out)
+}
+
+/// The averaged dynamics of the mean equinoctial elements [p, f, g, h, k].
+struct Averaged<'a> {
+    model: &'a FlatPlateLeo,
+    j2: Option<J2Gravity>,
+    mu: f64,
+    quad: Quadrature,
+}
+
+impl OdeSystem for Averaged<'_> {
+    fn dim(&self) -> usize {
+        5
+    }
+
+    fn rhs(&self, t: f64, y: &[f64], dydt: &mut [f64]) -> Result<()> {
+        let el = mean_elements(y);
+        let r = averaged_rates(self.model, self.j2.as_ref(), self.mu, t, &el, &self.quad)?;
+        dydt.copy_from_slice(&[r.p, r.f, r.g, r.h, r.k]);
+        Ok(())
+    }
+}
+
+fn mean_elements(y: &[f64]) -> Equinoctial {
+    Equinoctial {
+        p_m: y[0],
+        f: y[1],
+        g: y[2],
+        h: y[3],
+        k: y[4],
+        l_rad: 0.0,
+    }
+}
+
+/// Runs `mission` in the orbit-averaged mode (whatever its `propagation` field says; its
+/// `attitude` and `switches` are for the full run and are not used), with
+/// [`Quadrature::default`]. `progress` is called every max(`progress_step_s`,
+/// [`MIN_AVERAGED_SEGMENT_S`]) of simulated time.
+///
+/// # Errors
+/// As [`LeoMission::validate`] before anything runs; the error of the law or of a force model
+/// where it fails; [`SailError::Numerical`] if the integrator cannot proceed.
+pub fn run_averaged(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Result<LeoRun> {
+    mission.validate()?;
+    let m = mission;
+    let model = m.force_model(m.law.clone())?;
+    let system = Averaged {
+        model: &model,
+        j2: m.j2_model()?,
+        mu: m.mu_m3_s2,
+        quad: Quadrature::default(),
+    };
+    let el0 = m.initial_elements()?;
+    let warmup_s = m.averaged_warmup_revolutions * m.initial_period_s()?;
+    let (mut t, mut samples, s0, mut counters) = if warmup_s > 0.0 {
+        let mut w = m.clone();
+        w.duration_s = warmup_s.min(m.duration_s);
+        let warm = run_full(&w, progress.as_mut().map(|p| &mut **p as Progress<'_>))?;
+        if warm.summary.end != LeoEnd::Completed || w.duration_s >= m.duration_s {
+            return Ok(warm);
+        }
+        let samples = warm.samples;
+        let c = Counters {
+            switches: warm.summary.switches,
+            evaluations: warm.summary.evaluations,
+            steps: warm.summary.steps,
+        };
+        (w.duration_s, samples, warm.final_state, c)
+    } else {
+        (0.0, Vec::new(), m.initial_state()?, Counters::default())
+    };
+    let eq0 = Equinoctial::from_state(&s0, m.mu_m3_s2)?;
+    let mut y = vec![eq0.p_m, eq0.f, eq0.g, eq0.h, eq0.k];
+    let atol = vec![eq0.p_m * m.rtol, m.rtol, m.rtol, m.rtol, m.rtol];
+    let mut options = IntegratorOptions::new(m.rtol, 0.0).with_atol(atol);
+    let floor_r = m.earth_radius_m + m.floor_altitude_m;
+    let impact = Event::new("impact", move |_, y| match y {
+        [p, f, g, ..] => p / (1.0 + f.hypot(*g)) - floor_r,
+        _ => f64::NAN,
+    })
+    .direction(Crossing::Falling)
+    .terminal();
+    let events = [impact];
+    let times = m.sample_times();
+    let segment = m.progress_step_s.max(MIN_AVERAGED_SEGMENT_S);
+    let mut next = times.partition_point(|x| *x < t);
+    samples.truncate(next);
+    let mut attempts_left = m.max_steps;
+    let end = loop {
+        let seg_end = (t + segment).min(m.duration_s);
+        let first = next;
+        while next < times.len() && times[next] <= seg_end {
+            next += 1;
+        }
+        options.max_steps = attempts_left;
+        let output = Output {
+            sample_times: times[first..next].to_vec(),
+            keep_steps: true,
+            keep_dense: false,
+        };
+        let sol = integrate(&system, t, &y, seg_end, &options, &events, &output)?;
+        counters.evaluations += sol.stats.evaluations;
+        counters.steps += sol.stats.accepted;
+        attempts_left = attempts_left.saturating_sub(sol.stats.accepted + sol.stats.rejected);
+        for p in &sol.samples {
+            let el = mean_elements(&p.y).to_keplerian()?;
+            samples.push(LeoSample::of(p.t, &el, m.earth_radius_m, None));
+        }
+        next = first + sol.samples.len();
+        if let [.., a, b] = sol.steps.as_slice() {
+            options.initial_step = Some(b.t - a.t);
+        }
+        t = sol.t;
+        y.copy_from_slice(&sol.y);
+        match sol.stop {
+            Stop::Event(_) => break LeoEnd::Impact,
+            Stop::StepBudget => break LeoEnd::StepBudget,
+            Stop::Completed if t >= m.duration_s => break LeoEnd::Completed,
+            Stop::Completed => {}
+        }
+        if let Some(cb) = progress.as_mut() {
+            if !cb(t) {
+                break LeoEnd::Interrupted;
+            }
+        }
+    };
+    if let Some(cb) = progress.as_mut() {
+        if end != LeoEnd::Interrupted {
+            cb(t);
+        }
+    }
+    let final_el = mean_elements(&y).to_keplerian()?;
+    Ok(LeoRun {
+        summary: summarize(
+            m.law.name(),
+            end,
+            t,
+            el0,
+            final_el,
+            m.earth_radius_m,
+            &samples,
+            counters,
+        ),
+        samples,
+        final_state: mean_elements(&y).to_state(m.mu_m3_s2)?,
+    })
+}

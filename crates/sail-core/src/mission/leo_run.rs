@@ -1,0 +1,278 @@
+//! The full LEO run: the ECI Cartesian state under two-body gravity, the plate of
+//! [`FlatPlateLeo`] pointed by the mission's law and optionally J2, integrated with DOP853.
+//!
+//! The run is a sequence of integrations ("segments"), each with an adaptive step:
+//! - With [`AttitudeMode::Recomputed`] and [`Switches::Locate`], every zero of the law's
+//!   switching functions ([`PlateSteering::switching_value`]) and every crossing of a row
+//!   altitude of the exponential table is a terminal event, located on the dense output by
+//!   Brent's method; the run restarts there, so no step straddles a jump of the right-hand
+//!   side. The restart state is moved past the zero by a first-order step of a few ulps of t
+//!   (at most ~1e-6 s) until the switching function has its new sign, so the first stage
+//!   of the new segment already sees the new branch. The step is at most a sixth of the
+//!   initial period so that no two switches fall in one step.
+//! - With [`AttitudeMode::Held`], each segment is one hold interval: the law is asked at its
+//!   start and its normal is held fixed in t,n,h (the right-hand side is then smooth).
+//! - Segments also end every `progress_step_s`, where the progress callback is called.
+//!
+//! The impact (|r| − R_E falling to the floor altitude) is a terminal event in every segment.
+
+use super::leo::FlatPlateLeo;
+use super::leo_mission::{AttitudeMode, LeoAtmosphere, LeoMission, Propagation, Switches};
+use super::leo_results::{summarize, Counters, LeoEnd, LeoRun, LeoSample, SampleAttitude};
+use crate::error::Result;
+use crate::leo::atmosphere::VALLADO_TABLE;
+use crate::orbit::frames::angles_from_unit;
+use crate::orbit::{Keplerian, OrbitState};
+use crate::propagation::{
+    integrate, radius_crossing, Crossing, Dynamics, Event, IntegratorOptions, Output,
+    PointMassGravity, Stop,
+};
+use crate::steering::FixedNormal;
+use std::sync::Arc;
+
+/// A progress callback: called with the simulated time reached (s); returning `false` stops
+/// the run, which then returns what it has, marked [`LeoEnd::Interrupted`].
+pub type Progress<'a> = &'a mut dyn FnMut(f64) -> bool;
+
+/// What ends a segment besides its end time.
+enum Hit {
+    /// The segment reached its end time.
+    End,
+    /// Impact at the floor.
+    Impact,
+    /// Switch `k` of the event list (index ≥ 1), crossing as given.
+    Switch(usize, Crossing),
+    /// Out of step attempts.
+    Budget,
+}
+
+impl LeoMission {
+    /// Runs the mission in its [`LeoMission::propagation`] mode ([`run_full`] or
+    /// [`super::averaged::run_averaged`]), calling `progress` every `progress_step_s` of
+    /// simulated time.
+    ///
+    /// # Errors
+    /// As [`run_full`] or [`super::averaged::run_averaged`].
+    pub fn run(&self, progress: Option<Progress<'_>>) -> Result<LeoRun> {
+        match self.propagation {
+            Propagation::Full => run_full(self, progress),
+            Propagation::Averaged => super::averaged::run_averaged(self, progress),
+        }
+    }
+}
+
+/// Runs `mission` in the full Cartesian mode (whatever its `propagation` field says).
+///
+/// # Errors
+/// As [`LeoMission::validate`] before anything runs; the error of the law or of a force model
+/// (stamped with the time) where it fails; [`crate::SailError::Numerical`] if the integrator cannot
+/// proceed.
+pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Result<LeoRun> {
+    mission.validate()?;
+    let m = mission;
+    let model = Arc::new(m.force_model(m.law.clone())?);
+    let gravity = PointMassGravity::new(m.mu_m3_s2)?;
+    let j2 = m.j2_model()?;
+    let s0 = m.initial_state()?;
+    let el0 = m.initial_elements()?;
+    let (r0, v0) = (s0.r_m.norm(), s0.v_m_s.norm());
+    let atol = [r0, r0, r0, v0, v0, v0].map(|x| x * m.rtol).to_vec();
+    let period = std::f64::consts::TAU * (el0.a_m.powi(3) / m.mu_m3_s2).sqrt();
+    let mut options = IntegratorOptions::new(m.rtol, 0.0)
+        .with_atol(atol)
+        .with_max_step(period / 6.0);
+    let times = m.sample_times();
+
+    let mut impact = radius_crossing("impact", m.earth_radius_m + m.floor_altitude_m)
+        .direction(Crossing::Falling)
+        .terminal();
+    impact.name = "impact".into();
+    let locate = m.attitude == AttitudeMode::Recomputed && m.switches == Switches::Locate;
+    let mut events = vec![impact];
+    if locate {
+        events.extend(switch_events(&model, m));
+    }
+
+    let (mut t, mut y) = (0.0, s0.to_array());
+    let mut samples = Vec::with_capacity(times.len());
+    let mut next = 0;
+    let mut counters = Counters::default();
+    let mut attempts_left = m.max_steps;
+    let mut last_progress = 0.0;
+    let end = loop {
+        let (seg_model, seg_end) = match m.attitude {
+            AttitudeMode::Recomputed => (model.clone(), (t + m.progress_step_s).min(m.duration_s)),
+            AttitudeMode::Held { interval_s } => {
+                let n = model.evaluate(t, &OrbitState::from_slice(&y)?)?.normal_tnh;
+                let held = m.force_model(Arc::new(FixedNormal::new(n)?))?;
+                (Arc::new(held), (t + interval_s).min(m.duration_s))
+            }
+        };
+        let seg_end = if seg_end > t { seg_end } else { m.duration_s };
+        let mut dynamics = Dynamics::new().with(gravity);
+        if let Some(j) = j2 {
+            dynamics = dynamics.with(j);
+        }
+        dynamics.push(seg_model.clone());
+        let first = next;
+        while next < times.len() && times[next] <= seg_end {
+            next += 1;
+        }
+        options.max_steps = attempts_left;
+        let output = Output {
+            sample_times: times[first..next].to_vec(),
+            keep_steps: true,
+            keep_dense: false,
+        };
+        let sol = integrate(&dynamics, t, &y, seg_end, &options, &events, &output)?;
+        // the next segment starts with the last whole step of this one
+        if let [.., a, b, _] = sol.steps.as_slice() {
+            options.initial_step = Some(b.t - a.t);
+        }
+        counters.evaluations += sol.stats.evaluations;
+        counters.steps += sol.stats.accepted;
+        attempts_left = attempts_left.saturating_sub(sol.stats.accepted + sol.stats.rejected);
+        for p in &sol.samples {
+            samples.push(sample(&seg_model, m, p.t, &p.y)?);
+        }
+        next = first + sol.samples.len();
+        t = sol.t;
+        y.copy_from_slice(&sol.y);
+        let hit = match sol.stop {
+            Stop::Completed => Hit::End,
+            Stop::StepBudget => Hit::Budget,
+            Stop::Event(0) => Hit::Impact,
+            Stop::Event(k) => {
+                let crossing = sol.events.last().map_or(Crossing::Either, |h| h.crossing);
+                Hit::Switch(k, crossing)
+            }
+        };
+        match hit {
+            Hit::Impact => break LeoEnd::Impact,
+            Hit::Budget => break LeoEnd::StepBudget,
+            Hit::End if t >= m.duration_s => break LeoEnd::Completed,
+            Hit::End => {}
+            Hit::Switch(k, crossing) => {
+                counters.switches += 1;
+                (t, y) = nudge(&dynamics, &events[k], crossing, t, &y)?;
+                while next < times.len() && times[next] <= t {
+                    samples.push(sample(&seg_model, m, times[next], &y)?);
+                    next += 1;
+                }
+            }
+        }
+        if let Some(cb) = progress.as_mut() {
+            if t - last_progress >= m.progress_step_s || t >= m.duration_s {
+                last_progress = t;
+                if !cb(t) {
+                    break LeoEnd::Interrupted;
+                }
+            }
+        }
+    };
+    if let Some(cb) = progress.as_mut() {
+        if end != LeoEnd::Interrupted && t > last_progress {
+            cb(t);
+        }
+    }
+    let final_state = OrbitState::from_slice(&y)?;
+    let final_el = Keplerian::from_state(&final_state, m.mu_m3_s2)?;
+    Ok(LeoRun {
+        summary: summarize(
+            m.law.name(),
+            end,
+            t,
+            el0,
+            final_el,
+            m.earth_radius_m,
+            &samples,
+            counters,
+        ),
+        samples,
+        final_state,
+    })
+}
+
+/// The terminal events of the law's switching functions and, for the exponential table, of
+/// its row altitudes.
+fn switch_events(model: &Arc<FlatPlateLeo>, m: &LeoMission) -> Vec<Event> {
+    let mut events = Vec::new();
+    for k in 0..m.law.switching_count() {
+        let model = model.clone();
+        events.push(
+            Event::new(format!("switch {k}"), move |t, y| {
+                let value = OrbitState::from_slice(y)
+                    .and_then(|s| model.context(t, &s))
+                    .and_then(|c| model.law().switching_value(k, &c));
+                value.unwrap_or(f64::NAN)
+            })
+            .terminal(),
+        );
+    }
+    if matches!(m.atmosphere, LeoAtmosphere::Exponential) {
+        for row in VALLADO_TABLE.iter().skip(1) {
+            let radius = m.earth_radius_m + row.0 * 1e3;
+            events.push(radius_crossing(format!("table row {} km", row.0), radius).terminal());
+        }
+    }
+    events
+}
+
+/// The state a hair after the zero of `event` at (t, y): first-order steps of growing length
+/// (from a few ulps of t up to ~1e-6 s) until the event function has the sign it crosses to.
+/// The error of the step, O(dt²·|a|), is far below any tolerance.
+fn nudge(
+    dynamics: &Dynamics,
+    event: &Event,
+    crossing: Crossing,
+    t: f64,
+    y: &[f64],
+) -> Result<(f64, [f64; 6])> {
+    use crate::propagation::OdeSystem;
+    let mut f = [0.0; 6];
+    dynamics.rhs(t, y, &mut f)?;
+    let arrived = |g: f64| match crossing {
+        Crossing::Rising => g > 0.0,
+        Crossing::Falling => g < 0.0,
+        Crossing::Either => g != 0.0,
+    };
+    let mut out = [0.0; 6];
+    out.copy_from_slice(y);
+    if arrived(event.value(t, y)?) {
+        return Ok((t, out));
+    }
+    let mut dt = 4.0 * f64::EPSILON * t.abs().max(1.0);
+    while dt < 1e-6 {
+        let t1 = t + dt;
+        let mut y1 = [0.0; 6];
+        for i in 0..6 {
+            y1[i] = y[i] + dt * f[i];
+        }
+        if arrived(event.value(t1, &y1)?) {
+            return Ok((t1, y1));
+        }
+        dt *= 2.0;
+    }
+    // a zero that does not clear (a tangency): restart from it as it is
+    Ok((t, out))
+}
+
+/// The sample at (t, y) under the segment's force model.
+fn sample(model: &FlatPlateLeo, m: &LeoMission, t: f64, y: &[f64]) -> Result<LeoSample> {
+    let s = OrbitState::from_slice(y)?;
+    let el = Keplerian::from_state(&s, m.mu_m3_s2)?;
+    let ev = model.evaluate(t, &s)?;
+    let (alpha, beta) = angles_from_unit(&ev.normal_tnh)?;
+    let region = m.law.region(&ev.context)?;
+    Ok(LeoSample::of(
+        t,
+        &el,
+        m.earth_radius_m,
+        Some(SampleAttitude {
+            normal_alpha_rad: alpha,
+            normal_beta_rad: beta,
+            acceleration_tnh: ev.total_tnh(),
+            region,
+        }),
+    ))
+}
