@@ -11,18 +11,21 @@
 //! sub-interval (for the inclination law: cos θ = 0, θ = ±π/2). For a circular equatorial
 //! orbit, where the switching function of [`crate::steering::InclinationOptimum`] vanishes and
 //! the law measures θ from +x, the panels with an even count start at θ = 0 and cut at
-//! θ = ±π/2 anyway. Jumps the law does not expose (and the rows of the exponential table, and
-//! the edges of an Earth shadow) are integrated across, at the cost of accuracy.
+//! θ = ±π/2 anyway. The rows of the exponential table are cut too (where r = R_E + h0).
+//! Jumps the law does not expose, and the edges of an Earth shadow, are integrated across, at
+//! the cost of accuracy.
 //!
 //! The mean elements start equal to the initial osculating ones; the summary's gains are final
 //! mean minus initial osculating elements. Impact is the mean perigee altitude reaching the
-//! floor. J2 is averaged like the plate's acceleration.
+//! floor, or [`AVERAGED_MIN_PERIGEE_ALTITUDE_M`] if higher. J2 is averaged like the plate's
+//! acceleration.
 
 use super::leo::{FlatPlateLeo, J2Gravity};
-use super::leo_mission::LeoMission;
+use super::leo_mission::{LeoAtmosphere, LeoMission};
 use super::leo_results::{summarize, Counters, LeoEnd, LeoRun, LeoSample};
 use super::leo_run::{run_full, Progress};
 use crate::error::{Result, SailError};
+use crate::leo::atmosphere::VALLADO_TABLE;
 use crate::orbit::gauss::equinoctial_rates;
 use crate::orbit::{Equinoctial, OrbitState, Rth};
 use crate::propagation::events::brent;
@@ -37,11 +40,17 @@ use std::num::NonZeroUsize;
 /// (a segment boundary bounds the step).
 pub const MIN_AVERAGED_SEGMENT_S: f64 = 10.0 * 86_400.0;
 
+/// The lowest mean perigee altitude of the averaged run, m: below 100 km a revolution loses
+/// much of its energy to drag near perigee and the averaging over a frozen revolution no longer
+/// holds, so the averaged run ends there as an impact (or at the mission's floor if higher).
+pub const AVERAGED_MIN_PERIGEE_ALTITUDE_M: f64 = 100e3;
+
 /// The quadrature over a revolution.
 #[derive(Debug, Clone)]
 pub struct Quadrature {
     panels: usize,
     nodes: Vec<(f64, f64)>,
+    radii_m: Vec<f64>,
 }
 
 impl Quadrature {
@@ -59,7 +68,16 @@ impl Quadrature {
         Ok(Quadrature {
             panels,
             nodes: rule.as_node_weight_pairs().to_vec(),
+            radii_m: Vec::new(),
         })
+    }
+
+    /// The same rule also cut where the orbit crosses the radii `radii_m` (m): r = a(1 − e cos E)
+    /// gives cos E = (1 − r/a)/e. [`run_averaged`] passes the row altitudes of the exponential
+    /// table, where its density jumps.
+    pub fn with_radius_cuts(mut self, radii_m: Vec<f64>) -> Self {
+        self.radii_m = radii_m;
+        self
     }
 
     /// The panels.
@@ -93,7 +111,7 @@ pub struct AveragedRates {
     pub h: f64,
     /// ⟨dk/dt⟩, 1/s.
     pub k: f64,
-    /// Cuts found from the switching functions.
+    /// Cuts found from the switching functions (the radius cuts not counted).
     pub cuts: usize,
 }
 
@@ -146,7 +164,17 @@ pub fn averaged_rates(
         varpi: el.g.atan2(el.f),
         mu: mu_m3_s2,
     };
-    let cuts = cuts(model, t_s, &orbit, quad.panels)?;
+    let mut cuts = cuts(model, t_s, &orbit, quad.panels)?;
+    let n_switch = cuts.len() - quad.panels - 1;
+    let a = el.p_m / (1.0 - e * e);
+    for r in &quad.radii_m {
+        let c = (1.0 - r / a) / e;
+        if c.abs() < 1.0 {
+            let ecc = c.acos();
+            cuts.extend([ecc, TAU - ecc]);
+        }
+    }
+    cuts.sort_by(f64::total_cmp);
     let mut sum = [0.0; 5];
     for w in cuts.windows(2) {
         let (a, b) = (w[0], w[1]);
@@ -170,7 +198,6 @@ pub fn averaged_rates(
             }
         }
     }
-    let n_cuts = cuts.len() - quad.panels - 1;
     let [p, f, g, h, k] = sum.map(|x| x / TAU);
     Ok(AveragedRates {
         p,
@@ -178,7 +205,7 @@ pub fn averaged_rates(
         g,
         h,
         k,
-        cuts: n_cuts,
+        cuts: n_switch,
     })
 }
 
@@ -255,7 +282,16 @@ pub fn run_averaged(mission: &LeoMission, mut progress: Option<Progress<'_>>) ->
         model: &model,
         j2: m.j2_model()?,
         mu: m.mu_m3_s2,
-        quad: Quadrature::default(),
+        quad: match m.atmosphere {
+            LeoAtmosphere::Exponential => Quadrature::default().with_radius_cuts(
+                VALLADO_TABLE
+                    .iter()
+                    .skip(1)
+                    .map(|row| m.earth_radius_m + row.0 * 1e3)
+                    .collect(),
+            ),
+            _ => Quadrature::default(),
+        },
     };
     let el0 = m.initial_elements()?;
     let warmup_s = m.averaged_warmup_revolutions * m.initial_period_s()?;
@@ -280,7 +316,7 @@ pub fn run_averaged(mission: &LeoMission, mut progress: Option<Progress<'_>>) ->
     let mut y = vec![eq0.p_m, eq0.f, eq0.g, eq0.h, eq0.k];
     let atol = vec![eq0.p_m * m.rtol, m.rtol, m.rtol, m.rtol, m.rtol];
     let mut options = IntegratorOptions::new(m.rtol, 0.0).with_atol(atol);
-    let floor_r = m.earth_radius_m + m.floor_altitude_m;
+    let floor_r = m.earth_radius_m + m.floor_altitude_m.max(AVERAGED_MIN_PERIGEE_ALTITUDE_M);
     let impact = Event::new("impact", move |_, y| match y {
         [p, f, g, ..] => p / (1.0 + f.hypot(*g)) - floor_r,
         _ => f64::NAN,

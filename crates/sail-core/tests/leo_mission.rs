@@ -1,0 +1,292 @@
+//! The LEO missions of paper 001 §V: the study's conventions, input checks, the impact event,
+//! the located switches against a tight-tolerance run that steps through them, the
+//! orbit-averaged run against the full one, the held attitude against the recomputed one,
+//! repeatability and interruption. Durations are short (hours to days) to keep the debug
+//! profile quick.
+
+mod common;
+
+use common::assert_names;
+use sail_core::leo::atmosphere::VALLADO_TABLE;
+use sail_core::leo::{MU_EARTH_PAPER, R_EARTH_PAPER_M};
+use sail_core::mission::{
+    averaged_rates, run_averaged, run_full, AttitudeMode, InitialOrbit, LeoAtmosphere, LeoEnd,
+    LeoMission, Quadrature, Switches, PAPER_YEAR_S,
+};
+use sail_core::orbit::{Equinoctial, Keplerian};
+use sail_core::steering::{FixedNormal, InclinationGoal, InclinationOptimum, PlateSteering};
+use sail_core::{Vec3, AU_M};
+use std::sync::Arc;
+
+const DAY: f64 = 86_400.0;
+
+/// A change to a mission.
+type Edit = Box<dyn Fn(&mut LeoMission)>;
+
+fn srp_law() -> Arc<dyn PlateSteering> {
+    Arc::new(InclinationOptimum::srp_only(InclinationGoal::Raise))
+}
+
+fn paper(altitude_m: f64, days: f64) -> LeoMission {
+    LeoMission::paper(altitude_m, 2e-4, days * DAY, srp_law()).unwrap()
+}
+
+#[test]
+fn the_paper_conventions_set_the_start_the_plate_and_the_sun() {
+    let m = paper(700e3, 1.0);
+    let s = m.initial_state().unwrap();
+    let r0 = R_EARTH_PAPER_M + 700e3;
+    assert_eq!(s.r_m, Vec3::new(r0, 0.0, 0.0));
+    assert_eq!(s.v_m_s, Vec3::new(0.0, (MU_EARTH_PAPER / r0).sqrt(), 0.0));
+    // A/m = a0 / (2 η P) with η = 0.85, P = 4.56e-6 N/m²
+    assert!((m.plate.area_to_mass - 2e-4 / (2.0 * 0.85 * 4.56e-6)).abs() < 1e-12);
+    assert_eq!(
+        (
+            m.plate.gas.sigma_n,
+            m.plate.gas.sigma_t,
+            m.plate.gas.vb_over_v
+        ),
+        (0.8, 0.8, 0.05)
+    );
+    // s = (cos L, cos ε sin L, sin ε sin L), L = 2πt / 365.25 d
+    let sun = m.sun_ephemeris().unwrap();
+    let eps = 23.44_f64.to_radians();
+    for (t, l) in [
+        (0.0, 0.0),
+        (PAPER_YEAR_S / 4.0, std::f64::consts::FRAC_PI_2),
+    ] {
+        let d = sun.sun_position_m(t).unwrap() / AU_M;
+        let want = Vec3::new(l.cos(), eps.cos() * l.sin(), eps.sin() * l.sin());
+        assert!((d - want).norm() < 1e-12, "t = {t}: {d:?} vs {want:?}");
+    }
+    assert!(!m.j2 && m.floor_altitude_m == 0.0 && m.attitude == AttitudeMode::Recomputed);
+}
+
+#[test]
+fn bad_input_is_refused_by_name_before_anything_runs() {
+    let law = srp_law();
+    assert_names(
+        LeoMission::paper(-1.0, 2e-4, DAY, law.clone()),
+        "altitude_m",
+    );
+    assert_names(LeoMission::paper(700e3, -2e-4, DAY, law.clone()), "a0");
+    assert_names(
+        LeoMission::paper(700e3, 2e-4, f64::NAN, law.clone()),
+        "duration_s",
+    );
+    assert_names(
+        LeoMission::paper(700e3, 2e-4, f64::INFINITY, law.clone()),
+        "duration_s",
+    );
+    let base = paper(700e3, 1.0);
+    // a perigee below the surface
+    let mut m = base.clone();
+    let el = Keplerian::new(R_EARTH_PAPER_M + 300e3, 0.1, 0.1, 0.0, 0.0, 0.0).unwrap();
+    m.initial = InitialOrbit::Elements(el);
+    assert_names(run_full(&m, None), "initial");
+    assert_names(run_averaged(&m, None), "initial");
+    // a perigee under the floor
+    let mut m = base.clone();
+    m.floor_altitude_m = 800e3;
+    assert_names(m.run(None), "initial");
+    let cases: Vec<(Edit, &str)> = vec![
+        (Box::new(|m| m.sample_step_s = 0.0), "sample_step_s"),
+        (Box::new(|m| m.sample_step_s = 1e-3), "sample_step_s"),
+        (Box::new(|m| m.floor_altitude_m = -1.0), "floor_altitude_m"),
+        (Box::new(|m| m.rtol = 0.5), "rtol"),
+        (Box::new(|m| m.plate.a0 = -1e-4), "a0"),
+        (Box::new(|m| m.duration_s = -1.0), "duration_s"),
+        (
+            Box::new(|m| m.attitude = AttitudeMode::Held { interval_s: 0.0 }),
+            "attitude.interval_s",
+        ),
+        (Box::new(|m| m.max_steps = 0), "max_steps"),
+        (
+            Box::new(|m| m.averaged_warmup_revolutions = f64::NAN),
+            "averaged_warmup_revolutions",
+        ),
+        (Box::new(|m| m.mu_m3_s2 = 0.0), "mu_m3_s2"),
+    ];
+    for (set, name) in cases {
+        let mut m = base.clone();
+        set(&mut m);
+        let calls = std::cell::Cell::new(0);
+        let mut cb = |_t: f64| {
+            calls.set(calls.get() + 1);
+            true
+        };
+        assert_names(run_full(&m, Some(&mut cb)), name);
+        assert_eq!(calls.get(), 0, "{name}: the run started");
+    }
+}
+
+#[test]
+fn an_impact_is_located_at_the_floor() {
+    // face-on to the flow at 200 km: the plate decays within minutes
+    let mut m = LeoMission::paper(
+        200e3,
+        2e-4,
+        DAY,
+        Arc::new(FixedNormal::new(Vec3::x()).unwrap()),
+    )
+    .unwrap();
+    m.floor_altitude_m = 120e3;
+    m.sample_step_s = 60.0;
+    let r = m.run(None).unwrap();
+    assert_eq!(r.summary.end, LeoEnd::Impact);
+    let t_hit = r.summary.impact_t_s.expect("an impact time");
+    assert!(t_hit > 60.0 && t_hit < DAY, "t = {t_hit}");
+    let h = r.final_state.r_m.norm() - R_EARTH_PAPER_M;
+    assert!((h - 120e3).abs() < 1e-3, "altitude at the event {h} m");
+    assert!(r.samples.iter().all(|s| s.t_s <= t_hit));
+    assert!(r.summary.delta_a_m < -50e3);
+}
+
+#[test]
+fn located_switches_agree_with_a_tight_run_stepping_through_them() {
+    let located = paper(700e3, 0.5);
+    let mut tight = located.clone();
+    tight.switches = Switches::Ignore;
+    tight.rtol = 1e-13;
+    let a = located.run(None).unwrap().summary;
+    let b = tight.run(None).unwrap().summary;
+    // cos θ changes sign twice a revolution (≈ 7.6 revolutions in half a day)
+    assert!(a.switches >= 14, "{} switches", a.switches);
+    assert_eq!(b.switches, 0);
+    assert!(
+        (a.delta_i_rad - b.delta_i_rad).abs() < 1e-9,
+        "Δi {} vs {}",
+        a.delta_i_rad,
+        b.delta_i_rad
+    );
+    assert!(
+        (a.delta_a_m - b.delta_a_m).abs() < 0.05,
+        "Δa {} vs {}",
+        a.delta_a_m,
+        b.delta_a_m
+    );
+    assert!(a.delta_i_rad > 1e-4 && a.delta_a_m.abs() > 100.0);
+}
+
+#[test]
+fn the_averaged_run_follows_the_full_run() {
+    // SRP only (no air), 700 km, 10 days: e grows to ≈ 0.019 and i to ≈ 0.32°.
+    let mut full = paper(700e3, 10.0);
+    full.atmosphere = LeoAtmosphere::None;
+    let mut avg = full.clone();
+    avg.propagation = sail_core::mission::Propagation::Averaged;
+    let f = full.run(None).unwrap().summary;
+    let a = avg.run(None).unwrap().summary;
+    assert_eq!((f.end, a.end), (LeoEnd::Completed, LeoEnd::Completed));
+    // The osculating elements of the full run oscillate about the mean ones within a
+    // revolution: i by ~a0/(v n) ≈ 2.5e-5 rad, a by ~2a²a0/(h n) ≈ 0.2 km; the gains compare an
+    // osculating end with a mean end, so they agree to these amplitudes, not better.
+    let di = (a.delta_i_rad - f.delta_i_rad).abs();
+    assert!(
+        di < 5e-5 && di < 0.01 * f.delta_i_rad,
+        "Δi {} vs {}",
+        a.delta_i_rad,
+        f.delta_i_rad
+    );
+    assert!(
+        (a.delta_a_m - f.delta_a_m).abs() < 500.0,
+        "Δa {} vs {}",
+        a.delta_a_m,
+        f.delta_a_m
+    );
+    assert!((a.final_e - f.final_e).abs() < 1e-4 * 10.0 && f.final_e > 0.01);
+    // and the averaged run does a fraction of the work
+    assert!(a.evaluations * 20 < f.evaluations);
+}
+
+#[test]
+fn the_averaging_quadrature_is_converged_and_cut_at_the_switches() {
+    // SRP only: between the cuts the integrand is smooth (with air, the drag's |t̂·N̂| has
+    // kinks where the normal passes edge-on, which the rule does not cut)
+    let mut m = paper(700e3, 1.0);
+    m.atmosphere = LeoAtmosphere::None;
+    let model = m.force_model(srp_law()).unwrap();
+    let el = Keplerian::new(R_EARTH_PAPER_M + 900e3, 0.02, 0.1, 0.7, 1.3, 0.0).unwrap();
+    let eq: Equinoctial = el.to_equinoctial().unwrap();
+    // the orbit spans 760–1040 km: the table's 800, 900 and 1000 km rows are cut too
+    let rows: Vec<f64> = VALLADO_TABLE
+        .iter()
+        .map(|r| R_EARTH_PAPER_M + r.0 * 1e3)
+        .collect();
+    let coarse = Quadrature::new(8, 8)
+        .unwrap()
+        .with_radius_cuts(rows.clone());
+    let fine = Quadrature::new(32, 24)
+        .unwrap()
+        .with_radius_cuts(rows.clone());
+    let a = averaged_rates(&model, None, MU_EARTH_PAPER, 5.0 * DAY, &eq, &coarse).unwrap();
+    let b = averaged_rates(&model, None, MU_EARTH_PAPER, 5.0 * DAY, &eq, &fine).unwrap();
+    assert_eq!((a.cuts, b.cuts), (2, 2));
+    for (x, y, scale) in [(a.p, b.p, b.p.abs()), (a.h, b.h, b.h.abs().max(b.k.abs()))] {
+        assert!((x - y).abs() < 1e-9 * scale, "{x} vs {y}");
+    }
+    // one panel: its ends are the same point, no cut is found, and 64 nodes across the two
+    // jumps of a_h do far worse than 8 × 8 cut at them
+    let unsplit = Quadrature::new(1, 64).unwrap().with_radius_cuts(rows);
+    let c = averaged_rates(&model, None, MU_EARTH_PAPER, 5.0 * DAY, &eq, &unsplit).unwrap();
+    assert_eq!(c.cuts, 0);
+    assert!((c.h - b.h).abs() > 100.0 * (a.h - b.h).abs().max(1e-12 * b.h.abs()));
+}
+
+#[test]
+fn the_held_attitude_differs_from_the_recomputed_one_by_a_little() {
+    let recomputed = paper(700e3, 0.5);
+    let mut held = recomputed.clone();
+    held.attitude = AttitudeMode::Held { interval_s: 60.0 };
+    let a = recomputed.run(None).unwrap().summary;
+    let b = held.run(None).unwrap().summary;
+    let rel = (a.delta_i_rad - b.delta_i_rad).abs() / a.delta_i_rad;
+    assert!(
+        rel > 0.0 && rel < 0.02,
+        "Δi {} vs {}",
+        a.delta_i_rad,
+        b.delta_i_rad
+    );
+}
+
+#[test]
+fn runs_are_bit_identical() {
+    let m = paper(600e3, 0.3);
+    assert_eq!(m.run(None).unwrap(), m.run(None).unwrap());
+    let mut avg = paper(600e3, 12.0);
+    avg.atmosphere = LeoAtmosphere::None;
+    avg.propagation = sail_core::mission::Propagation::Averaged;
+    assert_eq!(avg.run(None).unwrap(), avg.run(None).unwrap());
+}
+
+#[test]
+fn a_callback_can_interrupt_a_run() {
+    let mut m = paper(700e3, 2.0);
+    m.progress_step_s = 0.1 * DAY;
+    m.sample_step_s = 0.05 * DAY;
+    let mut seen = Vec::new();
+    let mut cb = |t: f64| {
+        seen.push(t);
+        t < 0.25 * DAY
+    };
+    let r = m.run(Some(&mut cb)).unwrap();
+    assert_eq!(r.summary.end, LeoEnd::Interrupted);
+    assert!(r.summary.final_t_s >= 0.25 * DAY && r.summary.final_t_s < 0.5 * DAY);
+    assert!(seen.len() >= 3 && seen.windows(2).all(|w| w[1] > w[0]));
+    let last = r.samples.last().unwrap().t_s;
+    assert!(last <= r.summary.final_t_s && last >= 0.2 * DAY);
+    assert!(r.summary.impact_t_s.is_none());
+    // uninterrupted, the callback ends at the duration
+    let mut ts = Vec::new();
+    let mut cb = |t: f64| {
+        ts.push(t);
+        true
+    };
+    let mut short = paper(700e3, 0.3);
+    short.progress_step_s = 0.1 * DAY;
+    assert_eq!(
+        short.run(Some(&mut cb)).unwrap().summary.end,
+        LeoEnd::Completed
+    );
+    assert_eq!(ts.last().copied(), Some(0.3 * DAY));
+}
