@@ -40,7 +40,7 @@ python/tests/test_domains.py probes each row on both sides of its bound.
 """
 
 from os import PathLike
-from typing import Literal, Sequence, Union
+from typing import Any, Callable, Literal, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -75,7 +75,7 @@ __all__ = [
     "equinoctial_rates", "aero_force_moment", "paper_sun_direction", "low_precision_sun",
     "julian_date", "shadow_cylindrical", "shadow_conical", "j2_acceleration", "MU_EARTH",
     "MU_EARTH_PAPER", "R_EARTH_M", "R_EARTH_PAPER_M", "OMEGA_EARTH_RAD_S", "ETA_PAPER", "J2_EARTH",
-    "OBLIQUITY_PAPER_RAD", "TROPICAL_YEAR_S", "SolarsailError", "InvalidInputError",
+    "OBLIQUITY_PAPER_RAD", "TROPICAL_YEAR_S", "Mission", "MissionResult", "SolarsailError", "InvalidInputError",
     "ModelValidityError", "MeshFileError", "NumericalError", "AU_M", "R_SUN_M", "P_1AU_N_M2",
     "__version__",
 ]
@@ -400,3 +400,45 @@ def julian_date(year: int, month: int, day: float) -> float: ...
 def shadow_cylindrical(r: _ArrayLike, sun_direction: _ArrayLike, body_radius_m: float = ...) -> Union[float, _F]: ...
 def shadow_conical(r: _ArrayLike, sun_position: _ArrayLike, body_radius_m: float = ..., sun_radius_m: float = ...) -> Union[float, _F]: ...
 def j2_acceleration(r: _ArrayLike, mu: float = ..., radius_m: float = ..., j2: float = ...) -> _F: ...
+
+# LEO missions (paper 001 §V); SI units (s, m, rad) in the results.
+class Mission:
+    @staticmethod
+    def leo_inclination(
+        altitude_m: float = 700e3,
+        a0: float = 2e-4,
+        days: float = 365.25,
+        law: Literal["srp_only", "no_drag"] = "srp_only",
+        *,
+        mode: Literal["full", "averaged"] = "full",
+        attitude: Literal["recomputed", "held"] = "recomputed",
+        hold_s: float = 60.0,
+        shadow: Literal["off", "cylindrical", "conical"] = "off",
+        j2: bool = False,
+        atmosphere: Literal["exponential", "none"] = "exponential",
+        floor_altitude_m: float = 0.0,
+        sample_days: float = 1.0,
+        rtol: float = 1e-10,
+    ) -> Mission: ...
+    def run(self, progress: Callable[[float], bool] | None = None) -> MissionResult: ...
+
+class MissionResult:
+    @property
+    def t(self) -> _F: ...
+    @property
+    def a(self) -> _F: ...
+    @property
+    def e(self) -> _F: ...
+    @property
+    def i(self) -> _F: ...
+    @property
+    def raan(self) -> _F: ...
+    @property
+    def argp(self) -> _F: ...
+    @property
+    def perigee_altitude(self) -> _F: ...
+    @property
+    def acceleration_tnh(self) -> _F | None: ...
+    @property
+    def summary(self) -> dict[str, Any]: ...
+    def __len__(self) -> int: ...

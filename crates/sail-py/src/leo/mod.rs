@@ -3,6 +3,7 @@
 //! shadow and J2. Conversions only; the computation is in `sail_core::leo`.
 
 mod environment;
+mod mission;
 mod orbit;
 mod plate;
 
@@ -85,5 +86,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("J2_EARTH", l::j2::J2_EARTH)?;
     m.add("OBLIQUITY_PAPER_RAD", l::sun::OBLIQUITY_PAPER_RAD)?;
     m.add("TROPICAL_YEAR_S", l::sun::TROPICAL_YEAR_S)?;
+    mission::register(m)?;
     Ok(())
 }

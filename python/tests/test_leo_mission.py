@@ -1,0 +1,76 @@
+"""LEO missions of paper 001 §V from Python: the paper's setup, the result arrays and summary,
+input errors raised before anything runs, and interruption by the progress callback."""
+
+import math
+
+import numpy as np
+import pytest
+
+import solarsail as ss
+
+
+def test_the_paper_setup_runs_and_returns_arrays_and_a_summary():
+    m = ss.Mission.leo_inclination(altitude_m=700e3, a0=2e-4, days=0.25, sample_days=0.05)
+    r = m.run()
+    for name in ["t", "a", "e", "i", "perigee_altitude"]:
+        x = getattr(r, name)
+        assert isinstance(x, np.ndarray) and x.dtype == np.float64 and x.shape == (len(r),)
+        assert np.all(np.isfinite(x))
+    assert r.t[0] == 0.0 and math.isclose(r.t[-1], 0.25 * 86400.0)
+    assert math.isclose(r.a[0], ss.R_EARTH_PAPER_M + 700e3)
+    assert np.all(np.diff(r.i) > 0)  # the law raises the inclination from the start
+    s = r.summary
+    assert s["end"] == "completed" and s["impact_t_s"] is None
+    assert s["delta_i_rad"] == pytest.approx(r.i[-1] - r.i[0])
+    assert s["switches"] >= 4 and s["evaluations"] > 0
+    assert r.acceleration_tnh.shape == (len(r), 3)
+
+
+def test_the_averaged_mode_tracks_the_full_one():
+    kw = dict(altitude_m=700e3, a0=2e-4, days=5.0, atmosphere="none")
+    full = ss.Mission.leo_inclination(**kw).run().summary
+    avg = ss.Mission.leo_inclination(**kw, mode="averaged").run()
+    assert avg.acceleration_tnh is None
+    assert avg.summary["delta_i_rad"] == pytest.approx(full["delta_i_rad"], rel=0.01)
+    assert avg.summary["evaluations"] * 10 < full["evaluations"]
+
+
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [
+        (dict(altitude_m=-10e3), "altitude_m"),
+        (dict(a0=-2e-4), "a0"),
+        (dict(days=float("nan")), "days"),
+        (dict(days=float("inf")), "days"),
+        (dict(law="best"), "law"),
+        (dict(mode="fast"), "mode"),
+        (dict(attitude="held", hold_s=0.0), "hold_s"),
+        (dict(sample_days=0.0), "sample_days"),
+        (dict(floor_altitude_m=900e3), "floor_altitude_m"),
+    ],
+)
+def test_bad_input_names_the_argument(kwargs, name):
+    with pytest.raises(ss.InvalidInputError, match=f"`{name}"):
+        ss.Mission.leo_inclination(**{"days": 1.0, **kwargs})
+
+
+def test_the_callback_sees_progress_and_can_interrupt():
+    seen = []
+
+    def progress(t_days):
+        seen.append(t_days)
+        return t_days < 1.0
+
+    r = ss.Mission.leo_inclination(altitude_m=700e3, days=3.0).run(progress)
+    assert r.summary["end"] == "interrupted"
+    assert 1.0 <= r.summary["final_t_s"] / 86400.0 < 2.0
+    assert seen and seen == sorted(seen)
+    assert r.t[-1] <= r.summary["final_t_s"]
+
+
+def test_a_callback_that_raises_propagates():
+    def progress(_t):
+        raise RuntimeError("boom")
+
+    with pytest.raises(RuntimeError, match="boom"):
+        ss.Mission.leo_inclination(days=2.0).run(progress)
