@@ -49,7 +49,7 @@
 //! | guidance | [`guidance`] | locally optimal attitudes: maximum force, maximum F·d, maximum energy |
 //! | steering | [`steering`] | the steering-law traits and every law, heliocentric and LEO |
 //! | propagation | [`propagation`] | DOP853 with dense output and events, force-model sums: generic, no sail and no Earth |
-//! | mission | [`mission`] | the force models of a sail under a law, Sun ephemerides, heliocentric and LEO runs |
+//! | mission | [`mission`] | the force models of a sail under a law, Sun ephemerides, heliocentric runs, LEO missions (full and orbit-averaged) |
 //!
 //! ```
 //! use sail_core::{shapes, Optics, Sail, Vec3, AU_M};

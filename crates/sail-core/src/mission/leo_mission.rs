@@ -91,6 +91,10 @@ pub enum AttitudeMode {
     Recomputed,
     /// The law is asked at the start of each interval of `interval_s` and its normal is held
     /// fixed in t,n,h over it (as a fixed-step integrator holding the attitude over a step).
+    /// The switches then happen at the next interval boundary, late by up to `interval_s`.
+    /// Measured over one year at 700 km, a0 = 0.2 mm/s², under the no-drag law: holding for
+    /// 60 s lowers Δi by 0.28 % (6.5185° against 6.5371°), holding for 10 s by 0.04 %; and it
+    /// costs more, every interval being a restart (7.0 s and 39 s against 2.4 s).
     Held {
         /// Length of each interval, s.
         interval_s: f64,

@@ -3,7 +3,7 @@
 //!
 //! The run is a sequence of integrations ("segments"), each with an adaptive step:
 //! - With [`AttitudeMode::Recomputed`] and [`Switches::Locate`], every zero of the law's
-//!   switching functions ([`PlateSteering::switching_value`]) and every crossing of a row
+//!   switching functions ([`crate::steering::PlateSteering::switching_value`]) and every crossing of a row
 //!   altitude of the exponential table is a terminal event, located on the dense output by
 //!   Brent's method; the run restarts there, so no step straddles a jump of the right-hand
 //!   side. The restart state is moved past the zero by a first-order step of a few ulps of t
@@ -13,6 +13,12 @@
 //! - With [`AttitudeMode::Held`], each segment is one hold interval: the law is asked at its
 //!   start and its normal is held fixed in t,n,h (the right-hand side is then smooth).
 //! - Segments also end every `progress_step_s`, where the progress callback is called.
+//!
+//! Two zeros of one switching function inside one step cancel and are missed (a row altitude
+//! grazed near perigee or apogee); the error is then that of the adaptive step across a jump,
+//! as with [`Switches::Ignore`]. Measured over one year at 700 km, a0 = 0.2 mm/s², no-drag law:
+//! at rtol 1e-10 the located run's Δi is 3.7e-5° from a converged run (rtol 1e-13 stepping
+//! through), the unlocated one's 1.2e-4°.
 //!
 //! The impact (|r| − R_E falling to the floor altitude) is a terminal event in every segment.
 
