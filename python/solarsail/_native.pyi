@@ -41,13 +41,14 @@ python/tests/test_domains.py probes each row on both sides of its bound.
 """
 
 from os import PathLike
-from typing import Literal, Sequence, SupportsIndex, Union
+from typing import Any, Callable, Literal, Sequence, SupportsIndex, Union
 
 import numpy as np
 import numpy.typing as npt
 
 from ._results import (
     AttitudeResult,
+    MissionResult,
     EquinoctialElements,
     EquinoctialRates,
     KeplerianElements,
@@ -77,7 +78,8 @@ __all__ = [
     "equinoctial_rates", "aero_force_moment", "paper_sun_direction", "low_precision_sun",
     "julian_date", "shadow_cylindrical", "shadow_conical", "j2_acceleration", "MU_EARTH",
     "MU_EARTH_PAPER", "R_EARTH_M", "R_EARTH_PAPER_M", "OMEGA_EARTH_RAD_S", "ETA_PAPER", "J2_EARTH",
-    "OBLIQUITY_PAPER_RAD", "TROPICAL_YEAR_S", "optimal_attitude", "SolarsailError", "InvalidInputError",
+    "OBLIQUITY_PAPER_RAD", "TROPICAL_YEAR_S", "optimal_attitude", "Mission", "SolarsailError",
+    "InvalidInputError",
     "ModelValidityError", "MeshFileError", "NumericalError", "AU_M", "R_SUN_M", "P_1AU_N_M2",
     "__version__",
 ]
@@ -419,3 +421,27 @@ def shadow_conical(r: _ArrayLike, sun_position: _ArrayLike, body_radius_m: float
 def j2_acceleration(r: _ArrayLike, mu: float = ..., radius_m: float = ..., j2: float = ...) -> _F: ...
 
 def optimal_attitude(plate: FlatPlate, sun_tnh: _ArrayLike, *, density: float, speed: float, radius: float, cos_theta: float, objective: str = "inclination", constraint: str = "sma_nondecreasing") -> AttitudeResult: ...
+
+# LEO missions (paper 001 §V); SI units (s, m, rad) in the results.
+class Mission:
+    @staticmethod
+    def leo_inclination(
+        altitude_m: float = 700e3,
+        a0: float = 2e-4,
+        days: float = 365.25,
+        law: Literal["srp_only", "no_drag"] = "srp_only",
+        *,
+        mode: Literal["full", "averaged"] = "full",
+        attitude: Literal["recomputed", "held"] = "recomputed",
+        hold_s: float = 60.0,
+        shadow: Literal["off", "cylindrical", "conical"] = "off",
+        j2: bool = False,
+        atmosphere: Literal["exponential", "none"] = "exponential",
+        floor_altitude_m: float = 0.0,
+        sample_days: float = 1.0,
+        rtol: float = 1e-10,
+    ) -> Mission: ...
+    def run(self, progress: Callable[[float], bool] | None = None) -> MissionResult: ...
+    @staticmethod
+    def _from_state(state: str | bytes) -> Mission: ...
+

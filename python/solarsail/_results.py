@@ -19,6 +19,7 @@ _F = npt.NDArray[np.float64]
 
 __all__ = [
     "AttitudeResult",
+    "MissionResult",
     "MaxDotAttitude",
     "StationaryPoint",
     "OpticsDependences",
@@ -133,6 +134,25 @@ class AttitudeResult(_Result):
     iterations: int
     kkt_residual: float
     max_violation: float
+
+
+class MissionResult(_Result):
+    """A LEO mission's run (:meth:`Mission.run`): the time series at the output cadence [s, m,
+    rad] as numpy arrays, the SRP + aerodynamic acceleration in t, n, h [m/s²] ((n, 3); None in
+    the orbit-averaged mode), and the summary: law, end ("completed", "impact", "interrupted",
+    "step_budget"), final_t_s, delta_i_rad, delta_a_m, final_e, min_perigee_altitude_m,
+    min_perigee_t_s, impact_t_s (None without an impact), switches, evaluations, steps."""
+
+    __slots__ = ("t", "a", "e", "i", "raan", "argp", "perigee_altitude", "acceleration_tnh", "summary")
+    t: _F
+    a: _F
+    e: _F
+    i: _F
+    raan: _F
+    argp: _F
+    perigee_altitude: _F
+    acceleration_tnh: Optional[_F]
+    summary: dict
 
 
 class MaxDotAttitude(_Result):

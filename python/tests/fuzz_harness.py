@@ -522,6 +522,8 @@ def pickle_fields(cls: str) -> list:
     global _PARAMS
     if _PARAMS is None:
         _PARAMS = _stub_params()
+    if cls == "Mission":  # its state is the arguments of the constructor Mission.leo_inclination
+        return list(_PARAMS["Mission.leo_inclination"])
     return list(PICKLE_FIELDS.get(cls, _PARAMS.get(cls, [])))
 
 

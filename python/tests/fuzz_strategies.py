@@ -521,6 +521,15 @@ entry("pickle:Nrlmsise00", custom=crafted_state(
     "pickle:Nrlmsise00", st.just(call("Nrlmsise00")),
     st.sampled_from([[("set", D + ("switches",), [1] * 24)], [("set", D + ("f107",), 150.0)], [("set", D, [])]])),
     must_succeed=False)
+MISSION_FIELDS = ["altitude_m", "a0", "days", "law", "mode", "attitude", "hold_s", "shadow", "j2", "atmosphere",
+                  "floor_altitude_m", "sample_days", "rtol"]
+entry("pickle:Mission", custom=crafted_state(
+    "pickle:Mission", st.just(call("Mission.leo_inclination", 7e5, 2e-4, 0.05)),
+    st.one_of(st.builds(lambda f, x: [("set", D + (f,), x)], st.sampled_from(MISSION_FIELDS),
+                        st.one_of(bad_real, st.sampled_from(JSON_BAD), bad_choice)),
+              st.builds(lambda f: [("del", D + (f,))], st.sampled_from(MISSION_FIELDS)),
+              st.just([("set", D + ("bogus",), 1.0)]))),
+    must_succeed=False)
 CENTRE_FIELDS = ["r_l", "residual_l", "r_l_iso", "lambda_l", "residual_l_iso", "r_k2", "residual_k2", "rank_k2", "r_k3", "residual_k3",
                  "rank_k3"]
 entry("pickle:CentresOfPressure", custom=crafted_state(
@@ -658,6 +667,20 @@ entry("optimal_attitude", P("plate", PLATES, bad_object), P("sun_tnh", UNIT1, ba
       C("objective", ["inclination", "-inclination", "a", "e", "perigee_radius", "raan"], optional=True, keyword=True),
       C("constraint", ["sma_nondecreasing", "perigee_nondecreasing", "none"], optional=True, keyword=True),
       weight=0.3)
+MISSION_P = [R("altitude_m", 3e5, 9e5, optional=True), R("a0", 5e-5, 5e-4, optional=True), R("days", 0.01, 0.1, optional=True),
+             C("law", ["srp_only", "no_drag"], optional=True),
+             C("mode", ["full", "averaged"], optional=True, keyword=True),
+             C("attitude", ["recomputed", "held"], optional=True, keyword=True),
+             P("hold_s", good_real(10, 600), bad_real, optional=True, keyword=True),
+             C("shadow", ["off", "cylindrical", "conical"], optional=True, keyword=True),
+             P("j2", st.booleans(), bad_bool, optional=True, keyword=True), C("atmosphere", ["exponential", "none"], optional=True, keyword=True),
+             P("floor_altitude_m", good_real(0, 1e5), bad_real, optional=True, keyword=True),
+             P("sample_days", good_real(0.005, 0.05), bad_real, optional=True, keyword=True),
+             P("rtol", good_real(1e-11, 1e-7), bad_real, optional=True, keyword=True)]
+entry("Mission.leo_inclination", *MISSION_P, weight=0.3)
+MISSIONS = st.builds(lambda h, d, law: call("Mission.leo_inclination", h, 2e-4, d, law),
+                     _floats(4e5, 8e5), _floats(0.01, 0.05), st.sampled_from(["srp_only", "no_drag"]))
+entry("Mission.run", recv=MISSIONS, weight=0.2)
 entry("aero_only_optimum", R("sigma_n", 0, 1, optional=True), R("sigma_t", 0, 1, optional=True), R("vb_over_v", 0, 0.5, optional=True), SIGN)
 
 # --- LEO: frames and elements

@@ -4,6 +4,7 @@
 
 mod attitude;
 mod environment;
+mod mission;
 mod orbit;
 mod plate;
 
@@ -87,5 +88,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("OBLIQUITY_PAPER_RAD", l::sun::OBLIQUITY_PAPER_RAD)?;
     m.add("TROPICAL_YEAR_S", l::sun::TROPICAL_YEAR_S)?;
     m.add_function(wrap_pyfunction!(attitude::optimal_attitude, m)?)?;
+    mission::register(m)?;
     Ok(())
 }

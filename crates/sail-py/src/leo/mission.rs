@@ -1,0 +1,296 @@
+//! LEO missions (paper 001 §V): `Mission.leo_inclination(...)`, `Mission.run()` and its
+//! `MissionResult`. Conversions only; the run is `sail_core::mission::LeoMission::run`,
+//! with the GIL released and the progress callback called with it re-acquired.
+
+use crate::errors::{invalid, IntoPy};
+use numpy::ndarray::{Array1, Array2};
+use numpy::IntoPyArray;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use sail_core::mission::{self as ms, AttitudeMode, LeoAtmosphere, Propagation, Shadow, DAY_S};
+use sail_core::steering::{InclinationGoal, InclinationOptimum, PlateSteering};
+use std::sync::Arc;
+
+/// The longest mission, days (about 274 years).
+const MAX_DAYS: f64 = 1e5;
+
+/// The law names `leo_inclination` accepts.
+const LAWS: &str = "\"srp_only\" or \"no_drag\"";
+
+fn law(name: &str) -> PyResult<Arc<dyn PlateSteering>> {
+    Ok(match name {
+        "srp_only" => Arc::new(InclinationOptimum::srp_only(InclinationGoal::Raise)),
+        "no_drag" => Arc::new(InclinationOptimum::no_drag(InclinationGoal::Raise)),
+        other => return Err(invalid("law", LAWS, format!("{other:?}"))),
+    })
+}
+
+/// A LEO mission (the paper's study conventions unless changed).
+#[pyclass(module = "solarsail._native", name = "Mission", frozen)]
+pub struct Mission {
+    inner: ms::LeoMission,
+    /// The arguments it was built from (its pickled state: rebuilt through the same checks).
+    arguments: Py<PyDict>,
+}
+
+#[pymethods]
+impl Mission {
+    /// The paper's study from a circular equatorial orbit at `altitude_m` with characteristic
+    /// acceleration `a0` (m/s²) for `days`, steered by `law`.
+    #[staticmethod]
+    #[pyo3(signature = (
+        altitude_m = 700e3,
+        a0 = 2e-4,
+        days = 365.25,
+        law = "srp_only",
+        *,
+        mode = "full",
+        attitude = "recomputed",
+        hold_s = 60.0,
+        shadow = "off",
+        j2 = false,
+        atmosphere = "exponential",
+        floor_altitude_m = 0.0,
+        sample_days = 1.0,
+        rtol = 1e-10,
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn leo_inclination(
+        py: Python<'_>,
+        altitude_m: f64,
+        a0: f64,
+        days: f64,
+        law: &str,
+        mode: &str,
+        attitude: &str,
+        hold_s: f64,
+        shadow: &str,
+        j2: bool,
+        atmosphere: &str,
+        floor_altitude_m: f64,
+        sample_days: f64,
+        rtol: f64,
+    ) -> PyResult<Self> {
+        let law_name = law;
+        let law = self::law(law_name)?;
+        let duration = if days.is_finite() && days > 0.0 && days <= MAX_DAYS {
+            days * DAY_S
+        } else {
+            return Err(invalid("days", "a duration in (0, 1e5] days", days));
+        };
+        let mut m = ms::LeoMission::paper(altitude_m, a0, duration, law).py()?;
+        m.propagation = match mode {
+            "full" => Propagation::Full,
+            "averaged" => Propagation::Averaged,
+            o => {
+                return Err(invalid(
+                    "mode",
+                    "\"full\" or \"averaged\"",
+                    format!("{o:?}"),
+                ))
+            }
+        };
+        m.attitude = match attitude {
+            "recomputed" => AttitudeMode::Recomputed,
+            "held" => AttitudeMode::Held { interval_s: hold_s },
+            o => {
+                let want = "\"recomputed\" or \"held\"";
+                return Err(invalid("attitude", want, format!("{o:?}")));
+            }
+        };
+        m.shadow = match shadow {
+            "off" => Shadow::Off,
+            "cylindrical" => Shadow::Cylindrical,
+            "conical" => Shadow::Conical,
+            o => {
+                let want = "\"off\", \"cylindrical\" or \"conical\"";
+                return Err(invalid("shadow", want, format!("{o:?}")));
+            }
+        };
+        m.atmosphere = match atmosphere {
+            "exponential" => LeoAtmosphere::Exponential,
+            "none" => LeoAtmosphere::None,
+            o => {
+                let want = "\"exponential\" or \"none\"";
+                return Err(invalid("atmosphere", want, format!("{o:?}")));
+            }
+        };
+        m.j2 = j2;
+        m.floor_altitude_m = floor_altitude_m;
+        m.sample_step_s = sample_days * DAY_S;
+        m.rtol = rtol;
+        m.validate()
+            .map_err(|e| {
+                crate::errors::python_names(
+                    e,
+                    &[
+                        ("sample_step_s", "sample_days"),
+                        ("attitude.interval_s", "hold_s"),
+                        ("initial", "floor_altitude_m"),
+                    ],
+                )
+            })
+            .py()?;
+        let arguments = PyDict::new(py);
+        arguments.set_item("altitude_m", altitude_m)?;
+        arguments.set_item("a0", a0)?;
+        arguments.set_item("days", days)?;
+        arguments.set_item("law", law_name)?;
+        arguments.set_item("mode", mode)?;
+        arguments.set_item("attitude", attitude)?;
+        arguments.set_item("hold_s", hold_s)?;
+        arguments.set_item("shadow", shadow)?;
+        arguments.set_item("j2", j2)?;
+        arguments.set_item("atmosphere", atmosphere)?;
+        arguments.set_item("floor_altitude_m", floor_altitude_m)?;
+        arguments.set_item("sample_days", sample_days)?;
+        arguments.set_item("rtol", rtol)?;
+        Ok(Mission {
+            inner: m,
+            arguments: arguments.unbind(),
+        })
+    }
+
+    /// Pickling: `(Mission._from_state, (json,))`, the JSON document
+    /// `{"schema_version": 1, "type": "mission", "data": {arguments of leo_inclination}}`,
+    /// read back through `leo_inclination` and so through the same checks.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let py = slf.py();
+        let doc = PyDict::new(py);
+        doc.set_item("schema_version", 1)?;
+        doc.set_item("type", "mission")?;
+        doc.set_item("data", slf.get().arguments.bind(py))?;
+        let json: String = py
+            .import("json")?
+            .call_method1("dumps", (doc,))?
+            .extract()?;
+        crate::pickle::reduce(slf.as_any(), json)
+    }
+
+    /// The mission of a pickled state (see `__reduce__`).
+    #[staticmethod]
+    fn _from_state(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        let text = crate::pickle::state_text(state)?;
+        let want = "a JSON document {\"schema_version\": 1, \"type\": \"mission\", \"data\": {…}}";
+        let doc = py
+            .import("json")?
+            .call_method1("loads", (text,))
+            .map_err(|e| invalid("state", want, e))?;
+        let doc = doc
+            .cast_into::<PyDict>()
+            .map_err(|_| invalid("state", want, "another JSON value"))?;
+        let version = doc.get_item("schema_version")?;
+        let kind = doc.get_item("type")?;
+        let ok = version.is_some_and(|v| v.extract::<i64>().ok() == Some(1))
+            && kind.is_some_and(|k| k.extract::<String>().ok().as_deref() == Some("mission"));
+        if !ok {
+            return Err(invalid("state", want, "another schema version or type"));
+        }
+        let data = doc
+            .get_item("data")?
+            .and_then(|d| d.cast_into::<PyDict>().ok())
+            .ok_or_else(|| invalid("state.data", "the arguments of leo_inclination", "none"))?;
+        let cls = py.get_type::<Mission>();
+        cls.getattr("leo_inclination")?
+            .call((), Some(&data))
+            .map(Bound::unbind)
+            .map_err(|e| {
+                // a JSON integer too large for a float is the state's fault, not a type error
+                if e.is_instance_of::<pyo3::exceptions::PyOverflowError>(py) {
+                    invalid("state.data", "numbers that fit a float", e)
+                } else {
+                    e
+                }
+            })
+    }
+
+    /// Runs the mission with the GIL released. `progress(t_days)` is called about once per
+    /// simulated day (every ten days in the averaged mode); it returns False to stop. A
+    /// KeyboardInterrupt stops the run too; either way the result holds what was run, with
+    /// `summary["end"] == "interrupted"`.
+    #[pyo3(signature = (progress = None))]
+    fn run<'py>(
+        &self,
+        py: Python<'py>,
+        progress: Option<Py<PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let mut failure: Option<PyErr> = None;
+        let inner = &self.inner;
+        let run = py.detach(|| {
+            let mut cb = |t: f64| -> bool {
+                Python::attach(|py| {
+                    if let Err(e) = py.check_signals() {
+                        failure = Some(e);
+                        return false;
+                    }
+                    let Some(p) = &progress else { return true };
+                    match p.call1(py, (t / DAY_S,)).and_then(|v| v.is_truthy(py)) {
+                        Ok(go) => go,
+                        Err(e) => {
+                            failure = Some(e);
+                            false
+                        }
+                    }
+                })
+            };
+            inner.run(Some(&mut cb))
+        });
+        if let Some(e) = failure {
+            if !e.is_instance_of::<pyo3::exceptions::PyKeyboardInterrupt>(py) {
+                return Err(e);
+            }
+        }
+        result(py, &run.py()?)
+    }
+
+    fn __repr__(&self) -> String {
+        format!("{:?}", self.inner)
+    }
+}
+
+/// The record `MissionResult` (`solarsail._results`) of a run: the time series (SI units: s,
+/// m, rad) as numpy arrays and the summary as a dict.
+fn result<'py>(py: Python<'py>, run: &ms::LeoRun) -> PyResult<Bound<'py, PyAny>> {
+    let column = |f: &dyn Fn(&ms::LeoSample) -> f64| {
+        Array1::from_iter(run.samples.iter().map(f))
+            .into_pyarray(py)
+            .into_any()
+    };
+    let d = PyDict::new(py);
+    d.set_item("t", column(&|s| s.t_s))?;
+    d.set_item("a", column(&|s| s.a_m))?;
+    d.set_item("e", column(&|s| s.e))?;
+    d.set_item("i", column(&|s| s.i_rad))?;
+    d.set_item("raan", column(&|s| s.raan_rad))?;
+    d.set_item("argp", column(&|s| s.argp_rad))?;
+    d.set_item("perigee_altitude", column(&|s| s.perigee_altitude_m))?;
+    let rows: Option<Vec<_>> = run.samples.iter().map(|s| s.attitude).collect();
+    let accel = rows.map(|rows| {
+        Array2::from_shape_fn((rows.len(), 3), |(k, j)| rows[k].acceleration_tnh[j])
+            .into_pyarray(py)
+            .into_any()
+    });
+    d.set_item("acceleration_tnh", accel)?;
+    let s = &run.summary;
+    let sd = PyDict::new(py);
+    sd.set_item("law", &s.law)?;
+    sd.set_item("end", s.end.as_str())?;
+    sd.set_item("final_t_s", s.final_t_s)?;
+    sd.set_item("delta_i_rad", s.delta_i_rad)?;
+    sd.set_item("delta_a_m", s.delta_a_m)?;
+    sd.set_item("final_e", s.final_e)?;
+    sd.set_item("min_perigee_altitude_m", s.min_perigee_altitude_m)?;
+    sd.set_item("min_perigee_t_s", s.min_perigee_t_s)?;
+    sd.set_item("impact_t_s", s.impact_t_s)?;
+    sd.set_item("switches", s.switches)?;
+    sd.set_item("evaluations", s.evaluations)?;
+    sd.set_item("steps", s.steps)?;
+    d.set_item("summary", sd)?;
+    crate::results::record(py, "MissionResult", &d)
+}
+
+/// Adds `Mission` (its `MissionResult` is a record of `solarsail._results`).
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Mission>()?;
+    Ok(())
+}
