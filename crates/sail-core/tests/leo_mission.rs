@@ -290,3 +290,19 @@ fn a_callback_can_interrupt_a_run() {
     );
     assert_eq!(ts.last().copied(), Some(0.3 * DAY));
 }
+
+/// Regression: from an exactly equatorial orbit cos θ's switching function stays at zero
+/// (z = v_z = 0) until the sail tilts the plane, and each located zero was located again a
+/// hair later, for ever. The run now ends, with a bounded number of located switches.
+#[test]
+fn a_switching_function_that_stays_at_zero_does_not_stall_the_run() {
+    let m = paper(400e3, 0.01);
+    let run = m.run(None).unwrap();
+    assert_eq!(run.summary.end, sail_core::mission::LeoEnd::Completed);
+    assert!(
+        run.summary.switches < 50,
+        "{} switches",
+        run.summary.switches
+    );
+    assert!((run.summary.final_t_s - 0.01 * DAY).abs() < 1e-6);
+}
