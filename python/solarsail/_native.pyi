@@ -28,6 +28,7 @@ python/tests/test_domains.py probes each row on both sides of its bound.
 | ``density`` | [0, 1e3] kg/m³ |
 | ``a0`` (flat plate) | [0, 1] m/s² |
 | ``area_to_mass`` | (0, 1e6] m²/kg |
+| ``eta``; ``p_n_m2`` (``FlatPlate.area_to_mass_from_a0``) | [1e-3, 1]; [1e-9, 1] N/m² |
 | ``sigma_n``, ``sigma_t``, ``vb_over_v`` | [0, 1] |
 | ``altitude_m`` | ≥ 0 (exponential table); [0, 3e6] m (NRLMSISE-00) |
 | NRLMSISE-00 ``ap``; ``f107_average``, ``f107_previous_day`` | [0, 250]; [60, 350] sfu each, within 200 sfu of each other |

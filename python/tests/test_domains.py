@@ -311,6 +311,11 @@ PROBES = {
     "``area_to_mass``": [
         ("area_to_mass", lambda: _plate(area_to_mass=1.01e6), lambda: _plate(area_to_mass=1e6)),
     ],
+    "``eta``; ``p_n_m2`` (``FlatPlate.area_to_mass_from_a0``)": [
+        ("eta", lambda: ss.FlatPlate.area_to_mass_from_a0(2e-4, eta=0.9e-3), lambda: ss.FlatPlate.area_to_mass_from_a0(2e-4, eta=1e-3)),
+        ("p_n_m2", lambda: ss.FlatPlate.area_to_mass_from_a0(2e-4, p_n_m2=1.01), lambda: ss.FlatPlate.area_to_mass_from_a0(2e-4, p_n_m2=1.0)),
+        ("a0", lambda: ss.FlatPlate.area_to_mass_from_a0(1.7976931348623157e308, 0.1), lambda: ss.FlatPlate.area_to_mass_from_a0(1.0, 1e-3, 1e-9)),
+    ],
     "``sigma_n``, ``sigma_t``, ``vb_over_v``": [
         ("sigma_t", lambda: _plate(sigma_t=1.01), lambda: _plate(sigma_t=1.0)),
     ],

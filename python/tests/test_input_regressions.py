@@ -129,3 +129,8 @@ def test_orbit_inputs_beyond_their_domains(call, name):
 def test_the_no_drag_solution_of_a_sun_almost_along_t():
     n = ss.no_drag_solution([1.9, 2.2250738585072014e-308, -2.225073858507203e-309])
     assert np.isfinite(n).all() and abs(np.linalg.norm(n) - 1) < 1e-15 and n[0] == 0.0
+
+
+def test_emissivities_summing_to_zero_name_both():
+    with pytest.raises(ss.InvalidInputError, match="`eps_front, eps_back`"):
+        ss.Optics(0.9, 1.0, 0.8, 0.5, 0.0, 0.0)

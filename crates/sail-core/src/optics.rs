@@ -100,7 +100,7 @@ impl Optics {
         }
         if self.eps_front + self.eps_back <= 0.0 {
             return Err(SailError::invalid(
-                "eps_front + eps_back",
+                "eps_front, eps_back",
                 "a positive sum of emissivities",
                 self.eps_front + self.eps_back,
             ));

@@ -183,10 +183,7 @@ fn optics_fields_out_of_range_name_the_field() {
     // the ends of the ranges are accepted; both emissivities zero is not
     assert!(build([0.0, 1.0, 0.0, 0.0, 0.0, 1.0]).is_ok());
     assert!(build([1.0, 0.0, 0.0, 0.0, 1.0, 0.0]).is_ok());
-    assert_names(
-        build([0.5, 0.5, 0.5, 0.5, 0.0, 0.0]),
-        "eps_front + eps_back",
-    );
+    assert_names(build([0.5, 0.5, 0.5, 0.5, 0.0, 0.0]), "eps_front, eps_back");
 }
 
 #[test]

@@ -41,7 +41,7 @@ fn each_bad_field_is_named() {
         }
     }
     let e = Optics::new(0.9, 1.0, 0.8, 0.5, 0.0, 0.0).unwrap_err();
-    assert!(e.to_string().contains("eps_front + eps_back"));
+    assert!(e.to_string().contains("eps_front, eps_back"));
 }
 
 #[test]

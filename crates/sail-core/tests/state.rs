@@ -328,7 +328,7 @@ fn crafted_sail_optics_and_pressure_states_name_the_field() {
             v["data"]["parts"][0]["optics"]["eps_front"] = json!(0.0);
             v["data"]["parts"][0]["optics"]["eps_back"] = json!(0.0);
         }),
-        "parts[0].optics.eps_front + eps_back",
+        "parts[0].optics.eps_front, eps_back",
     );
     names(
         edit(&|v| {

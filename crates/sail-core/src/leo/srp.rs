@@ -1,5 +1,6 @@
 //! Solar radiation pressure of a flat plate in Earth orbit (paper 001 eqs 11–14).
 
+use super::plate::{MAX_A0_M_S2, MAX_AREA_TO_MASS_M2_KG};
 use crate::check;
 use crate::error::Result;
 use crate::Vec3;
@@ -28,21 +29,34 @@ pub fn flat_plate_srp(a0: f64, normal: &Vec3, sun: &Vec3) -> Result<Vec3> {
 /// pressure `p_n_m2` (N/m², 4.56e-6 at 1 AU) and `area_to_mass` (m²/kg).
 ///
 /// # Errors
-/// [`crate::SailError::InvalidArgument`] naming an argument that is not finite and > 0 (or `eta` > 1).
+/// [`crate::SailError::InvalidArgument`] naming `eta` or `p_n_m2` outside [`check_eta_p`], or
+/// `area_to_mass` outside (0, [`MAX_AREA_TO_MASS_M2_KG`]].
 pub fn characteristic_acceleration(eta: f64, p_n_m2: f64, area_to_mass: f64) -> Result<f64> {
-    check::in_range("eta", eta, f64::MIN_POSITIVE, 1.0)?;
-    check::positive("p_n_m2", p_n_m2, "")?;
-    check::positive("area_to_mass", area_to_mass, "")?;
+    check_eta_p(eta, p_n_m2)?;
+    check::positive("area_to_mass", area_to_mass, "m²/kg")?;
+    check::in_range("area_to_mass", area_to_mass, 0.0, MAX_AREA_TO_MASS_M2_KG)?;
     Ok(2.0 * eta * p_n_m2 * area_to_mass)
+}
+
+/// The accepted efficiencies η, [1e-3, 1], and pressures P, [1e-9, 1] N/m² (the Sun's at 20 AU
+/// to 2 × 10⁵ times that at 1 AU).
+///
+/// # Errors
+/// [`crate::SailError::InvalidArgument`] naming `eta` or `p_n_m2` outside them.
+pub fn check_eta_p(eta: f64, p_n_m2: f64) -> Result<()> {
+    check::in_range("eta", eta, 1e-3, 1.0)?;
+    check::in_range("p_n_m2", p_n_m2, 1e-9, 1.0)?;
+    Ok(())
 }
 
 /// The area-to-mass ratio A/m = a0 / (2ηP) (eq 13 solved), m²/kg.
 ///
 /// # Errors
-/// [`crate::SailError::InvalidArgument`] naming an argument that is not finite and > 0 (or `eta` > 1).
+/// [`crate::SailError::InvalidArgument`] naming `a0` outside (0, [`MAX_A0_M_S2`]], or `eta` or
+/// `p_n_m2` outside [`check_eta_p`].
 pub fn area_to_mass_from_a0(a0: f64, eta: f64, p_n_m2: f64) -> Result<f64> {
-    check::positive("a0", a0, "")?;
-    check::in_range("eta", eta, f64::MIN_POSITIVE, 1.0)?;
-    check::positive("p_n_m2", p_n_m2, "")?;
+    check::positive("a0", a0, "m/s²")?;
+    check::in_range("a0", a0, 0.0, MAX_A0_M_S2)?;
+    check_eta_p(eta, p_n_m2)?;
     Ok(a0 / (2.0 * eta * p_n_m2))
 }
