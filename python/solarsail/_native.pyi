@@ -430,7 +430,7 @@ class Mission:
         altitude_m: float = 700e3,
         a0: float = 2e-4,
         days: float = 365.25,
-        law: Literal["srp_only", "no_drag"] = "srp_only",
+        law: Literal["paper", "srp_only", "no_drag"] = "paper",
         *,
         mode: Literal["full", "averaged"] = "full",
         attitude: Literal["recomputed", "held"] = "recomputed",

@@ -668,7 +668,7 @@ entry("optimal_attitude", P("plate", PLATES, bad_object), P("sun_tnh", UNIT1, ba
       C("constraint", ["sma_nondecreasing", "perigee_nondecreasing", "none"], optional=True, keyword=True),
       weight=0.3)
 MISSION_P = [R("altitude_m", 3e5, 9e5, optional=True), R("a0", 5e-5, 5e-4, optional=True), R("days", 0.01, 0.1, optional=True),
-             C("law", ["srp_only", "no_drag"], optional=True),
+             C("law", ["paper", "srp_only", "no_drag"], optional=True),
              C("mode", ["full", "averaged"], optional=True, keyword=True),
              C("attitude", ["recomputed", "held"], optional=True, keyword=True),
              P("hold_s", good_real(10, 600), bad_real, optional=True, keyword=True),
@@ -679,7 +679,7 @@ MISSION_P = [R("altitude_m", 3e5, 9e5, optional=True), R("a0", 5e-5, 5e-4, optio
              P("rtol", good_real(1e-11, 1e-7), bad_real, optional=True, keyword=True)]
 entry("Mission.leo_inclination", *MISSION_P, weight=0.3)
 MISSIONS = st.builds(lambda h, d, law: call("Mission.leo_inclination", h, 2e-4, d, law),
-                     _floats(4e5, 8e5), _floats(0.01, 0.05), st.sampled_from(["srp_only", "no_drag"]))
+                     _floats(4e5, 8e5), _floats(0.01, 0.05), st.sampled_from(["paper", "srp_only", "no_drag"]))
 entry("Mission.run", recv=MISSIONS, weight=0.2)
 entry("aero_only_optimum", R("sigma_n", 0, 1, optional=True), R("sigma_t", 0, 1, optional=True), R("vb_over_v", 0, 0.5, optional=True), SIGN)
 

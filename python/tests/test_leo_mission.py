@@ -10,7 +10,7 @@ import solarsail as ss
 
 
 def test_the_paper_setup_runs_and_returns_arrays_and_a_summary():
-    m = ss.Mission.leo_inclination(altitude_m=700e3, a0=2e-4, days=0.25, sample_days=0.05)
+    m = ss.Mission.leo_inclination(altitude_m=700e3, a0=2e-4, days=0.25, law="srp_only", sample_days=0.05)
     r = m.run()
     for name in ["t", "a", "e", "i", "perigee_altitude"]:
         x = getattr(r, name)
@@ -26,8 +26,21 @@ def test_the_paper_setup_runs_and_returns_arrays_and_a_summary():
     assert r.acceleration_tnh.shape == (len(r.t), 3)
 
 
+def test_the_default_law_is_the_papers():
+    # maximize di/dt subject to da/dt >= 0 and a sun-facing plate (paper 001 §III-C), the
+    # attitude solved at every evaluation
+    r = ss.Mission.leo_inclination(altitude_m=700e3, a0=2e-4, days=1.0, sample_days=0.1).run()
+    s = r.summary
+    assert s["end"] == "completed" and s["law"] == "constrained_attitude"
+    assert np.all(np.diff(r.i) > 0) and s["delta_i_rad"] > 0
+    assert np.all(np.diff(r.a) > -1.0)  # da/dt >= 0 (to the short-period swing of a)
+    assert s["delta_a_m"] > 0
+    srp = ss.Mission.leo_inclination(altitude_m=700e3, a0=2e-4, days=1.0, law="srp_only").run().summary
+    assert s["law"] != srp["law"]
+
+
 def test_the_averaged_mode_tracks_the_full_one():
-    kw = dict(altitude_m=700e3, a0=2e-4, days=5.0, atmosphere="none")
+    kw = dict(altitude_m=700e3, a0=2e-4, days=5.0, law="srp_only", atmosphere="none")
     full = ss.Mission.leo_inclination(**kw).run().summary
     avg = ss.Mission.leo_inclination(**kw, mode="averaged").run()
     assert avg.acceleration_tnh is None

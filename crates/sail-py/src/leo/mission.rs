@@ -7,6 +7,7 @@ use numpy::ndarray::{Array1, Array2};
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use sail_core::leo as l;
 use sail_core::mission::{self as ms, AttitudeMode, LeoAtmosphere, Propagation, Shadow, DAY_S};
 use sail_core::steering::{InclinationGoal, InclinationOptimum, PlateSteering};
 use std::sync::Arc;
@@ -15,12 +16,20 @@ use std::sync::Arc;
 const MAX_DAYS: f64 = 1e5;
 
 /// The law names `leo_inclination` accepts.
-const LAWS: &str = "\"srp_only\" or \"no_drag\"";
+const LAWS: &str = "\"srp_only\", \"no_drag\" or \"paper\"";
 
-fn law(name: &str) -> PyResult<Arc<dyn PlateSteering>> {
+/// The law `name` for the study's plate of characteristic acceleration `a0`.
+fn law(name: &str, a0: f64) -> PyResult<Arc<dyn PlateSteering>> {
     Ok(match name {
         "srp_only" => Arc::new(InclinationOptimum::srp_only(InclinationGoal::Raise)),
         "no_drag" => Arc::new(InclinationOptimum::no_drag(InclinationGoal::Raise)),
+        "paper" => {
+            let am =
+                sail_core::leo::srp::area_to_mass_from_a0(a0, l::ETA_PAPER, sail_core::P_1AU_N_M2)
+                    .py()?;
+            let plate = l::FlatPlate::new(a0, am, l::FreeMolecular::default()).py()?;
+            Arc::new(sail_core::steering::ConstrainedAttitude::paper(plate).py()?)
+        }
         other => return Err(invalid("law", LAWS, format!("{other:?}"))),
     })
 }
@@ -36,13 +45,15 @@ pub struct Mission {
 #[pymethods]
 impl Mission {
     /// The paper's study from a circular equatorial orbit at `altitude_m` with characteristic
-    /// acceleration `a0` (m/s²) for `days`, steered by `law`.
+    /// acceleration `a0` (m/s²) for `days`, steered by `law`: "paper" (maximum di/dt with
+    /// da/dt ≥ 0 and a sun-facing plate, §III-C, solved at every evaluation), "srp_only" or
+    /// "no_drag" (the analytic optima of §IV).
     #[staticmethod]
     #[pyo3(signature = (
         altitude_m = 700e3,
         a0 = 2e-4,
         days = 365.25,
-        law = "srp_only",
+        law = "paper",
         *,
         mode = "full",
         attitude = "recomputed",
@@ -72,7 +83,7 @@ impl Mission {
         rtol: f64,
     ) -> PyResult<Self> {
         let law_name = law;
-        let law = self::law(law_name)?;
+        let law = self::law(law_name, a0)?;
         let duration = if days.is_finite() && days > 0.0 && days <= MAX_DAYS {
             days * DAY_S
         } else {
