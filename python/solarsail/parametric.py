@@ -19,7 +19,7 @@ Surface = Callable[[np.ndarray, np.ndarray], np.ndarray]
 #: Largest coordinate of a surface point, m, and the accepted total areas, m² (the core's
 #: bounds on sail geometry).
 MAX_COORDINATE_M = 1e7
-AREA_RANGE_M2 = (1e-12, 1e14)
+AREA_RANGE_M2 = (1e-13, 1e15)
 
 
 def _range(r, name: str) -> Tuple[float, float]:
