@@ -24,10 +24,11 @@ from . import _native, _results
 from ._native import *  # noqa: F401,F403  (the names in _native.__all__, __version__ too)
 from ._results import *  # noqa: F401,F403  (the result classes)
 from .parametric import parametric_tensors as parametric_tensors
+from ._studies import PAPER_TABLE1 as PAPER_TABLE1, table1 as table1
 
 # The exported names: the native module's (pyo3 lists every class, function and constant the
 # binding registers in `_native.__all__`), the result classes and the pure-Python helpers.
-__all__ = ["parametric_tensors", "sun_direction"]
+__all__ = ["parametric_tensors", "sun_direction", "table1", "PAPER_TABLE1"]
 __all__ += _native.__all__
 __all__ += _results.__all__
 

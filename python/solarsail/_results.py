@@ -138,12 +138,28 @@ class AttitudeResult(_Result):
 
 class MissionResult(_Result):
     """A LEO mission's run (:meth:`Mission.run`): the time series at the output cadence [s, m,
-    rad] as numpy arrays, the SRP + aerodynamic acceleration in t, n, h [m/s²] ((n, 3); None in
-    the orbit-averaged mode), and the summary: law, end ("completed", "impact", "interrupted",
-    "step_budget"), final_t_s, delta_i_rad, delta_a_m, final_e, min_perigee_altitude_m,
-    min_perigee_t_s, impact_t_s (None without an impact), switches, evaluations, steps."""
+    rad] as numpy arrays; in the full mode also the SRP + aerodynamic acceleration in t, n, h
+    [m/s²] ((n, 3)), the plate normal's angles α_N, β_N in t, n, h [rad] (eq 3) and the law's
+    active region at each sample (its name, or "" for a law without regions) — each None in
+    the orbit-averaged mode; and the summary: law, end ("completed",
+    "impact", "interrupted", "step_budget"), final_t_s, delta_i_rad, delta_a_m, final_e,
+    min_perigee_altitude_m, min_perigee_t_s, impact_t_s (None without an impact), switches,
+    evaluations, steps, region_shares (share of the sampled time in each region)."""
 
-    __slots__ = ("t", "a", "e", "i", "raan", "argp", "perigee_altitude", "acceleration_tnh", "summary")
+    __slots__ = (
+        "t",
+        "a",
+        "e",
+        "i",
+        "raan",
+        "argp",
+        "perigee_altitude",
+        "acceleration_tnh",
+        "normal_alpha",
+        "normal_beta",
+        "region",
+        "summary",
+    )
     t: _F
     a: _F
     e: _F
@@ -152,6 +168,9 @@ class MissionResult(_Result):
     argp: _F
     perigee_altitude: _F
     acceleration_tnh: Optional[_F]
+    normal_alpha: Optional[_F]
+    normal_beta: Optional[_F]
+    region: Optional[npt.NDArray[np.str_]]
     summary: dict
 
 

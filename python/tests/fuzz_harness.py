@@ -538,6 +538,10 @@ def _crafted_keys(args: tuple) -> list:
     return out
 
 
+# pure-Python functions whose **options go to another callable, whose names they may name
+FORWARDS_OPTIONS = {"table1": "Mission.leo_inclination"}
+
+
 def param_names(target: str) -> list:
     """The parameter names a message of a call of ``target`` may name."""
     global _PARAMS
@@ -550,8 +554,9 @@ def param_names(target: str) -> list:
     if target.startswith("pickle:"):
         return ["state"] + list(DOCUMENT_KEYS) + pickle_fields(target.split(":", 1)[1])
     obj = getattr(ss, target.split(".")[0], None)
-    if obj is not None and target in ("sun_direction", "parametric_tensors"):
-        return list(inspect.signature(obj).parameters)
+    if inspect.isfunction(obj):  # the pure-Python functions
+        names = [n for n, p in inspect.signature(obj).parameters.items() if p.kind != p.VAR_KEYWORD]
+        return names + (param_names(FORWARDS_OPTIONS[target]) if target in FORWARDS_OPTIONS else [])
     if isinstance(obj, type) and issubclass(obj, Mapping):  # the result records
         return list(obj._fields)
     return []

@@ -668,7 +668,7 @@ entry("optimal_attitude", P("plate", PLATES, bad_object), P("sun_tnh", UNIT1, ba
       C("constraint", ["sma_nondecreasing", "perigee_nondecreasing", "none"], optional=True, keyword=True),
       weight=0.3)
 MISSION_P = [R("altitude_m", 3e5, 9e5, optional=True), R("a0", 5e-5, 5e-4, optional=True), R("days", 0.01, 0.1, optional=True),
-             C("law", ["paper", "srp_only", "no_drag"], optional=True),
+             C("law", ["paper", "paper_perigee", "srp_only", "no_drag"], optional=True),
              C("mode", ["full", "averaged"], optional=True, keyword=True),
              C("attitude", ["recomputed", "held"], optional=True, keyword=True),
              P("hold_s", good_real(10, 600), bad_real, optional=True, keyword=True),
@@ -681,6 +681,9 @@ entry("Mission.leo_inclination", *MISSION_P, weight=0.3)
 MISSIONS = st.builds(lambda h, d, law: call("Mission.leo_inclination", h, 2e-4, d, law),
                      _floats(4e5, 8e5), _floats(0.01, 0.05), st.sampled_from(["paper", "srp_only", "no_drag"]))
 entry("Mission.run", recv=MISSIONS, weight=0.2)
+entry("table1", R("days", 0.002, 0.01), C("law", ["paper", "no_drag", "srp_only"], optional=True, keyword=True),
+      C("mode", ["full", "averaged"], optional=True, keyword=True),
+      C("shadow", ["off", "cylindrical"], optional=True, keyword=True), weight=0.1)
 entry("aero_only_optimum", R("sigma_n", 0, 1, optional=True), R("sigma_t", 0, 1, optional=True), R("vb_over_v", 0, 0.5, optional=True), SIGN)
 
 # --- LEO: frames and elements

@@ -13,6 +13,7 @@ pub mod leo_mission;
 pub mod leo_results;
 pub mod leo_run;
 pub mod sail_force;
+pub mod table1;
 
 pub use averaged::{averaged_rates, run_averaged, AveragedRates, Quadrature};
 pub use leo_mission::{
@@ -29,3 +30,6 @@ pub use heliocentric::{
 };
 pub use leo::{AtmosphereModel, FlatPlateLeo, J2Gravity, NoAtmosphere, PlateEvaluation, Shadow};
 pub use sail_force::SailForce;
+pub use table1::{
+    paper_law, paper_law_perigee, table1_missions, PrintedCell, PRINTED_TABLE1, TABLE1_DURATION_S,
+};

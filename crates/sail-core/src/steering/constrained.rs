@@ -87,11 +87,20 @@ impl ConstrainedAttitude {
     /// # Errors
     /// As [`ConstrainedAttitude::new`].
     pub fn paper(plate: FlatPlate) -> Result<Self> {
+        ConstrainedAttitude::paper_about(plate, crate::leo::MU_EARTH)
+    }
+
+    /// The paper's law for `plate` about a body of parameter `mu` (m³/s²; the study of §V:
+    /// [`crate::leo::MU_EARTH_PAPER`]).
+    ///
+    /// # Errors
+    /// As [`ConstrainedAttitude::new`].
+    pub fn paper_about(plate: FlatPlate, mu: f64) -> Result<Self> {
         ConstrainedAttitude::new(
             plate,
             Objective::maximize(Rate::Inclination),
             vec![RateBound::non_decreasing(Rate::SemiMajorAxis)],
-            crate::leo::MU_EARTH,
+            mu,
         )
     }
 

@@ -16,20 +16,16 @@ use std::sync::Arc;
 const MAX_DAYS: f64 = 1e5;
 
 /// The law names `leo_inclination` accepts.
-const LAWS: &str = "\"srp_only\", \"no_drag\" or \"paper\"";
+const LAWS: &str = "\"srp_only\", \"no_drag\", \"paper\" or \"paper_perigee\"";
 
-/// The law `name` for the study's plate of characteristic acceleration `a0`.
+/// The law `name` for the study's plate of characteristic acceleration `a0` about the study's
+/// Earth (μ = 398600 km³/s²).
 fn law(name: &str, a0: f64) -> PyResult<Arc<dyn PlateSteering>> {
     Ok(match name {
         "srp_only" => Arc::new(InclinationOptimum::srp_only(InclinationGoal::Raise)),
         "no_drag" => Arc::new(InclinationOptimum::no_drag(InclinationGoal::Raise)),
-        "paper" => {
-            let am =
-                sail_core::leo::srp::area_to_mass_from_a0(a0, l::ETA_PAPER, sail_core::P_1AU_N_M2)
-                    .py()?;
-            let plate = l::FlatPlate::new(a0, am, l::FreeMolecular::default()).py()?;
-            Arc::new(sail_core::steering::ConstrainedAttitude::paper(plate).py()?)
-        }
+        "paper" => ms::paper_law(a0, l::MU_EARTH_PAPER).py()?,
+        "paper_perigee" => ms::paper_law_perigee(a0, l::MU_EARTH_PAPER).py()?,
         other => return Err(invalid("law", LAWS, format!("{other:?}"))),
     })
 }
@@ -46,8 +42,9 @@ pub struct Mission {
 impl Mission {
     /// The paper's study from a circular equatorial orbit at `altitude_m` with characteristic
     /// acceleration `a0` (m/s²) for `days`, steered by `law`: "paper" (maximum di/dt with
-    /// da/dt ≥ 0 and a sun-facing plate, §III-C, solved at every evaluation), "srp_only" or
-    /// "no_drag" (the analytic optima of §IV).
+    /// da/dt ≥ 0 and a sun-facing plate, §III-C, solved at every evaluation), "paper_perigee"
+    /// (the same with d(a(1 − e))/dt ≥ 0, the variant §V suggests), "srp_only" or "no_drag"
+    /// (the analytic optima of §IV).
     #[staticmethod]
     #[pyo3(signature = (
         altitude_m = 700e3,
@@ -276,12 +273,29 @@ fn result<'py>(py: Python<'py>, run: &ms::LeoRun) -> PyResult<Bound<'py, PyAny>>
     d.set_item("argp", column(&|s| s.argp_rad))?;
     d.set_item("perigee_altitude", column(&|s| s.perigee_altitude_m))?;
     let rows: Option<Vec<_>> = run.samples.iter().map(|s| s.attitude).collect();
-    let accel = rows.map(|rows| {
+    let accel = rows.as_ref().map(|rows| {
         Array2::from_shape_fn((rows.len(), 3), |(k, j)| rows[k].acceleration_tnh[j])
             .into_pyarray(py)
             .into_any()
     });
     d.set_item("acceleration_tnh", accel)?;
+    let angle = |f: &dyn Fn(&ms::SampleAttitude) -> f64| {
+        rows.as_ref().map(|rows| {
+            Array1::from_iter(rows.iter().map(f))
+                .into_pyarray(py)
+                .into_any()
+        })
+    };
+    d.set_item("normal_alpha", angle(&|a| a.normal_alpha_rad))?;
+    d.set_item("normal_beta", angle(&|a| a.normal_beta_rad))?;
+    let regions: Option<Vec<&str>> = rows
+        .as_ref()
+        .map(|rows| rows.iter().map(|a| a.region.unwrap_or("")).collect());
+    let regions = match regions {
+        Some(names) => Some(py.import("numpy")?.call_method1("array", (names, "U"))?),
+        None => None,
+    };
+    d.set_item("region", regions)?;
     let s = &run.summary;
     let sd = PyDict::new(py);
     sd.set_item("law", &s.law)?;
@@ -296,12 +310,38 @@ fn result<'py>(py: Python<'py>, run: &ms::LeoRun) -> PyResult<Bound<'py, PyAny>>
     sd.set_item("switches", s.switches)?;
     sd.set_item("evaluations", s.evaluations)?;
     sd.set_item("steps", s.steps)?;
+    let shares = PyDict::new(py);
+    for (name, share) in &s.region_shares {
+        shares.set_item(name, share)?;
+    }
+    sd.set_item("region_shares", shares)?;
     d.set_item("summary", sd)?;
     crate::results::record(py, "MissionResult", &d)
 }
 
-/// Adds `Mission` (its `MissionResult` is a record of `solarsail._results`).
+/// Table 1 of paper 001 as printed: a list of dicts `altitude_km`, `a0_mm_s2`, `di_deg`,
+/// `da_km`, `impact` (the values marked as at Earth impact), by altitude then a0.
+#[pyfunction]
+fn _paper_table1(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
+    ms::PRINTED_TABLE1
+        .iter()
+        .map(|c| {
+            let d = PyDict::new(py);
+            d.set_item("altitude_km", c.altitude_km)?;
+            d.set_item("a0_mm_s2", c.a0_mm_s2)?;
+            d.set_item("di_deg", c.di_deg)?;
+            d.set_item("da_km", c.da_km)?;
+            d.set_item("impact", c.impact)?;
+            Ok(d)
+        })
+        .collect()
+}
+
+/// Adds `Mission` (its `MissionResult` is a record of `solarsail._results`) and the printed
+/// Table 1.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Mission>()?;
+    // private (not in __all__): read by `solarsail.table1`
+    m.setattr("_paper_table1", wrap_pyfunction!(_paper_table1, m)?)?;
     Ok(())
 }
