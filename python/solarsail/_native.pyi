@@ -433,17 +433,21 @@ class Mission:
         altitude_m: float = 700e3,
         a0: float = 2e-4,
         days: float = 365.25,
-        law: Literal["paper", "srp_only", "no_drag"] = "paper",
+        law: Literal["paper", "paper_perigee", "srp_only", "no_drag"] = "paper",
         *,
         mode: Literal["full", "averaged"] = "full",
         attitude: Literal["recomputed", "held"] = "recomputed",
         hold_s: float = 60.0,
         shadow: Literal["off", "cylindrical", "conical"] = "off",
         j2: bool = False,
-        atmosphere: Literal["exponential", "none"] = "exponential",
+        atmosphere: Literal["exponential", "nrlmsise00", "none"] = "exponential",
         floor_altitude_m: float = 0.0,
         sample_days: float = 1.0,
         rtol: float = 1e-10,
+        sun_longitude_deg: float = 0.0,
+        f107: float = 150.0,
+        f107_average: float = 150.0,
+        ap: float = 15.0,
     ) -> Mission: ...
     def run(self, progress: Callable[[float], bool] | None = None) -> MissionResult: ...
     @staticmethod

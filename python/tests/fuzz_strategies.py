@@ -522,7 +522,7 @@ entry("pickle:Nrlmsise00", custom=crafted_state(
     st.sampled_from([[("set", D + ("switches",), [1] * 24)], [("set", D + ("f107",), 150.0)], [("set", D, [])]])),
     must_succeed=False)
 MISSION_FIELDS = ["altitude_m", "a0", "days", "law", "mode", "attitude", "hold_s", "shadow", "j2", "atmosphere",
-                  "floor_altitude_m", "sample_days", "rtol"]
+                  "floor_altitude_m", "sample_days", "rtol", "sun_longitude_deg", "f107", "f107_average", "ap"]
 entry("pickle:Mission", custom=crafted_state(
     "pickle:Mission", st.just(call("Mission.leo_inclination", 7e5, 2e-4, 0.05)),
     st.one_of(st.builds(lambda f, x: [("set", D + (f,), x)], st.sampled_from(MISSION_FIELDS),
@@ -673,10 +673,14 @@ MISSION_P = [R("altitude_m", 3e5, 9e5, optional=True), R("a0", 5e-5, 5e-4, optio
              C("attitude", ["recomputed", "held"], optional=True, keyword=True),
              P("hold_s", good_real(10, 600), bad_real, optional=True, keyword=True),
              C("shadow", ["off", "cylindrical", "conical"], optional=True, keyword=True),
-             P("j2", st.booleans(), bad_bool, optional=True, keyword=True), C("atmosphere", ["exponential", "none"], optional=True, keyword=True),
+             P("j2", st.booleans(), bad_bool, optional=True, keyword=True), C("atmosphere", ["exponential", "nrlmsise00", "none"], optional=True, keyword=True),
              P("floor_altitude_m", good_real(0, 1e5), bad_real, optional=True, keyword=True),
              P("sample_days", good_real(0.005, 0.05), bad_real, optional=True, keyword=True),
-             P("rtol", good_real(1e-11, 1e-7), bad_real, optional=True, keyword=True)]
+             P("rtol", good_real(1e-11, 1e-7), bad_real, optional=True, keyword=True),
+             P("sun_longitude_deg", good_real(-360, 360), bad_real, optional=True, keyword=True),
+             P("f107", good_real(70, 250), bad_real, optional=True, keyword=True),
+             P("f107_average", good_real(70, 250), bad_real, optional=True, keyword=True),
+             P("ap", good_real(0, 200), bad_real, optional=True, keyword=True)]
 entry("Mission.leo_inclination", *MISSION_P, weight=0.3)
 MISSIONS = st.builds(lambda h, d, law: call("Mission.leo_inclination", h, 2e-4, d, law),
                      _floats(4e5, 8e5), _floats(0.01, 0.05), st.sampled_from(["paper", "srp_only", "no_drag"]))

@@ -2,6 +2,7 @@
 input errors raised before anything runs, and interruption by the progress callback."""
 
 import math
+import pickle
 
 import numpy as np
 import pytest
@@ -87,3 +88,37 @@ def test_a_callback_that_raises_propagates():
 
     with pytest.raises(RuntimeError, match="boom"):
         ss.Mission.leo_inclination(days=2.0).run(progress)
+
+
+def test_nrlmsise00_atmosphere_and_sun_start():
+    # NRLMSISE-00 at moderate activity against the study's table: the same SRP, other drag
+    base = ss.Mission.leo_inclination(400e3, 2e-4, 1.0, law="no_drag")
+    msis = ss.Mission.leo_inclination(400e3, 2e-4, 1.0, law="no_drag", atmosphere="nrlmsise00")
+    quiet = ss.Mission.leo_inclination(400e3, 2e-4, 1.0, law="no_drag", atmosphere="nrlmsise00", f107=70.0, f107_average=70.0, ap=4.0)
+    a, b, c = (m.run().summary for m in (base, msis, quiet))
+    # the no-drag law is edge-on to the flow: what drag there is comes from the SRP attitude
+    for s in (a, b, c):
+        assert s["end"] == "completed" and s["delta_i_rad"] > 0
+    assert b["delta_a_m"] != a["delta_a_m"]
+    # quiet space weather: a thinner atmosphere, less semi-major axis lost
+    assert abs(c["delta_a_m"]) < abs(b["delta_a_m"])
+    # the Sun's starting longitude moves the Sun, so the gains
+    moved = ss.Mission.leo_inclination(400e3, 2e-4, 1.0, law="no_drag", sun_longitude_deg=90.0).run().summary
+    assert moved["delta_i_rad"] != a["delta_i_rad"]
+    again = pickle.loads(pickle.dumps(quiet)).run().summary
+    assert again == c
+
+
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [
+        ({"atmosphere": "nrlmsise00", "f107": 500.0}, "f107"),
+        ({"atmosphere": "nrlmsise00", "f107_average": float("nan")}, "f107_average"),
+        ({"atmosphere": "nrlmsise00", "ap": 300.0}, "ap"),
+        ({"sun_longitude_deg": float("inf")}, "sun_longitude_deg"),
+        ({"atmosphere": "msis"}, "atmosphere"),
+    ],
+)
+def test_bad_atmosphere_options_are_named(kwargs, name):
+    with pytest.raises(ss.InvalidInputError, match=f"`{name}`"):
+        ss.Mission.leo_inclination(500e3, 2e-4, 1.0, **kwargs)

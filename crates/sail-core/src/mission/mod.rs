@@ -12,6 +12,7 @@ pub mod leo;
 pub mod leo_mission;
 pub mod leo_results;
 pub mod leo_run;
+pub mod msis_air;
 pub mod sail_force;
 pub mod table1;
 
@@ -22,6 +23,7 @@ pub use leo_mission::{
 };
 pub use leo_results::{LeoEnd, LeoRun, LeoSample, LeoSummary, SampleAttitude};
 pub use leo_run::{run_full, Progress};
+pub use msis_air::{MsisAlongOrbit, EQUINOX_2020_JD};
 
 pub use ephemeris::{CircularSun, LowPrecisionSun, SunAtOrigin, SunEphemeris};
 pub use heliocentric::{

@@ -8,7 +8,9 @@ use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use sail_core::leo as l;
-use sail_core::mission::{self as ms, AttitudeMode, LeoAtmosphere, Propagation, Shadow, DAY_S};
+use sail_core::mission::{
+    self as ms, AttitudeMode, LeoAtmosphere, Propagation, Shadow, SunStart, DAY_S,
+};
 use sail_core::steering::{InclinationGoal, InclinationOptimum, PlateSteering};
 use std::sync::Arc;
 
@@ -44,7 +46,12 @@ impl Mission {
     /// acceleration `a0` (m/s²) for `days`, steered by `law`: "paper" (maximum di/dt with
     /// da/dt ≥ 0 and a sun-facing plate, §III-C, solved at every evaluation), "paper_perigee"
     /// (the same with d(a(1 − e))/dt ≥ 0, the variant §V suggests), "srp_only" or "no_drag"
-    /// (the analytic optima of §IV).
+    /// (the analytic optima of §IV). Keywords: `mode` "full" or "averaged"; `attitude`
+    /// "recomputed" or "held" (for `hold_s`); `shadow` "off", "cylindrical" or "conical"; `j2`;
+    /// `atmosphere` "exponential" (the study's table), "nrlmsise00" (with constant `f107`,
+    /// `f107_average` and `ap`, at the epoch where the real Sun is at the study Sun's start)
+    /// or "none"; `floor_altitude_m`; `sample_days`; `rtol`; `sun_longitude_deg`, the study
+    /// Sun's ecliptic longitude at t = 0 (the paper: 0).
     #[staticmethod]
     #[pyo3(signature = (
         altitude_m = 700e3,
@@ -61,6 +68,10 @@ impl Mission {
         floor_altitude_m = 0.0,
         sample_days = 1.0,
         rtol = 1e-10,
+        sun_longitude_deg = 0.0,
+        f107 = 150.0,
+        f107_average = 150.0,
+        ap = 15.0,
     ))]
     #[allow(clippy::too_many_arguments)]
     fn leo_inclination(
@@ -78,6 +89,10 @@ impl Mission {
         floor_altitude_m: f64,
         sample_days: f64,
         rtol: f64,
+        sun_longitude_deg: f64,
+        f107: f64,
+        f107_average: f64,
+        ap: f64,
     ) -> PyResult<Self> {
         let law_name = law;
         let law = self::law(law_name, a0)?;
@@ -115,11 +130,27 @@ impl Mission {
                 return Err(invalid("shadow", want, format!("{o:?}")));
             }
         };
+        let lambda0 = if sun_longitude_deg.is_finite() && sun_longitude_deg.abs() <= 360.0 {
+            sun_longitude_deg.to_radians()
+        } else {
+            let want = "an ecliptic longitude in [-360, 360] deg";
+            return Err(invalid("sun_longitude_deg", want, sun_longitude_deg));
+        };
+        m.sun = SunStart::Circular {
+            lambda0_rad: lambda0,
+            period_s: ms::PAPER_YEAR_S,
+        };
         m.atmosphere = match atmosphere {
             "exponential" => LeoAtmosphere::Exponential,
             "none" => LeoAtmosphere::None,
+            "nrlmsise00" => {
+                // the epoch at which the real Sun is at the study Sun's starting longitude
+                let epoch = ms::EQUINOX_2020_JD + lambda0 / std::f64::consts::TAU * 365.25;
+                let air = ms::MsisAlongOrbit::new(epoch, f107, f107_average, ap).py()?;
+                LeoAtmosphere::Model(Arc::new(air))
+            }
             o => {
-                let want = "\"exponential\" or \"none\"";
+                let want = "\"exponential\", \"nrlmsise00\" or \"none\"";
                 return Err(invalid("atmosphere", want, format!("{o:?}")));
             }
         };
@@ -153,6 +184,10 @@ impl Mission {
         arguments.set_item("floor_altitude_m", floor_altitude_m)?;
         arguments.set_item("sample_days", sample_days)?;
         arguments.set_item("rtol", rtol)?;
+        arguments.set_item("sun_longitude_deg", sun_longitude_deg)?;
+        arguments.set_item("f107", f107)?;
+        arguments.set_item("f107_average", f107_average)?;
+        arguments.set_item("ap", ap)?;
         Ok(Mission {
             inner: m,
             arguments: arguments.unbind(),
