@@ -55,3 +55,11 @@ def test_fig16_example(tmp_path):
     for h, perigee, day, end, impact in lines:
         assert end == "completed" and impact == "-"
         assert float(perigee) < float(h) and 0 <= float(day) <= 1
+
+
+def test_leo_mission_example_with_progress(tmp_path):
+    out = run("leo_mission.py", tmp_path / "lm.png", "--days", "2")
+    line = next(x for x in out.splitlines() if x.startswith("completed after"))
+    s = ss.Mission.leo_inclination(700e3, 2e-4, 2.0, sample_days=0.1).run().summary
+    assert f"di = {math.degrees(s['delta_i_rad']):.4f} deg" in line
+    assert f"da = {s['delta_a_m'] / 1e3:.2f} km" in line
