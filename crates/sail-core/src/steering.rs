@@ -243,6 +243,10 @@ pub struct LeoContext {
     pub relative_speed_m_s: f64,
     /// Visible fraction of the solar disk (1 without an Earth shadow).
     pub sunlit_fraction: f64,
+    /// Gravitational parameter of the central body, m³/s² (the force model's, which a
+    /// [`crate::mission::LeoMission`] sets to its own): the osculating orbit a law reads from
+    /// `r_m`, `v_m_s` is the one about this μ.
+    pub mu_m3_s2: f64,
 }
 
 impl LeoContext {
@@ -273,6 +277,19 @@ impl LeoContext {
         } else {
             -1.0
         })
+    }
+
+    /// (|r|² v_z − z (r·v))/(|r|²|v|) = cos θ sin i cos γ (γ the flight-path angle): smooth in
+    /// the state, with the sign of cos θ on an inclined orbit (0 for a zero state).
+    pub fn cos_latitude_switch(&self) -> f64 {
+        let (r, v) = (self.r_m, self.v_m_s);
+        let scale = r.norm_squared() * v.norm();
+        let g = r.norm_squared() * v.z - r.z * r.dot(&v);
+        if scale > 0.0 {
+            g / scale
+        } else {
+            0.0
+        }
     }
 }
 
@@ -440,10 +457,7 @@ impl PlateSteering for InclinationOptimum {
     /// # Errors
     /// None (0 for a zero state).
     fn switching_value(&self, _index: usize, ctx: &LeoContext) -> Result<f64> {
-        let (r, v) = (ctx.r_m, ctx.v_m_s);
-        let scale = r.norm_squared() * v.norm();
-        let g = r.norm_squared() * v.z - r.z * r.dot(&v);
-        Ok(if scale > 0.0 { g / scale } else { 0.0 })
+        Ok(ctx.cos_latitude_switch())
     }
 
     fn name(&self) -> &str {

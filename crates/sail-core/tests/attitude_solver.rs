@@ -482,6 +482,7 @@ fn orbit_contexts(r: f64) -> Vec<sail_core::steering::LeoContext> {
                 density_kg_m3: ExponentialAtmosphere.density(r - R_EARTH_M).unwrap(),
                 relative_speed_m_s: v,
                 sunlit_fraction: 1.0,
+                mu_m3_s2: MU_EARTH,
             }
         })
         .collect()
@@ -497,14 +498,12 @@ fn the_steering_law_follows_the_solver_along_an_orbit() {
         plate,
         Objective::maximize(Rate::Eccentricity),
         vec![RateBound::non_decreasing(Rate::PerigeeRadius)],
-        MU_EARTH,
     )
     .unwrap();
     let local = ConstrainedAttitude::new(
         plate,
         Objective::maximize(Rate::Eccentricity),
         vec![RateBound::non_decreasing(Rate::PerigeeRadius)],
-        MU_EARTH,
     )
     .unwrap()
     .local();
@@ -573,4 +572,33 @@ fn with_the_sun_ahead_the_optimum_is_the_nds() {
     }
     eprintln!("Sun ahead: {off_seam} of {n} optima off the seam");
     assert_eq!(off_seam, 0);
+}
+
+#[test]
+fn the_paper_law_switches_where_its_normal_jumps() {
+    use sail_core::guidance::attitude::fast::paper_law_sign;
+    use sail_core::guidance::attitude::SolutionBranch;
+    use sail_core::steering::{ConstrainedAttitude, PlateSteering};
+    let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+    let paper = ConstrainedAttitude::paper(plate).unwrap();
+    assert_eq!(paper.switching_count(), 2);
+    let mut seen = [false; 2];
+    for r in [R_EARTH_M + 650e3, R_EARTH_M + 300e3] {
+        for ctx in orbit_contexts(r) {
+            let p = paper.problem_at(&ctx).unwrap();
+            // 0: the sign of cos θ, that of the objective row ±ĥ
+            let g0 = paper.switching_value(0, &ctx).unwrap();
+            assert_eq!(g0.signum(), paper_law_sign(&p).unwrap(), "{ctx:?}");
+            // 1: positive exactly where the optimum leaves the seam
+            let g1 = paper.switching_value(1, &ctx).unwrap();
+            let sol = paper.solve_at(&ctx).unwrap();
+            let off_seam = sol.branch != SolutionBranch::NoDrag;
+            assert_eq!(g1 > 0.0, off_seam, "{g1} {:?}", sol.branch);
+            seen[usize::from(off_seam)] = true;
+            let region = paper.region(&ctx).unwrap().unwrap();
+            assert_eq!(region == "no_drag", !off_seam, "{region}");
+        }
+    }
+    // both sides of the seam switch occur along these orbits
+    assert!(seen[0] && seen[1], "{seen:?}");
 }

@@ -7,14 +7,18 @@
 mod common;
 
 use common::assert_names;
+use sail_core::guidance::attitude::{Objective, Rate};
 use sail_core::leo::atmosphere::VALLADO_TABLE;
+use sail_core::leo::{FlatPlate, FreeMolecular, MU_EARTH};
 use sail_core::leo::{MU_EARTH_PAPER, R_EARTH_PAPER_M};
 use sail_core::mission::{
-    averaged_rates, run_averaged, run_full, AttitudeMode, InitialOrbit, LeoAtmosphere, LeoEnd,
-    LeoMission, Quadrature, Switches, PAPER_YEAR_S,
+    averaged_rates, run_averaged, run_full, AttitudeMode, FullCoordinates, InitialOrbit,
+    LeoAtmosphere, LeoEnd, LeoMission, Quadrature, Switches, PAPER_YEAR_S,
 };
 use sail_core::orbit::{Equinoctial, Keplerian};
-use sail_core::steering::{FixedNormal, InclinationGoal, InclinationOptimum, PlateSteering};
+use sail_core::steering::{
+    ConstrainedAttitude, FixedNormal, InclinationGoal, InclinationOptimum, PlateSteering,
+};
 use sail_core::{Vec3, AU_M};
 use std::sync::Arc;
 
@@ -305,4 +309,81 @@ fn a_switching_function_that_stays_at_zero_does_not_stall_the_run() {
         run.summary.switches
     );
     assert!((run.summary.final_t_s - 0.01 * DAY).abs() < 1e-6);
+}
+
+#[test]
+fn the_law_steers_by_the_orbit_about_the_missions_mu() {
+    // maximize da/dt = 2a²v a_t/μ: the law's rate is that of the orbit about the mission's μ
+    // (the paper's 3.9860e14 by default), not about another Earth's
+    let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+    let law = Arc::new(
+        ConstrainedAttitude::new(plate, Objective::maximize(Rate::SemiMajorAxis), vec![]).unwrap(),
+    );
+    let mut m = LeoMission::paper(700e3, 2e-4, DAY, law.clone()).unwrap();
+    assert_eq!(m.mu_m3_s2, MU_EARTH_PAPER);
+    let s = m.initial_state().unwrap();
+    let mut rates = Vec::new();
+    for mu in [MU_EARTH_PAPER, MU_EARTH] {
+        m.mu_m3_s2 = mu;
+        let model = m.force_model(m.law.clone()).unwrap();
+        let ctx = model.context(0.0, &s).unwrap();
+        assert_eq!(ctx.mu_m3_s2, mu);
+        let sol = law.solve_at(&ctx).unwrap();
+        let el = Keplerian::from_state(&s, mu).unwrap();
+        let expected = 2.0 * el.a_m * el.a_m * s.v_m_s.norm() * sol.a_tnh.x / mu;
+        assert!(
+            (sol.objective - expected).abs() <= 1e-9 * expected.abs(),
+            "μ = {mu:e}: {} against {expected}",
+            sol.objective
+        );
+        rates.push(sol.objective);
+    }
+    // the two Earths' rates differ (by ~5e-5 of the rate), so the check above can tell them
+    assert!(
+        (rates[0] - rates[1]).abs() > 1e-6 * rates[0].abs(),
+        "{rates:?}"
+    );
+}
+
+#[test]
+fn the_equinoctial_full_run_agrees_with_a_tight_cartesian_one() {
+    // the paper's law over half a day at 500 km, a0 = 0.3 mm/s²: the elements at rtol 1e-10
+    // against the Cartesian state at 1e-12, both locating the switches
+    let plate = FlatPlate::new(
+        3e-4,
+        3e-4 / (2.0 * 0.85 * sail_core::P_1AU_N_M2),
+        FreeMolecular::default(),
+    )
+    .unwrap();
+    let law = Arc::new(ConstrainedAttitude::paper(plate).unwrap());
+    let mut elements = LeoMission::paper(500e3, 3e-4, 0.5 * DAY, law).unwrap();
+    elements.coordinates = FullCoordinates::Equinoctial;
+    let mut cartesian = elements.clone();
+    cartesian.coordinates = FullCoordinates::Cartesian;
+    cartesian.rtol = 1e-12;
+    let a = elements.run(None).unwrap();
+    let b = cartesian.run(None).unwrap();
+    let (sa, sb) = (&a.summary, &b.summary);
+    assert_eq!(sa.end, LeoEnd::Completed);
+    assert!(sa.switches >= 14, "{} switches", sa.switches);
+    assert!(
+        (sa.delta_i_rad - sb.delta_i_rad).abs() < 1e-3 * sb.delta_i_rad.abs(),
+        "Δi {} vs {}",
+        sa.delta_i_rad,
+        sb.delta_i_rad
+    );
+    assert!(
+        (sa.delta_a_m - sb.delta_a_m).abs() < 1.0,
+        "Δa {} vs {}",
+        sa.delta_a_m,
+        sb.delta_a_m
+    );
+    let dr = (a.final_state.r_m - b.final_state.r_m).norm();
+    assert!(dr < 100.0, "final positions {dr} m apart");
+    // the time series is in the inertial elements whatever the coordinates
+    assert_eq!(a.samples.len(), b.samples.len());
+    assert!(a
+        .samples
+        .iter()
+        .all(|s| s.attitude.is_some_and(|x| x.region.is_some())));
 }

@@ -38,7 +38,7 @@ use crate::check;
 use crate::error::Result;
 use crate::leo::j2::{j2_acceleration, J2_EARTH};
 use crate::leo::{shadow, srp, ExponentialAtmosphere, FlatPlate, FreeMolecular};
-use crate::leo::{MU_EARTH, R_EARTH_M, R_EARTH_PAPER_M};
+use crate::leo::{MU_EARTH, MU_EARTH_PAPER, R_EARTH_M, R_EARTH_PAPER_M};
 use crate::math::Vec3;
 use crate::orbit::frames::relative_velocity;
 use crate::orbit::{OrbitState, Tnh};
@@ -200,6 +200,7 @@ pub struct FlatPlateLeo {
     atmosphere: Arc<dyn AtmosphereModel>,
     shadow: Shadow,
     earth_radius_m: f64,
+    mu_m3_s2: f64,
     omega_rad_s: f64,
     name: String,
 }
@@ -218,7 +219,8 @@ impl std::fmt::Debug for FlatPlateLeo {
 
 impl FlatPlateLeo {
     /// The plate pointed by `law`, with the paper's setting: [`CircularSun::paper`],
-    /// [`ExponentialAtmosphere`], no shadow, no co-rotation, R = [`R_EARTH_PAPER_M`].
+    /// [`ExponentialAtmosphere`], no shadow, no co-rotation, R = [`R_EARTH_PAPER_M`],
+    /// μ = [`MU_EARTH_PAPER`] (the μ the law's context carries).
     ///
     /// # Errors
     /// [`crate::SailError::InvalidArgument`] naming `a0`, `area_to_mass` or a gas parameter of
@@ -233,6 +235,7 @@ impl FlatPlateLeo {
             atmosphere: Arc::new(ExponentialAtmosphere),
             shadow: Shadow::Off,
             earth_radius_m: R_EARTH_PAPER_M,
+            mu_m3_s2: MU_EARTH_PAPER,
             omega_rad_s: 0.0,
             name,
         })
@@ -296,6 +299,22 @@ impl FlatPlateLeo {
         Ok(self)
     }
 
+    /// The same model with another gravitational parameter (m³/s²) in the law's context
+    /// ([`LeoContext::mu_m3_s2`]): the μ of the osculating orbit the law steers by. A
+    /// [`super::LeoMission`] sets its own.
+    ///
+    /// # Errors
+    /// [`crate::SailError::InvalidArgument`] naming `mu_m3_s2` (see [`check::mu`]).
+    pub fn with_mu(mut self, mu_m3_s2: f64) -> Result<Self> {
+        self.mu_m3_s2 = check::mu(mu_m3_s2)?;
+        Ok(self)
+    }
+
+    /// The gravitational parameter of the law's context, m³/s².
+    pub fn mu_m3_s2(&self) -> f64 {
+        self.mu_m3_s2
+    }
+
     /// The plate.
     pub fn plate(&self) -> &FlatPlate {
         &self.plate
@@ -341,6 +360,7 @@ impl FlatPlateLeo {
                 density_kg_m3: density,
                 relative_speed_m_s: v_rel.norm(),
                 sunlit_fraction: sunlit,
+                mu_m3_s2: self.mu_m3_s2,
             },
             frame,
             v_rel,

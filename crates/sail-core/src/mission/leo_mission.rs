@@ -111,6 +111,20 @@ pub enum Switches {
     Ignore,
 }
 
+/// The coordinates the full run integrates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FullCoordinates {
+    /// The ECI position and velocity under gravity and the plate: the integrator's error is
+    /// relative to |r| and |v|, i.e. to the Keplerian motion, ~10⁴ times the plate's
+    /// acceleration in LEO.
+    Cartesian,
+    /// The modified equinoctial elements (p, f, g, h, k, L) under the perturbation alone
+    /// (the Gauss equations of [`crate::orbit::gauss::equinoctial_rates`]): the error is
+    /// relative to the elements, which only the perturbation changes; L restarts in
+    /// (−π, π] at each segment. Singular only for a retrograde equatorial orbit.
+    Equinoctial,
+}
+
 /// Full Cartesian run or orbit-averaged run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Propagation {
@@ -156,6 +170,8 @@ pub struct LeoMission {
     pub attitude: AttitudeMode,
     /// The switches in the full run.
     pub switches: Switches,
+    /// The coordinates of the full run.
+    pub coordinates: FullCoordinates,
     /// Relative tolerance of the integrator (absolute: this times the initial |r| and |v| in
     /// the full run, times p and 1 for the averaged elements).
     pub rtol: f64,
@@ -183,6 +199,7 @@ impl std::fmt::Debug for LeoMission {
             .field("duration_s", &self.duration_s)
             .field("propagation", &self.propagation)
             .field("attitude", &self.attitude)
+            .field("coordinates", &self.coordinates)
             .finish_non_exhaustive()
     }
 }
@@ -233,6 +250,7 @@ impl LeoMission {
             propagation: Propagation::Full,
             attitude: AttitudeMode::Recomputed,
             switches: Switches::Locate,
+            coordinates: FullCoordinates::Cartesian,
             rtol: 1e-10,
             max_steps: 100_000_000,
             progress_step_s: DAY_S,
@@ -350,7 +368,8 @@ impl LeoMission {
     }
 
     /// The plate force model under `law` with this mission's Sun, atmosphere, shadow,
-    /// co-rotation and Earth radius. Below the surface the atmosphere is asked for the density
+    /// co-rotation, Earth radius and μ (so the law steers by the osculating orbit about the
+    /// mission's μ, [`crate::steering::LeoContext::mu_m3_s2`]). Below the surface the atmosphere is asked for the density
     /// at the surface: only trial stages of the step that crosses the floor go there, and the
     /// run ends at the floor (impact) before any accepted state does.
     ///
@@ -367,7 +386,8 @@ impl LeoMission {
             .with_atmosphere(atmosphere)
             .with_shadow(self.shadow)
             .with_corotation(self.corotation_rad_s)?
-            .with_earth_radius(self.earth_radius_m)
+            .with_earth_radius(self.earth_radius_m)?
+            .with_mu(self.mu_m3_s2)
     }
 
     /// J2 of this mission's Earth, when on.

@@ -1,5 +1,8 @@
 //! The full LEO run: the ECI Cartesian state under two-body gravity, the plate of
-//! [`FlatPlateLeo`] pointed by the mission's law and optionally J2, integrated with DOP853.
+//! [`FlatPlateLeo`] pointed by the mission's law and optionally J2, integrated with DOP853 —
+//! in the Cartesian state itself or, with [`FullCoordinates::Equinoctial`], in the modified
+//! equinoctial elements under the perturbation alone (the state between segments, the events'
+//! functions and the samples stay Cartesian: each is converted from the elements).
 //!
 //! The run is a sequence of integrations ("segments"), each with an adaptive step:
 //! - With [`AttitudeMode::Recomputed`] and [`Switches::Locate`], every zero of the law's
@@ -23,15 +26,18 @@
 //! The impact (|r| − R_E falling to the floor altitude) is a terminal event in every segment.
 
 use super::leo::FlatPlateLeo;
-use super::leo_mission::{AttitudeMode, LeoAtmosphere, LeoMission, Propagation, Switches};
+use super::leo_mission::{
+    AttitudeMode, FullCoordinates, LeoAtmosphere, LeoMission, Propagation, Switches,
+};
 use super::leo_results::{summarize, Counters, LeoEnd, LeoRun, LeoSample, SampleAttitude};
 use crate::error::Result;
 use crate::leo::atmosphere::VALLADO_TABLE;
 use crate::orbit::frames::angles_from_unit;
-use crate::orbit::{Keplerian, OrbitState};
+use crate::orbit::gauss::equinoctial_rates;
+use crate::orbit::{Equinoctial, Keplerian, OrbitState, Rth};
 use crate::propagation::{
-    integrate, radius_crossing, Crossing, Dynamics, Event, IntegratorOptions, Output,
-    PointMassGravity, Stop,
+    integrate, Crossing, Dynamics, Event, IntegratorOptions, OdeSystem, Output, PointMassGravity,
+    Stop,
 };
 use crate::steering::FixedNormal;
 use std::sync::Arc;
@@ -82,24 +88,36 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
     let s0 = m.initial_state()?;
     let el0 = m.initial_elements()?;
     let (r0, v0) = (s0.r_m.norm(), s0.v_m_s.norm());
-    let atol = [r0, r0, r0, v0, v0, v0].map(|x| x * m.rtol).to_vec();
+    let coords = match m.coordinates {
+        FullCoordinates::Cartesian => Coords::Cartesian,
+        FullCoordinates::Equinoctial => Coords::Equinoctial(m.mu_m3_s2),
+    };
+    let atol = match coords {
+        Coords::Cartesian => [r0, r0, r0, v0, v0, v0].map(|x| x * m.rtol).to_vec(),
+        Coords::Equinoctial(_) => {
+            let p0 = Equinoctial::from_state(&s0, m.mu_m3_s2)?.p_m;
+            [p0, 1.0, 1.0, 1.0, 1.0, 1.0].map(|x| x * m.rtol).to_vec()
+        }
+    };
     let period = std::f64::consts::TAU * (el0.a_m.powi(3) / m.mu_m3_s2).sqrt();
     let mut options = IntegratorOptions::new(m.rtol, 0.0)
         .with_atol(atol)
         .with_max_step(period / 6.0);
     let times = m.sample_times();
 
-    let impact = || {
-        let mut impact = radius_crossing("impact", m.earth_radius_m + m.floor_altitude_m)
+    let impact = |c: Coords| {
+        c.radius_crossing("impact", m.earth_radius_m + m.floor_altitude_m)
             .direction(Crossing::Falling)
-            .terminal();
-        impact.name = "impact".into();
-        impact
+            .terminal()
     };
     let locate = m.attitude == AttitudeMode::Recomputed && m.switches == Switches::Locate;
-    let mut located = vec![impact()];
+    // the events in Cartesian coordinates (for the restart past a switch) and in the
+    // integrated ones (the same list, index for index)
+    let mut located_cartesian = vec![impact(Coords::Cartesian)];
+    let mut located = vec![impact(coords)];
     if locate {
-        located.extend(switch_events(&model, m));
+        located_cartesian.extend(switch_events(&model, m, Coords::Cartesian));
+        located.extend(switch_events(&model, m, coords));
     }
     // A switching function that stays at zero (cos θ on an exactly equatorial orbit, a
     // circular orbit on a table row) would be located again and again a hair apart: after
@@ -107,7 +125,8 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
     // rest of the progress segment steps through the switches (as `Switches::Ignore` does).
     const CHATTER_LIMIT: usize = 3;
     const CHATTER_FRACTION: f64 = 1e-3;
-    let stepped = vec![impact()];
+    let stepped = vec![impact(coords)];
+    let stepped_cartesian = vec![impact(Coords::Cartesian)];
     let mut chatter = 0usize;
     let mut last_switch_t = f64::NEG_INFINITY;
     let mut calm_until = f64::NEG_INFINITY;
@@ -129,10 +148,13 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
         };
         let seg_end = if seg_end > t { seg_end } else { m.duration_s };
         let mut dynamics = Dynamics::new().with(gravity);
+        let mut perturbation = Dynamics::new();
         if let Some(j) = j2 {
             dynamics = dynamics.with(j);
+            perturbation = perturbation.with(j);
         }
         dynamics.push(seg_model.clone());
+        perturbation.push(seg_model.clone());
         let first = next;
         while next < times.len() && times[next] <= seg_end {
             next += 1;
@@ -143,8 +165,28 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
             keep_steps: true,
             keep_dense: false,
         };
-        let events = if t < calm_until { &stepped } else { &located };
-        let sol = integrate(&dynamics, t, &y, seg_end, &options, events, &output)?;
+        let (events, cartesian) = if t < calm_until {
+            (&stepped, &stepped_cartesian)
+        } else {
+            (&located, &located_cartesian)
+        };
+        let sol = match coords {
+            Coords::Cartesian => integrate(&dynamics, t, &y, seg_end, &options, events, &output)?,
+            Coords::Equinoctial(mu) => {
+                let system = EquinoctialSystem {
+                    perturbation: &perturbation,
+                    mu,
+                };
+                let e = Equinoctial::from_state(&OrbitState::from_slice(&y)?, mu)?;
+                let y_el = [e.p_m, e.f, e.g, e.h, e.k, e.l_rad];
+                let mut sol = integrate(&system, t, &y_el, seg_end, &options, events, &output)?;
+                for p in &mut sol.samples {
+                    p.y = coords.cartesian(&p.y)?.to_vec();
+                }
+                sol.y = coords.cartesian(&sol.y)?.to_vec();
+                sol
+            }
+        };
         // the next segment starts with the last whole step of this one
         if let [.., a, b, _] = sol.steps.as_slice() {
             options.initial_step = Some(b.t - a.t);
@@ -184,7 +226,7 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
                     calm_until = (t + m.progress_step_s).min(m.duration_s);
                     chatter = 0;
                 }
-                (t, y) = nudge(&dynamics, &events[k], crossing, t, &y)?;
+                (t, y) = nudge(&dynamics, &cartesian[k], crossing, t, &y)?;
                 while next < times.len() && times[next] <= t {
                     samples.push(sample(&seg_model, m, times[next], &y)?);
                     next += 1;
@@ -225,13 +267,15 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
 
 /// The terminal events of the law's switching functions and, for the exponential table, of
 /// its row altitudes.
-fn switch_events(model: &Arc<FlatPlateLeo>, m: &LeoMission) -> Vec<Event> {
+fn switch_events(model: &Arc<FlatPlateLeo>, m: &LeoMission, coords: Coords) -> Vec<Event> {
     let mut events = Vec::new();
     for k in 0..m.law.switching_count() {
         let model = model.clone();
         events.push(
             Event::new(format!("switch {k}"), move |t, y| {
-                let value = OrbitState::from_slice(y)
+                let value = coords
+                    .cartesian(y)
+                    .and_then(|y| OrbitState::from_slice(&y))
                     .and_then(|s| model.context(t, &s))
                     .and_then(|c| model.law().switching_value(k, &c));
                 value.unwrap_or(f64::NAN)
@@ -242,10 +286,79 @@ fn switch_events(model: &Arc<FlatPlateLeo>, m: &LeoMission) -> Vec<Event> {
     if matches!(m.atmosphere, LeoAtmosphere::Exponential) {
         for row in VALLADO_TABLE.iter().skip(1) {
             let radius = m.earth_radius_m + row.0 * 1e3;
-            events.push(radius_crossing(format!("table row {} km", row.0), radius).terminal());
+            let name = format!("table row {} km", row.0);
+            events.push(coords.radius_crossing(name, radius).terminal());
         }
     }
     events
+}
+
+/// The coordinates of the integration (with μ for the elements).
+#[derive(Debug, Clone, Copy)]
+enum Coords {
+    Cartesian,
+    Equinoctial(f64),
+}
+
+impl Coords {
+    /// The ECI state [r, v] of `y`.
+    fn cartesian(self, y: &[f64]) -> Result<[f64; 6]> {
+        match self {
+            Coords::Cartesian => OrbitState::from_slice(y).map(|s| s.to_array()),
+            Coords::Equinoctial(mu) => {
+                let [p_m, f, g, h, k, l_rad] = <[f64; 6]>::try_from(y).map_err(|_| {
+                    crate::SailError::invalid("y", "six equinoctial elements", y.len())
+                })?;
+                let e = Equinoctial {
+                    p_m,
+                    f,
+                    g,
+                    h,
+                    k,
+                    l_rad,
+                };
+                Ok(e.to_state(mu)?.to_array())
+            }
+        }
+    }
+
+    /// |r| − `radius_m` (non-terminal, both directions).
+    fn radius_crossing(self, name: impl Into<String>, radius_m: f64) -> Event {
+        Event::new(name, move |_, y| match self.cartesian(y) {
+            Ok([x, y, z, ..]) => (x * x + y * y + z * z).sqrt() - radius_m,
+            Err(_) => f64::NAN,
+        })
+    }
+}
+
+/// The modified equinoctial elements [p, f, g, h, k, L] under `perturbation` (everything but
+/// the central term) about `mu`.
+struct EquinoctialSystem<'a> {
+    perturbation: &'a Dynamics,
+    mu: f64,
+}
+
+impl OdeSystem for EquinoctialSystem<'_> {
+    fn dim(&self) -> usize {
+        6
+    }
+
+    fn rhs(&self, t: f64, y: &[f64], dydt: &mut [f64]) -> Result<()> {
+        let e = Equinoctial {
+            p_m: y[0],
+            f: y[1],
+            g: y[2],
+            h: y[3],
+            k: y[4],
+            l_rad: y[5],
+        };
+        let s = e.to_state(self.mu)?;
+        let a = self.perturbation.acceleration(t, &s)?;
+        let a_rth = Rth::from_state(&s)?.vector_from_inertial(&a);
+        let r = equinoctial_rates(&e, self.mu, &a_rth)?;
+        dydt.copy_from_slice(&[r.p, r.f, r.g, r.h, r.k, r.l]);
+        Ok(())
+    }
 }
 
 /// The state a hair after the zero of `event` at (t, y): first-order steps of growing length

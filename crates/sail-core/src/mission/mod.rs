@@ -16,8 +16,8 @@ pub mod sail_force;
 
 pub use averaged::{averaged_rates, run_averaged, AveragedRates, Quadrature};
 pub use leo_mission::{
-    AttitudeMode, InitialOrbit, LeoAtmosphere, LeoMission, Propagation, SunStart, Switches,
-    PAPER_YEAR_S,
+    AttitudeMode, FullCoordinates, InitialOrbit, LeoAtmosphere, LeoMission, Propagation, SunStart,
+    Switches, PAPER_YEAR_S,
 };
 pub use leo_results::{LeoEnd, LeoRun, LeoSample, LeoSummary, SampleAttitude};
 pub use leo_run::{run_full, Progress};

@@ -6,8 +6,9 @@ use super::{LeoContext, PlateSteering};
 use crate::check;
 use crate::error::Result;
 use crate::guidance::attitude::{
-    fast::paper_law_sign, solve_attitude, solve_attitude_warm, solve_paper_law, AttitudeProblem,
-    AttitudeSolution, Conditions, GaussRows, Objective, Rate, RateBound, Workspace,
+    fast::{paper_law_normal, paper_law_seam_switch, paper_law_sign},
+    solve_attitude, solve_attitude_warm, solve_paper_law, AttitudeProblem, AttitudeSolution,
+    Conditions, GaussRows, Objective, Rate, RateBound, SolutionBranch, Workspace,
 };
 use crate::leo::FlatPlate;
 use crate::orbit::{Keplerian, OrbitState};
@@ -30,31 +31,35 @@ thread_local! {
 /// optimum's branch, falling back to a global solve when it is not optimal or is beaten by a
 /// sampled point — faster, but it can stay in a region the optimum has left through a
 /// thin one). When nothing is feasible the NDS is used, as in §V.
+///
+/// The osculating orbit is the one about the context's μ ([`LeoContext::mu_m3_s2`], the force
+/// model's: a [`crate::mission::LeoMission`] sets its own).
+///
+/// Switching functions ([`PlateSteering::switching_value`]): 0 is cos θ sin i cos γ
+/// ([`LeoContext::cos_latitude_switch`]), where the objective row ∝ cos θ ĥ of di/dt changes
+/// sign; for the paper's law, 1 is the best value off the seam minus the NDS's
+/// ([`crate::guidance::attitude::fast::paper_law_seam_switch`]), where the optimum jumps
+/// between the NDS and the full or SRP-dominated branch. The regions are those of
+/// [`SolutionBranch`]: `"no_drag"`, `"full"`, `"srp_dominated"`.
 #[derive(Debug)]
 pub struct ConstrainedAttitude {
     plate: FlatPlate,
     objective: Objective,
     bounds: Vec<RateBound>,
-    mu: f64,
+    paper_form: bool,
     local: bool,
     previous: Mutex<Option<Vec3>>,
 }
 
 impl ConstrainedAttitude {
-    /// The law for `plate` maximizing `objective` under `bounds` about a body of parameter
-    /// `mu` (m³/s²).
+    /// The law for `plate` maximizing `objective` under `bounds` (about the body of the
+    /// context's μ).
     ///
     /// # Errors
-    /// [`crate::SailError::InvalidArgument`] naming a plate parameter, `mu_m3_s2`, or
-    /// `bounds` (NaN, lower > upper).
-    pub fn new(
-        plate: FlatPlate,
-        objective: Objective,
-        bounds: Vec<RateBound>,
-        mu: f64,
-    ) -> Result<Self> {
+    /// [`crate::SailError::InvalidArgument`] naming a plate parameter or `bounds` (NaN,
+    /// lower > upper).
+    pub fn new(plate: FlatPlate, objective: Objective, bounds: Vec<RateBound>) -> Result<Self> {
         let plate = FlatPlate::new(plate.a0, plate.area_to_mass, plate.gas)?;
-        check::mu(mu)?;
         for b in &bounds {
             if b.lower.is_nan() || b.upper.is_nan() || b.lower > b.upper {
                 return Err(crate::SailError::invalid(
@@ -64,11 +69,13 @@ impl ConstrainedAttitude {
                 ));
             }
         }
+        let paper_form = objective == Objective::maximize(Rate::Inclination)
+            && bounds == [RateBound::non_decreasing(Rate::SemiMajorAxis)];
         Ok(ConstrainedAttitude {
             plate,
             objective,
             bounds,
-            mu,
+            paper_form,
             local: false,
             previous: Mutex::new(None),
         })
@@ -82,7 +89,7 @@ impl ConstrainedAttitude {
         }
     }
 
-    /// The paper's law for `plate` about the Earth ([`crate::leo::MU_EARTH`]).
+    /// The paper's law for `plate`: maximize di/dt subject to da/dt ≥ 0.
     ///
     /// # Errors
     /// As [`ConstrainedAttitude::new`].
@@ -91,7 +98,6 @@ impl ConstrainedAttitude {
             plate,
             Objective::maximize(Rate::Inclination),
             vec![RateBound::non_decreasing(Rate::SemiMajorAxis)],
-            crate::leo::MU_EARTH,
         )
     }
 
@@ -99,12 +105,13 @@ impl ConstrainedAttitude {
     /// the SRP scaled by the visible fraction of the Sun.
     ///
     /// # Errors
-    /// [`crate::SailError::InvalidArgument`] naming `r, v` (no orbit), `e` (not an ellipse),
-    /// `sun_tnh`, `density`, `speed`, `sunlit_fraction` (outside [0, 1]) or a rate undefined
-    /// on this orbit.
+    /// [`crate::SailError::InvalidArgument`] naming `mu_m3_s2`, `r, v` (no orbit), `e` (not
+    /// an ellipse), `sun_tnh`, `density`, `speed`, `sunlit_fraction` (outside [0, 1]) or a
+    /// rate undefined on this orbit.
     pub fn problem_at(&self, ctx: &LeoContext) -> Result<AttitudeProblem> {
-        let el = Keplerian::from_state(&OrbitState::new(ctx.r_m, ctx.v_m_s), self.mu)?;
-        let rows = GaussRows::from_elements(&el, self.mu)?;
+        let mu = check::mu(ctx.mu_m3_s2)?;
+        let el = Keplerian::from_state(&OrbitState::new(ctx.r_m, ctx.v_m_s), mu)?;
+        let rows = GaussRows::from_elements(&el, mu)?;
         let lit = check::in_range("sunlit_fraction", ctx.sunlit_fraction, 0.0, 1.0)?;
         let plate = FlatPlate {
             a0: self.plate.a0 * lit,
@@ -145,10 +152,51 @@ impl PlateSteering for ConstrainedAttitude {
     /// # Errors
     /// As [`ConstrainedAttitude::problem_at`].
     fn normal_tnh(&self, ctx: &LeoContext) -> Result<Vec3> {
+        if self.paper_form {
+            let p = self.problem_at(ctx)?;
+            if let Some(n) = paper_law_normal(&p)? {
+                return Ok(n);
+            }
+        }
         Ok(self.solve_at(ctx)?.normal_tnh)
     }
 
     fn name(&self) -> &str {
         "constrained_attitude"
+    }
+
+    /// 2 for the paper's law (cos θ and the seam), 1 otherwise (cos θ).
+    fn switching_count(&self) -> usize {
+        if self.paper_form {
+            2
+        } else {
+            1
+        }
+    }
+
+    /// Switching function `index` (see the type's docs); index ≥ the count gives 0.
+    ///
+    /// # Errors
+    /// As [`ConstrainedAttitude::problem_at`] for index 1.
+    fn switching_value(&self, index: usize, ctx: &LeoContext) -> Result<f64> {
+        match index {
+            0 => Ok(ctx.cos_latitude_switch()),
+            1 if self.paper_form => {
+                Ok(paper_law_seam_switch(&self.problem_at(ctx)?)?.unwrap_or(-1.0))
+            }
+            _ => Ok(0.0),
+        }
+    }
+
+    /// The region of the solution: `"no_drag"`, `"full"` or `"srp_dominated"`.
+    ///
+    /// # Errors
+    /// As [`ConstrainedAttitude::solve_at`].
+    fn region(&self, ctx: &LeoContext) -> Result<Option<&'static str>> {
+        Ok(Some(match self.solve_at(ctx)?.branch {
+            SolutionBranch::NoDrag => "no_drag",
+            SolutionBranch::Full => "full",
+            SolutionBranch::SrpDominated => "srp_dominated",
+        }))
     }
 }

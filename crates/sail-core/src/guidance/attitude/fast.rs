@@ -29,6 +29,10 @@ use crate::Vec3;
 /// Samples of the boundary scan over c ∈ (−1, 0).
 const SCAN: usize = 96;
 
+/// Width in c at which the golden-section search of the boundary stops (a parabolic step
+/// follows).
+const GOLDEN_WIDTH: f64 = 1e-6;
+
 /// Largest departure of the objective row from ±ĥ, and of the bound's row from t̂, taken as
 /// the paper's law (rounding in the Gauss rows of an osculating orbit).
 pub const ROW_TOLERANCE: f64 = 1e-12;
@@ -95,7 +99,7 @@ fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
     let mut x2 = a + g * (b - a);
     let (mut f1, mut f2) = (boundary_value(m, sg, x1), boundary_value(m, sg, x2));
     let mut evals = SCAN + 2;
-    while b - a > 1e-13 {
+    while b - a > GOLDEN_WIDTH {
         if f1 >= f2 {
             b = x2;
             (x2, f2) = (x1, f1);
@@ -109,7 +113,25 @@ fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
         }
         evals += 1;
     }
-    let c = if f1 >= f2 { x1 } else { x2 };
+    let (mut c, f0) = if f1 >= f2 { (x1, f1) } else { (x2, f2) };
+    // one parabolic step through c ± h (the maximum is smooth there): from a bracket of
+    // GOLDEN_WIDTH to ~1e-13 in c, where the golden section alone needs 30 more evaluations
+    let h = GOLDEN_WIDTH;
+    if c - h > -1.0 && c + h < 0.0 {
+        let (fm, fp) = (boundary_value(m, sg, c - h), boundary_value(m, sg, c + h));
+        evals += 2;
+        let curv = fp - 2.0 * f0 + fm;
+        if fm.is_finite() && fp.is_finite() && curv < 0.0 {
+            let step = -0.5 * h * (fp - fm) / curv;
+            if step.abs() <= h {
+                let fc = boundary_value(m, sg, c + step);
+                evals += 1;
+                if fc >= f0 {
+                    c += step;
+                }
+            }
+        }
+    }
     let n = boundary_point(m, sg, c).or_else(|| boundary_point(m, sg, x(best.1)));
     (n.map(|n| n / n.norm()), evals)
 }
@@ -169,6 +191,48 @@ fn interior(m: &Model, sg: f64, start: &Vec3, iters: &mut usize) -> Option<Vec3>
     None
 }
 
+/// The candidates of the paper's law: the NDS and the best point off the seam (boundary or
+/// interior), each with its value S·a_h/scale.
+struct Candidates {
+    nds: (f64, Vec3),
+    back: Option<(f64, Vec3)>,
+    iters: usize,
+}
+
+fn candidates(m: &Model, sg: f64) -> Result<Candidates> {
+    let ext = if sg > 0.0 {
+        Extremum::Max
+    } else {
+        Extremum::Min
+    };
+    let value = |n: &Vec3| sg * m.accel(n).z;
+    let nds = optima::no_drag_solution(&m.sun, ext)?;
+    let mut back: Option<(f64, Vec3)> = None;
+    let mut iters = 1;
+    let (bnd, evals) = best_boundary(m, sg);
+    iters += evals;
+    let srp = optima::srp_only_optimum(&m.sun, ext)?;
+    let mut consider = |n: Vec3| {
+        let v = value(&n);
+        if back.is_none_or(|(b, _)| v > b) {
+            back = Some((v, n));
+        }
+    };
+    if let Some(n) = bnd {
+        consider(n);
+    }
+    for s in std::iter::once(&srp).chain(bnd.as_ref()) {
+        if let Some(n) = interior(m, sg, s, &mut iters) {
+            consider(n);
+        }
+    }
+    Ok(Candidates {
+        nds: (value(&nds), nds),
+        back,
+        iters,
+    })
+}
+
 /// The paper's law solved from its structure (module docs), or `None` when `p` is not the
 /// paper's law ([`paper_law_sign`]).
 ///
@@ -178,35 +242,42 @@ pub fn solve_paper_law(p: &AttitudeProblem) -> Result<Option<AttitudeSolution>> 
     let Some(sg) = paper_law_sign(p) else {
         return Ok(None);
     };
-    let m = Model::of(p);
-    let ext = if sg > 0.0 {
-        Extremum::Max
-    } else {
-        Extremum::Min
+    let c = candidates(&Model::of(p), sg)?;
+    let (n, branch) = match c.back {
+        Some((v, n)) if v > c.nds.0 => (n, Branch::Back),
+        _ => (c.nds.1, Branch::Seam),
     };
-    let value = |n: &Vec3| sg * m.accel(n).z;
-    let nds = optima::no_drag_solution(&m.sun, ext)?;
-    let mut best = (value(&nds), nds, Branch::Seam);
-    let mut iters = 1;
-    let (bnd, evals) = best_boundary(&m, sg);
-    iters += evals;
-    let mut starts = vec![optima::srp_only_optimum(&m.sun, ext)?];
-    if let Some(n) = bnd {
-        let v = value(&n);
-        if v > best.0 {
-            best = (v, n, Branch::Back);
-        }
-        starts.push(n);
-    }
-    for s in &starts {
-        if let Some(n) = interior(&m, sg, s, &mut iters) {
-            let v = value(&n);
-            if v > best.0 {
-                best = (v, n, Branch::Back);
-            }
-        }
-    }
-    let (_, n, branch) = best;
     let kkt = kkt_estimate(p, &n, branch);
-    Ok(Some(finish(p, &n, kkt, iters, false, true)?))
+    Ok(Some(finish(p, &n, kkt, c.iters, false, true)?))
+}
+
+/// The normal of [`solve_paper_law`] alone (without the acceleration, the KKT estimate and
+/// the region it reports), or `None` when `p` is not the paper's law.
+///
+/// # Errors
+/// None for a validated problem.
+pub fn paper_law_normal(p: &AttitudeProblem) -> Result<Option<Vec3>> {
+    let Some(sg) = paper_law_sign(p) else {
+        return Ok(None);
+    };
+    let c = candidates(&Model::of(p), sg)?;
+    Ok(Some(match c.back {
+        Some((v, n)) if v > c.nds.0 => n,
+        _ => c.nds.1,
+    }))
+}
+
+/// The switching function of the paper's law between the seam and the back branch: the best
+/// value S·a_h/scale off the seam minus the NDS's (positive where [`solve_paper_law`] leaves
+/// the seam, where its normal jumps from the NDS); −1 where nothing off the seam is feasible
+/// (no air, or no boundary point), `None` when `p` is not the paper's law.
+///
+/// # Errors
+/// None for a validated problem.
+pub fn paper_law_seam_switch(p: &AttitudeProblem) -> Result<Option<f64>> {
+    let Some(sg) = paper_law_sign(p) else {
+        return Ok(None);
+    };
+    let c = candidates(&Model::of(p), sg)?;
+    Ok(Some(c.back.map_or(-1.0, |(v, _)| v - c.nds.0)))
 }
