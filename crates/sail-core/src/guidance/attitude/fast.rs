@@ -175,9 +175,11 @@ fn interior(m: &Model, sg: f64, start: &Vec3, iters: &mut usize) -> Option<Vec3>
                 p = [0.5 * p[0] / plen, 0.5 * p[1] / plen];
             }
             let t = retract(&n, &b, &p);
-            let v = m.functional(&w, 0.0, -1.0, &t).v;
-            if t.x < 0.0 && a_t(m, &t) > 0.0 && m.sun.dot(&t) >= 0.0 && v >= j.v - 1e-15 * j.v.abs()
-            {
+            // where c < 0 and u ≥ 0 the back branch's w·a_σ is w·a itself: one acceleration
+            // gives the value and a_t (the Hessian of the functional is not needed here)
+            let a = m.accel(&t);
+            let v = sg * a.z;
+            if t.x < 0.0 && a.x > 0.0 && m.sun.dot(&t) >= 0.0 && v >= j.v - 1e-15 * j.v.abs() {
                 n = t;
                 accepted = true;
                 break;
