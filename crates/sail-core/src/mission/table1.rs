@@ -57,17 +57,18 @@ pub const PRINTED_TABLE1: [PrintedCell; 9] = [
     cell(700.0, 0.3, 13.8496, 2526.5, false),
 ];
 
-/// The paper's law ([`ConstrainedAttitude::paper_about`]) for the study's plate of
-/// characteristic acceleration `a0_m_s2` (A/m = a0/(2ηP), η = 0.85) about a body of
-/// parameter `mu_m3_s2`.
+/// The paper's law ([`ConstrainedAttitude::paper`]) for the study's plate of
+/// characteristic acceleration `a0_m_s2` (A/m = a0/(2ηP), η = 0.85). It steers by the
+/// osculating orbit about the μ of the mission that flies it (the study's
+/// [`crate::leo::MU_EARTH_PAPER`] in [`LeoMission::paper`]).
 ///
 /// # Errors
 /// [`crate::SailError::InvalidArgument`] naming `a0` (not finite and > 0, or above the
-/// plate's bound) or `mu_m3_s2`.
-pub fn paper_law(a0_m_s2: f64, mu_m3_s2: f64) -> Result<Arc<dyn PlateSteering>> {
+/// plate's bound).
+pub fn paper_law(a0_m_s2: f64) -> Result<Arc<dyn PlateSteering>> {
     let am = srp::area_to_mass_from_a0(a0_m_s2, ETA_PAPER, crate::P_1AU_N_M2)?;
     let plate = FlatPlate::new(a0_m_s2, am, FreeMolecular::default())?;
-    Ok(Arc::new(ConstrainedAttitude::paper_about(plate, mu_m3_s2)?))
+    Ok(Arc::new(ConstrainedAttitude::paper(plate)?))
 }
 
 /// The variant of the paper's law that §V suggests: maximum di/dt subject to
@@ -77,7 +78,7 @@ pub fn paper_law(a0_m_s2: f64, mu_m3_s2: f64) -> Result<Arc<dyn PlateSteering>> 
 ///
 /// # Errors
 /// As [`paper_law`].
-pub fn paper_law_perigee(a0_m_s2: f64, mu_m3_s2: f64) -> Result<Arc<dyn PlateSteering>> {
+pub fn paper_law_perigee(a0_m_s2: f64) -> Result<Arc<dyn PlateSteering>> {
     let am = srp::area_to_mass_from_a0(a0_m_s2, ETA_PAPER, crate::P_1AU_N_M2)?;
     let plate = FlatPlate::new(a0_m_s2, am, FreeMolecular::default())?;
     Ok(Arc::new(
@@ -85,14 +86,13 @@ pub fn paper_law_perigee(a0_m_s2: f64, mu_m3_s2: f64) -> Result<Arc<dyn PlateSte
             plate,
             Objective::maximize(Rate::Inclination),
             vec![RateBound::non_decreasing(Rate::PerigeeRadius)],
-            mu_m3_s2,
         )?
         .local(),
     ))
 }
 
 /// The nine missions of Table 1, in the order of [`PRINTED_TABLE1`]: the paper's study
-/// ([`LeoMission::paper`]) under its law ([`paper_law`] with the study's μ) for `duration_s`
+/// ([`LeoMission::paper`]) under its law ([`paper_law`]) for `duration_s`
 /// (the paper: [`PAPER_YEAR_S`]).
 ///
 /// # Errors
@@ -102,7 +102,7 @@ pub fn table1_missions(duration_s: f64) -> Result<Vec<LeoMission>> {
         .iter()
         .map(|c| {
             let a0 = c.a0_mm_s2 * 1e-3;
-            let law = paper_law(a0, crate::leo::MU_EARTH_PAPER)?;
+            let law = paper_law(a0)?;
             LeoMission::paper(c.altitude_km * 1e3, a0, duration_s, law)
         })
         .collect()

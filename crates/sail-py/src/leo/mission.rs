@@ -7,7 +7,6 @@ use numpy::ndarray::{Array1, Array2};
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use sail_core::leo as l;
 use sail_core::mission::{
     self as ms, AttitudeMode, LeoAtmosphere, Propagation, Shadow, SunStart, DAY_S,
 };
@@ -26,8 +25,8 @@ fn law(name: &str, a0: f64) -> PyResult<Arc<dyn PlateSteering>> {
     Ok(match name {
         "srp_only" => Arc::new(InclinationOptimum::srp_only(InclinationGoal::Raise)),
         "no_drag" => Arc::new(InclinationOptimum::no_drag(InclinationGoal::Raise)),
-        "paper" => ms::paper_law(a0, l::MU_EARTH_PAPER).py()?,
-        "paper_perigee" => ms::paper_law_perigee(a0, l::MU_EARTH_PAPER).py()?,
+        "paper" => ms::paper_law(a0).py()?,
+        "paper_perigee" => ms::paper_law_perigee(a0).py()?,
         other => return Err(invalid("law", LAWS, format!("{other:?}"))),
     })
 }
