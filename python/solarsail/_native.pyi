@@ -49,6 +49,7 @@ import numpy.typing as npt
 
 from ._results import (
     AttitudeResult,
+    AttitudeBatchResult,
     MissionResult,
     EquinoctialElements,
     EquinoctialRates,
@@ -79,7 +80,8 @@ __all__ = [
     "equinoctial_rates", "aero_force_moment", "paper_sun_direction", "low_precision_sun",
     "julian_date", "shadow_cylindrical", "shadow_conical", "j2_acceleration", "MU_EARTH",
     "MU_EARTH_PAPER", "R_EARTH_M", "R_EARTH_PAPER_M", "OMEGA_EARTH_RAD_S", "ETA_PAPER", "J2_EARTH",
-    "OBLIQUITY_PAPER_RAD", "TROPICAL_YEAR_S", "optimal_attitude", "Mission", "SolarsailError",
+    "OBLIQUITY_PAPER_RAD", "TROPICAL_YEAR_S", "optimal_attitude", "optimal_attitudes",
+    "Mission", "SolarsailError",
     "InvalidInputError",
     "ModelValidityError", "MeshFileError", "NumericalError", "AU_M", "R_SUN_M", "P_1AU_N_M2",
     "__version__",
@@ -422,6 +424,10 @@ def shadow_conical(r: _ArrayLike, sun_position: _ArrayLike, body_radius_m: float
 def j2_acceleration(r: _ArrayLike, mu: float = ..., radius_m: float = ..., j2: float = ...) -> _F: ...
 
 def optimal_attitude(plate: FlatPlate, sun_tnh: _ArrayLike, *, density: float, speed: float, radius: float, cos_theta: float, objective: str = "inclination", constraint: str = "sma_nondecreasing") -> AttitudeResult: ...
+
+# N rows at once (sun_tnh (N, 3); the others numbers or (N,)), in parallel with the GIL
+# released; trajectory=True warm-starts each row from the previous one. At most 2**22 rows.
+def optimal_attitudes(plate: FlatPlate, sun_tnh: _ArrayLike, *, density: _ArrayLike, speed: _ArrayLike, radius: _ArrayLike, cos_theta: _ArrayLike, objective: str = "inclination", constraint: str = "sma_nondecreasing", trajectory: bool = False) -> AttitudeBatchResult: ...
 
 # LEO missions (paper 001 §V); SI units (s, m, rad) in the results.
 class Mission:

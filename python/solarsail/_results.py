@@ -19,6 +19,7 @@ _F = npt.NDArray[np.float64]
 
 __all__ = [
     "AttitudeResult",
+    "AttitudeBatchResult",
     "MissionResult",
     "MaxDotAttitude",
     "StationaryPoint",
@@ -134,6 +135,25 @@ class AttitudeResult(_Result):
     iterations: int
     kkt_residual: float
     max_violation: float
+
+
+class AttitudeBatchResult(_Result):
+    """The constrained plate attitudes of N rows (:func:`optimal_attitudes`): the fields of
+    :class:`AttitudeResult` as numpy arrays, one entry per row — ``normal_tnh`` and ``a_tnh``
+    (N, 3) [m/s²], ``objective``, ``kkt_residual`` and ``max_violation`` (N,) floats,
+    ``status`` and ``branch`` (N,) str, ``fallback`` (N,) bool, ``iterations`` (N,) int."""
+
+    __slots__ = ("normal_tnh", "a_tnh", "objective", "status", "fallback", "branch", "iterations",
+                 "kkt_residual", "max_violation")
+    normal_tnh: _F
+    a_tnh: _F
+    objective: _F
+    status: npt.NDArray[np.str_]
+    fallback: npt.NDArray[np.bool_]
+    branch: npt.NDArray[np.str_]
+    iterations: npt.NDArray[np.int64]
+    kkt_residual: _F
+    max_violation: _F
 
 
 class MissionResult(_Result):

@@ -667,6 +667,16 @@ entry("optimal_attitude", P("plate", PLATES, bad_object), P("sun_tnh", UNIT1, ba
       C("objective", ["inclination", "-inclination", "a", "e", "perigee_radius", "raan"], optional=True, keyword=True),
       C("constraint", ["sma_nondecreasing", "perigee_nondecreasing", "none"], optional=True, keyword=True),
       weight=0.3)
+SUNS = _forms(st.lists(any_dir, min_size=1, max_size=4).map(np.array))
+entry("optimal_attitudes", P("plate", PLATES, bad_object), P("sun_tnh", SUNS, bad_array((2, 3))),
+      P("density", good_real(0, 1e-10), bad_scalar_or_array(), keyword=True),
+      P("speed", good_real(6e3, 8e3), bad_scalar_or_array(), keyword=True),
+      P("radius", good_real(6.7e6, 7.4e6), bad_scalar_or_array(), keyword=True),
+      P("cos_theta", good_real(-1, 1), bad_scalar_or_array(), keyword=True),
+      C("objective", ["inclination", "-inclination", "a", "e", "perigee_radius", "raan"], optional=True, keyword=True),
+      C("constraint", ["sma_nondecreasing", "perigee_nondecreasing", "none"], optional=True, keyword=True),
+      P("trajectory", st.booleans(), bad_bool, optional=True, keyword=True),
+      weight=0.3)
 MISSION_P = [R("altitude_m", 3e5, 9e5, optional=True), R("a0", 5e-5, 5e-4, optional=True), R("days", 0.01, 0.1, optional=True),
              C("law", ["paper", "srp_only", "no_drag"], optional=True),
              C("mode", ["full", "averaged"], optional=True, keyword=True),

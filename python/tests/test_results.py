@@ -43,6 +43,8 @@ def make_results(optics):
         (ss.MissionResult, ss.Mission.leo_inclination(700e3, 2e-4, 0.05).run()),
         (ss.AttitudeResult, ss.optimal_attitude(ss.FlatPlate(2e-4, 25.8), [-0.6, 0.5, 0.62449979983984], density=1e-13,
                                                 speed=7.5e3, radius=7.07e6, cos_theta=0.5)),
+        (ss.AttitudeBatchResult, ss.optimal_attitudes(ss.FlatPlate(2e-4, 25.8), [[-0.6, 0.5, 0.62449979983984]] * 2,
+                                                      density=1e-13, speed=7.5e3, radius=7.07e6, cos_theta=[0.5, -0.5])),
     ]
 
 

@@ -1,13 +1,42 @@
-//! The constrained flat-plate attitude of paper 001 §III-C: `optimal_attitude` and its result.
-//! Conversions only; the solver is `sail_core::guidance::attitude`.
+//! The constrained flat-plate attitude of paper 001 §III-C: `optimal_attitude`,
+//! `optimal_attitudes` (batched) and their results. Conversions only; the solver is
+//! `sail_core::guidance::attitude`.
 
 use super::plate::FlatPlate;
-use crate::convert::{vec_out, vector};
+use crate::batch::{self, Broadcast};
+use crate::convert::{array_out, vec_out, vector};
 use crate::errors::{invalid, IntoPy};
+use numpy::IntoPyArray;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyList};
 use sail_core::guidance::attitude as att;
 use sail_core::leo as l;
+
+fn status_name(s: att::SolveStatus) -> &'static str {
+    match s {
+        att::SolveStatus::Optimal => "optimal",
+        att::SolveStatus::Stalled => "stalled",
+        att::SolveStatus::Infeasible => "infeasible",
+    }
+}
+
+fn branch_name(b: att::SolutionBranch) -> &'static str {
+    match b {
+        att::SolutionBranch::NoDrag => "nds",
+        att::SolutionBranch::Full => "full",
+        att::SolutionBranch::SrpDominated => "srp_dominated",
+    }
+}
+
+/// The core plate of a Python `FlatPlate`.
+fn core_plate(plate: &Bound<'_, PyAny>) -> PyResult<l::FlatPlate> {
+    if plate.cast::<FlatPlate>().is_err() {
+        return Err(invalid("plate", "a FlatPlate", "another type"));
+    }
+    let get = |name: &str| -> PyResult<f64> { plate.getattr(name)?.extract::<f64>() };
+    let gas = l::FreeMolecular::new(get("sigma_n")?, get("sigma_t")?, get("vb_over_v")?).py()?;
+    l::FlatPlate::new(get("a0")?, get("area_to_mass")?, gas).py()
+}
 
 /// The record `AttitudeResult` (`solarsail._results`) of a solution.
 fn result<'py>(py: Python<'py>, sol: &att::AttitudeSolution) -> PyResult<Bound<'py, PyAny>> {
@@ -15,23 +44,9 @@ fn result<'py>(py: Python<'py>, sol: &att::AttitudeSolution) -> PyResult<Bound<'
     d.set_item("normal_tnh", vec_out(py, &sol.normal_tnh))?;
     d.set_item("a_tnh", vec_out(py, &sol.a_tnh))?;
     d.set_item("objective", sol.objective)?;
-    d.set_item(
-        "status",
-        match sol.status {
-            att::SolveStatus::Optimal => "optimal",
-            att::SolveStatus::Stalled => "stalled",
-            att::SolveStatus::Infeasible => "infeasible",
-        },
-    )?;
+    d.set_item("status", status_name(sol.status))?;
     d.set_item("fallback", sol.fallback)?;
-    d.set_item(
-        "branch",
-        match sol.branch {
-            att::SolutionBranch::NoDrag => "nds",
-            att::SolutionBranch::Full => "full",
-            att::SolutionBranch::SrpDominated => "srp_dominated",
-        },
-    )?;
+    d.set_item("branch", branch_name(sol.branch))?;
     d.set_item("iterations", sol.iterations)?;
     d.set_item("kkt_residual", sol.kkt_residual)?;
     d.set_item("max_violation", sol.max_violation)?;
@@ -57,12 +72,7 @@ pub(super) fn optimal_attitude<'py>(
     objective: &str,
     constraint: &str,
 ) -> PyResult<Bound<'py, PyAny>> {
-    if plate.cast::<FlatPlate>().is_err() {
-        return Err(invalid("plate", "a FlatPlate", "another type"));
-    }
-    let get = |name: &str| -> PyResult<f64> { plate.getattr(name)?.extract::<f64>() };
-    let gas = l::FreeMolecular::new(get("sigma_n")?, get("sigma_t")?, get("vb_over_v")?).py()?;
-    let p = l::FlatPlate::new(get("a0")?, get("area_to_mass")?, gas).py()?;
+    let p = core_plate(plate)?;
     let sun = vector(sun_tnh, "sun_tnh")?;
     let obj = att::Objective::from_name(objective).py()?;
     let bounds = att::RateBound::set_from_name(constraint).py()?;
@@ -74,10 +84,131 @@ pub(super) fn optimal_attitude<'py>(
     };
     let problem = att::AttitudeProblem::new(&p, &cond, &rows, &obj, &bounds).py()?;
     let sol = py
-        .detach(|| match att::solve_paper_law(&problem)? {
-            Some(s) => Ok(s),
-            None => att::solve_attitude(&problem, None, &mut att::Workspace::new()),
-        })
+        .detach(|| att::solve_cold(&problem, &mut att::Workspace::new()))
         .py()?;
     result(py, &sol)
+}
+
+/// An (N,) numpy array of str from `names`.
+fn strings<'py>(py: Python<'py>, names: Vec<&'static str>) -> PyResult<Bound<'py, PyAny>> {
+    let list = PyList::new(py, names)?;
+    py.import("numpy")?.getattr("array")?.call1((list, "U13"))
+}
+
+/// The record `AttitudeBatchResult` (`solarsail._results`) of the rows `sols`.
+fn batch_result<'py>(
+    py: Python<'py>,
+    sols: &[att::AttitudeSolution],
+) -> PyResult<Bound<'py, PyAny>> {
+    let n = sols.len();
+    let vecs = |f: fn(&att::AttitudeSolution) -> sail_core::Vec3| {
+        let data = sols.iter().flat_map(|s| {
+            let v = f(s);
+            [v.x, v.y, v.z]
+        });
+        array_out(py, &[n, 3], data.collect())
+    };
+    let nums = |f: fn(&att::AttitudeSolution) -> f64| {
+        sols.iter().map(f).collect::<Vec<f64>>().into_pyarray(py)
+    };
+    let d = PyDict::new(py);
+    d.set_item("normal_tnh", vecs(|s| s.normal_tnh)?)?;
+    d.set_item("a_tnh", vecs(|s| s.a_tnh)?)?;
+    d.set_item("objective", nums(|s| s.objective))?;
+    d.set_item(
+        "status",
+        strings(py, sols.iter().map(|s| status_name(s.status)).collect())?,
+    )?;
+    d.set_item(
+        "fallback",
+        sols.iter()
+            .map(|s| s.fallback)
+            .collect::<Vec<bool>>()
+            .into_pyarray(py),
+    )?;
+    d.set_item(
+        "branch",
+        strings(py, sols.iter().map(|s| branch_name(s.branch)).collect())?,
+    )?;
+    d.set_item(
+        "iterations",
+        sols.iter()
+            .map(|s| s.iterations as i64)
+            .collect::<Vec<i64>>()
+            .into_pyarray(py),
+    )?;
+    d.set_item("kkt_residual", nums(|s| s.kkt_residual))?;
+    d.set_item("max_violation", nums(|s| s.max_violation))?;
+    crate::results::record(py, "AttitudeBatchResult", &d)
+}
+
+/// `optimal_attitude` for N rows at once: `sun_tnh` of shape (N, 3), `density`, `speed`,
+/// `radius` and `cos_theta` numbers or arrays of length N. Solved on rayon's pool with the
+/// GIL released; rows independent (each as `optimal_attitude` solves it), or with
+/// `trajectory=True` consecutive instants, each warm-started from the previous row (one
+/// contiguous chunk per thread). At most 2^22 rows.
+#[pyfunction]
+#[pyo3(signature = (plate, sun_tnh, *, density, speed, radius, cos_theta, objective = "inclination", constraint = "sma_nondecreasing", trajectory = false))]
+#[allow(clippy::too_many_arguments)]
+pub(super) fn optimal_attitudes<'py>(
+    py: Python<'py>,
+    plate: &Bound<'py, PyAny>,
+    sun_tnh: &Bound<'py, PyAny>,
+    density: &Bound<'py, PyAny>,
+    speed: &Bound<'py, PyAny>,
+    radius: &Bound<'py, PyAny>,
+    cos_theta: &Bound<'py, PyAny>,
+    objective: &str,
+    constraint: &str,
+    trajectory: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    let p = core_plate(plate)?;
+    let s = batch::vectors(sun_tnh, "sun_tnh")?;
+    if Broadcast::len(&s).is_none() {
+        return Err(invalid("sun_tnh", "an array of shape (N, 3)", "shape (3,)"));
+    }
+    let rho = batch::scalars(density, "density")?;
+    let v = batch::scalars(speed, "speed")?;
+    let r = batch::scalars(radius, "radius")?;
+    let c = batch::scalars(cos_theta, "cos_theta")?;
+    batch::rows(&[&s, &rho, &v, &r, &c])?;
+    let n = Broadcast::len(&s).unwrap_or(1);
+    if n > att::batch::MAX_ROWS {
+        return Err(invalid(
+            "sun_tnh",
+            &format!("at most {} rows", att::batch::MAX_ROWS),
+            format!("{n} rows"),
+        ));
+    }
+    // a number given for every row is checked once, under its own name
+    use sail_core::check;
+    if rho.len().is_none() {
+        check::density("density", rho.at(0)).py()?;
+    }
+    if v.len().is_none() {
+        check::speed("speed", v.at(0)).py()?;
+    }
+    if r.len().is_none() {
+        check::distance("radius", r.at(0)).py()?;
+    }
+    if c.len().is_none() {
+        check::in_range("cos_theta", c.at(0), -1.0, 1.0).py()?;
+    }
+    let obj = att::Objective::from_name(objective).py()?;
+    let bounds = att::RateBound::set_from_name(constraint).py()?;
+    let b = att::AttitudeBatch::new(p, obj, bounds, l::MU_EARTH).py()?;
+    let mode = if trajectory {
+        att::BatchMode::Trajectory
+    } else {
+        att::BatchMode::Independent
+    };
+    let row = |i: usize| att::CircularRow {
+        sun_tnh: s.at(i),
+        density: rho.at(i),
+        speed: v.at(i),
+        radius_m: r.at(i),
+        cos_theta: c.at(i),
+    };
+    let sols = py.detach(|| b.solve(n, row, mode)).py()?;
+    batch_result(py, &sols)
 }

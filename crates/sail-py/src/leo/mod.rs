@@ -88,6 +88,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("OBLIQUITY_PAPER_RAD", l::sun::OBLIQUITY_PAPER_RAD)?;
     m.add("TROPICAL_YEAR_S", l::sun::TROPICAL_YEAR_S)?;
     m.add_function(wrap_pyfunction!(attitude::optimal_attitude, m)?)?;
+    m.add_function(wrap_pyfunction!(attitude::optimal_attitudes, m)?)?;
     mission::register(m)?;
     Ok(())
 }

@@ -30,7 +30,9 @@
 //! | `sqp` | the trust-region SQP method on one branch, and its [`Workspace`] |
 //! | `solve` | the global driver, [`AttitudeSolution`], statuses and regions |
 //! | `fast` | the paper's law from the structure of the plate's acceleration (closed forms and 1-D searches) |
+//! | `batch` | many rows at once on rayon's pool, independent or along a trajectory ([`AttitudeBatch`]) |
 
+pub mod batch;
 pub mod fast;
 mod model;
 pub mod problem;
@@ -38,9 +40,11 @@ mod qp;
 pub mod solve;
 pub mod sqp;
 
+pub use batch::{solve_cold, AttitudeBatch, BatchMode, CircularRow};
 pub use fast::solve_paper_law;
 pub use problem::{AttitudeProblem, Conditions, GaussRows, Objective, Rate, RateBound};
 pub use solve::{
-    solve_attitude, solve_attitude_warm, AttitudeSolution, SolutionBranch, SolveStatus,
+    solve_attitude, solve_attitude_tracking, solve_attitude_warm, AttitudeSolution, SolutionBranch,
+    SolveStatus,
 };
 pub use sqp::Workspace;

@@ -347,6 +347,44 @@ pub fn solve_attitude_warm(
     Ok(cold)
 }
 
+/// A solve along a trajectory (the batched trajectory mode): the SQP method on both sides of
+/// the seam t̂·N̂ = 0 from `previous` and its mirror image t̂·N̂ → −t̂·N̂ (each at least 1e-3 off
+/// the seam) and from the analytic candidates, and on the seam as in [`solve_attitude`]
+/// — the cold solve without its screened lattice starts; that cold solve, seeded with
+/// `previous`, when the best does not end [`SolveStatus::Optimal`] or a feasible analytic
+/// candidate or lattice point (evaluated) beats it. Unlike [`solve_attitude_warm`] it
+/// follows an optimum that jumps across the seam or to another region between rows (on a
+/// 700 km revolution in 24 rows under d(a(1 − e))/dt ≥ 0 the optimum of the second row lies
+/// on the other side of the seam, 16 % above the warm solve's).
+///
+/// # Errors
+/// As [`solve_attitude`].
+pub fn solve_attitude_tracking(
+    p: &AttitudeProblem,
+    previous: &Vec3,
+    ws: &mut Workspace,
+) -> Result<AttitudeSolution> {
+    let prev = crate::check::unit("previous", previous)?;
+    let s = p.conditions.sun_tnh;
+    let prev = sun_side(prev, &s);
+    let off = prev.x.abs().max(1e-3);
+    let mut seeds: Vec<Vec3> = Vec::with_capacity(16);
+    for side in [off, -off] {
+        let m = Vec3::new(side, prev.y, prev.z);
+        seeds.push(m / m.norm());
+    }
+    analytic_seeds(p, &mut seeds)?;
+    let mut iterations = 0;
+    let best = multistart(p, &seeds, ws, &mut iterations)?;
+    let sol = conclude(p, best, iterations)?;
+    if sol.status == SolveStatus::Optimal && !beaten(p, &sol.normal_tnh)? {
+        return Ok(sol);
+    }
+    let mut cold = solve_attitude(p, Some(&prev), ws)?;
+    cold.iterations += iterations;
+    Ok(cold)
+}
+
 /// Whether a feasible analytic candidate or lattice point has a larger objective than `n`.
 fn beaten(p: &AttitudeProblem, n: &Vec3) -> Result<bool> {
     let model = Model::of(p);
