@@ -33,6 +33,7 @@
 //! | NRLMSISE-00 indices | ap in [0, 250], F10.7 (daily and 81-day) in [60, 350] sfu and within 200 sfu of each other, altitude [0, 3000 km] | [`crate::leo::msis`] |
 //! | dates | Gregorian 1583–9999, days that exist | [`crate::leo::sun::julian_date`] |
 //! | J2 position | outside the body's reference sphere | [`crate::leo::j2::j2_acceleration`] |
+//! | rows of a batched attitude solve | ≤ 2²² | [`crate::guidance::attitude::batch::MAX_ROWS`] |
 //! | heliocentric step budget | 10⁶ attempts by default | [`crate::mission::HeliocentricConfig`] |
 
 use crate::error::{Result, SailError};
