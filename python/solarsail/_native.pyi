@@ -426,7 +426,8 @@ def j2_acceleration(r: _ArrayLike, mu: float = ..., radius_m: float = ..., j2: f
 def optimal_attitude(plate: FlatPlate, sun_tnh: _ArrayLike, *, density: float, speed: float, radius: float, cos_theta: float, objective: str = "inclination", constraint: str = "sma_nondecreasing") -> AttitudeResult: ...
 
 # N rows at once (sun_tnh (N, 3); the others numbers or (N,)), in parallel with the GIL
-# released; trajectory=True warm-starts each row from the previous one. At most 2**22 rows.
+# released; trajectory=True starts each row from the previous one (other objectives than the
+# paper's law, whose fast path needs no start). At most 2**22 rows.
 def optimal_attitudes(plate: FlatPlate, sun_tnh: _ArrayLike, *, density: _ArrayLike, speed: _ArrayLike, radius: _ArrayLike, cos_theta: _ArrayLike, objective: str = "inclination", constraint: str = "sma_nondecreasing", trajectory: bool = False) -> AttitudeBatchResult: ...
 
 # LEO missions (paper 001 §V); SI units (s, m, rad) in the results.

@@ -145,8 +145,9 @@ fn batch_result<'py>(
 /// `optimal_attitude` for N rows at once: `sun_tnh` of shape (N, 3), `density`, `speed`,
 /// `radius` and `cos_theta` numbers or arrays of length N. Solved on rayon's pool with the
 /// GIL released; rows independent (each as `optimal_attitude` solves it), or with
-/// `trajectory=True` consecutive instants, each warm-started from the previous row (one
-/// contiguous chunk per thread). At most 2^22 rows.
+/// `trajectory=True` consecutive instants, each started from the previous row (one
+/// contiguous chunk per thread; the paper's law keeps its fast path, which needs no start).
+/// At most 2^22 rows.
 #[pyfunction]
 #[pyo3(signature = (plate, sun_tnh, *, density, speed, radius, cos_theta, objective = "inclination", constraint = "sma_nondecreasing", trajectory = false))]
 #[allow(clippy::too_many_arguments)]

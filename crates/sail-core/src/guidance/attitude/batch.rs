@@ -10,8 +10,12 @@
 //!   from the previous row's normal ([`solve_attitude_tracking`]: local solves on both sides
 //!   of the seam and on it, a global solve when the best is not optimal or is beaten by a
 //!   sampled point). The paper's law keeps its fast path (it needs no start and is faster
-//!   than any warm solve). A local method: it can stay with an optimum that a far better one
-//!   has overtaken through a region thinner than the sampled points resolve.
+//!   than any warm solve). Its starts include the analytic candidates, as the cold solve's
+//!   do, so it saves less than a warm solve would: on one 700 km revolution in 360 rows,
+//!   maximizing −de/dt under d(a(1 − e))/dt ≥ 0, 182 subproblems a row against 228 cold
+//!   (32 against 41 ms a row, two threads on a loaded machine), the same optima to 2.8e-13
+//!   relative. Without the lattice starts it can miss an optimum that appears between rows
+//!   in a region thinner than the evaluated lattice resolves.
 //!
 //! Every row is validated before any is solved; the error reported is the first failing
 //! row's, its argument named `name[i]`.
