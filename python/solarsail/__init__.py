@@ -23,11 +23,12 @@ import numpy as np
 from . import _native, _results
 from ._native import *  # noqa: F401,F403  (the names in _native.__all__, __version__ too)
 from ._results import *  # noqa: F401,F403  (the result classes)
+from ._sweep import sweep as sweep
 from .parametric import parametric_tensors as parametric_tensors
 
 # The exported names: the native module's (pyo3 lists every class, function and constant the
 # binding registers in `_native.__all__`), the result classes and the pure-Python helpers.
-__all__ = ["parametric_tensors", "sun_direction"]
+__all__ = ["parametric_tensors", "sun_direction", "sweep"]
 __all__ += _native.__all__
 __all__ += _results.__all__
 

@@ -446,3 +446,7 @@ class Mission:
     @staticmethod
     def _from_state(state: str | bytes) -> Mission: ...
 
+# the in-process path of solarsail.sweep: the runs in order, on rayon's pool with the GIL
+# released; progress(done, total) after each (private: used by solarsail._sweep)
+def _run_missions(missions: list[Mission], progress: Callable[[int, int], object] | None = None) -> list[MissionResult]: ...
+

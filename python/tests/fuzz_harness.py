@@ -201,6 +201,30 @@ FILES: dict = {
 }
 
 
+# TOML mission files (Mission.from_toml, load_mission)
+FILES.update({
+    "toml_valid": b'[orbit]\naltitude_m = 650e3\n[sail]\na0 = 2e-4\n[law]\nname = "srp_only"\n[run]\ndays = 0.02\n',
+    "toml_full": (b'schema_version = 1\n[orbit]\naltitude_m = 700e3\n[sail]\na0 = 3e-4\n[law]\nname = "paper"\n'
+                  b'attitude = "held"\nhold_s = 120\n[environment]\nshadow = "conical"\nj2 = true\natmosphere = "none"\n'
+                  b'[run]\ndays = 0.5\nmode = "averaged"\nsample_days = 0.1\nfloor_altitude_m = 1e5\nrtol = 1e-9\n'),
+    "toml_empty": b"",
+    "toml_unknown_key": b"[orbit]\naltitude = 700e3\n",
+    "toml_unknown_section": b"[vehicle]\nmass = 3\n",
+    "toml_wrong_type": b'[orbit]\naltitude_m = "700 km"\n',
+    "toml_bool_number": b"[sail]\na0 = true\n",
+    "toml_out_of_range": b"[orbit]\naltitude_m = -5.0\n",
+    "toml_nan": b"[run]\ndays = nan\n",
+    "toml_inf": b"[sail]\na0 = inf\n",
+    "toml_huge_int": b"[run]\ndays = 9223372036854775807\n",
+    "toml_not_a_table": b"orbit = 3\n",
+    "toml_bad_law": b'[law]\nname = "bogus"\n',
+    "toml_schema_2": b"schema_version = 2\n",
+    "toml_garbage": b"[orbit\naltitude_m = = 1\n",
+    "toml_binary": b"\xff\xfe\x00[orbit]\n",
+    "toml_nested": b"[orbit.deep]\nx = 1\n",
+})
+
+
 def crafted_file(kind: str) -> str:
     """The path of a crafted mesh file (written once into a temporary folder)."""
     global _FILE_DIR
@@ -208,7 +232,7 @@ def crafted_file(kind: str) -> str:
         return tempfile.gettempdir()
     if _FILE_DIR is None:
         _FILE_DIR = Path(tempfile.mkdtemp(prefix="solarsail-fuzz-"))
-    ext = ".stl" if "stl" in kind else ".obj"
+    ext = ".toml" if kind.startswith("toml") else ".stl" if "stl" in kind else ".obj"
     p = _FILE_DIR / f"{kind}{ext}"
     if not p.exists():
         p.write_bytes(FILES[kind])
@@ -453,7 +477,15 @@ def selftest_raise(kind: str, message: str) -> None:
            "overflow": OverflowError}[kind](message)
 
 
+def out_path(name: str) -> str:
+    """A path in this worker's temporary folder (for the result writers)."""
+    folder = Path(tempfile.gettempdir()) / f"solarsail-fuzz-out-{os.getpid()}"
+    folder.mkdir(exist_ok=True)
+    return str(folder / name)
+
+
 HELPERS = {
+    "out_path": out_path,
     "selftest_abort": selftest_abort,
     "selftest_segfault": selftest_segfault,
     "selftest_sleep": selftest_sleep,
@@ -538,6 +570,10 @@ def _crafted_keys(args: tuple) -> list:
     return out
 
 
+MISSION_FILE_TARGETS = ("Mission.from_toml", "Mission.from_dict", "load_mission")
+MISSION_FILE_KEYS = ["schema_version", "orbit", "sail", "law", "environment", "run"]
+
+
 def param_names(target: str) -> list:
     """The parameter names a message of a call of ``target`` may name."""
     global _PARAMS
@@ -545,15 +581,18 @@ def param_names(target: str) -> list:
         _PARAMS = _stub_params()
     import solarsail as ss
 
+    if target in MISSION_FILE_TARGETS:  # a message names the key of the document: `orbit.altitude_m`
+        return list(_PARAMS.get(target, ["path"])) + MISSION_FILE_KEYS
     if target in _PARAMS:
         return _PARAMS[target]
     if target.startswith("pickle:"):
         return ["state"] + list(DOCUMENT_KEYS) + pickle_fields(target.split(":", 1)[1])
     obj = getattr(ss, target.split(".")[0], None)
-    if obj is not None and target in ("sun_direction", "parametric_tensors"):
+    if inspect.isfunction(obj) and "." not in target:  # the pure-Python functions
         return list(inspect.signature(obj).parameters)
-    if isinstance(obj, type) and issubclass(obj, Mapping):  # the result records
-        return list(obj._fields)
+    if isinstance(obj, type) and issubclass(obj, Mapping):  # the result records and their methods
+        method = getattr(obj, target.split(".", 1)[1], None) if "." in target else None
+        return list(inspect.signature(method).parameters)[1:] if inspect.isfunction(method) else list(obj._fields)
     return []
 
 

@@ -681,6 +681,13 @@ entry("Mission.leo_inclination", *MISSION_P, weight=0.3)
 MISSIONS = st.builds(lambda h, d, law: call("Mission.leo_inclination", h, 2e-4, d, law),
                      _floats(4e5, 8e5), _floats(0.01, 0.05), st.sampled_from(["paper", "srp_only", "no_drag"]))
 entry("Mission.run", recv=MISSIONS, weight=0.2)
+SWEEP_BAD = st.one_of(st.sampled_from([3, None, 2.5, "missions", b"x", [1.0], [None], [call("FlatPlate", 2e-4, 25.79)], {"a": 1},
+                                       [call("Optics.ideal")]]),
+                      st.builds(lambda m: [m, "mission"], MISSIONS))
+entry("sweep", P("missions", st.lists(MISSIONS, max_size=3), SWEEP_BAD),
+      P("executor", st.none(), st.sampled_from([1, "dask", object(), [], {}, call("Optics.ideal")]), optional=True),
+      P("progress", st.none(), st.sampled_from(["yes", 3, 1.5, [], b"x"]), optional=True, keyword=True), weight=0.2)
+
 entry("aero_only_optimum", R("sigma_n", 0, 1, optional=True), R("sigma_t", 0, 1, optional=True), R("vb_over_v", 0, 0.5, optional=True), SIGN)
 
 # --- LEO: frames and elements

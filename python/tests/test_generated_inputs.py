@@ -13,6 +13,7 @@ SOLARSAIL_FUZZ_EXAMPLES sets the examples per table entry (default 150: about 1.
 
 from __future__ import annotations
 
+import inspect
 import math
 import os
 
@@ -81,7 +82,9 @@ def required_entries() -> list:
             need.append(name)
             continue
         if issubclass(obj, Mapping):
-            need.append(name)  # a result record: its Mapping methods are the same for all
+            need.append(name)  # a result record: its Mapping methods are the same for all,
+            # the methods of its own (MissionResult.to_csv) are listed
+            need += [f"{name}.{m}" for m, v in vars(obj).items() if not m.startswith("_") and inspect.isfunction(v)]
             continue
         if name in with_init:
             need.append(name)

@@ -10,8 +10,8 @@ use common::assert_names;
 use sail_core::leo::atmosphere::VALLADO_TABLE;
 use sail_core::leo::{MU_EARTH_PAPER, R_EARTH_PAPER_M};
 use sail_core::mission::{
-    averaged_rates, run_averaged, run_full, AttitudeMode, InitialOrbit, LeoAtmosphere, LeoEnd,
-    LeoMission, Quadrature, Switches, PAPER_YEAR_S,
+    averaged_rates, run_averaged, run_full, run_missions, AttitudeMode, InitialOrbit,
+    LeoAtmosphere, LeoEnd, LeoMission, Quadrature, Switches, PAPER_YEAR_S,
 };
 use sail_core::orbit::{Equinoctial, Keplerian};
 use sail_core::steering::{FixedNormal, InclinationGoal, InclinationOptimum, PlateSteering};
@@ -257,6 +257,34 @@ fn runs_are_bit_identical() {
     avg.atmosphere = LeoAtmosphere::None;
     avg.propagation = sail_core::mission::Propagation::Averaged;
     assert_eq!(avg.run(None).unwrap(), avg.run(None).unwrap());
+}
+
+#[test]
+fn missions_run_in_parallel_are_bit_identical_to_each_run_alone() {
+    let mut avg = paper(600e3, 3.0);
+    avg.propagation = sail_core::mission::Propagation::Averaged;
+    let mut bad = paper(700e3, 0.2);
+    bad.rtol = -1.0; // refused by its own run; the others still run
+    let missions = vec![paper(700e3, 0.2), avg, bad, paper(500e3, 0.1)];
+    let finished = std::sync::Mutex::new(Vec::new());
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    let runs = run_missions(&missions, &stop, &|k| finished.lock().unwrap().push(k));
+    assert_eq!(runs.len(), missions.len());
+    for (k, (m, run)) in missions.iter().zip(&runs).enumerate() {
+        match (m.run(None), run.as_ref().expect("not stopped")) {
+            (Ok(alone), Ok(together)) => assert_eq!(&alone, together, "mission {k}"),
+            (Err(alone), Err(together)) => assert_eq!(alone.to_string(), together.to_string()),
+            _ => panic!("mission {k}: the parallel run and the run alone disagree"),
+        }
+    }
+    let mut done = finished.into_inner().unwrap();
+    done.sort_unstable();
+    assert_eq!(done, vec![0, 1, 2, 3]);
+    // stopped before the start: nothing runs
+    stop.store(true, std::sync::atomic::Ordering::Relaxed);
+    assert!(run_missions(&missions, &stop, &|_| {})
+        .iter()
+        .all(Option::is_none));
 }
 
 #[test]

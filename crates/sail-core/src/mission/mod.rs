@@ -3,7 +3,7 @@
 //! 001's plate in low Earth orbit, [`J2Gravity`]), the Sun ephemerides they see, and the
 //! heliocentric run of paper 000's Figs 2–3 ([`heliocentric_run`]), and the LEO missions of
 //! paper 001 §V ([`LeoMission`]: a full Cartesian run, [`run_full`], and an orbit-averaged
-//! one, [`run_averaged`]).
+//! one, [`run_averaged`]; many missions in parallel, [`run_missions`]).
 
 pub mod averaged;
 pub mod ephemeris;
@@ -12,6 +12,7 @@ pub mod leo;
 pub mod leo_mission;
 pub mod leo_results;
 pub mod leo_run;
+pub mod leo_sweep;
 pub mod sail_force;
 
 pub use averaged::{averaged_rates, run_averaged, AveragedRates, Quadrature};
@@ -21,6 +22,7 @@ pub use leo_mission::{
 };
 pub use leo_results::{LeoEnd, LeoRun, LeoSample, LeoSummary, SampleAttitude};
 pub use leo_run::{run_full, Progress};
+pub use leo_sweep::run_missions;
 
 pub use ephemeris::{CircularSun, LowPrecisionSun, SunAtOrigin, SunEphemeris};
 pub use heliocentric::{

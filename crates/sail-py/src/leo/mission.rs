@@ -10,7 +10,9 @@ use pyo3::types::PyDict;
 use sail_core::leo as l;
 use sail_core::mission::{self as ms, AttitudeMode, LeoAtmosphere, Propagation, Shadow, DAY_S};
 use sail_core::steering::{InclinationGoal, InclinationOptimum, PlateSteering};
-use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{mpsc, Arc};
+use std::time::Duration;
 
 /// The longest mission, days (about 274 years).
 const MAX_DAYS: f64 = 1e5;
@@ -38,6 +40,9 @@ fn law(name: &str, a0: f64) -> PyResult<Arc<dyn PlateSteering>> {
 #[pyclass(module = "solarsail._native", name = "Mission", frozen)]
 pub struct Mission {
     inner: ms::LeoMission,
+    /// The law's name and the a0 it was built for (each run gets a law of its own).
+    law_name: String,
+    a0: f64,
     /// The arguments it was built from (its pickled state: rebuilt through the same checks).
     arguments: Py<PyDict>,
 }
@@ -158,6 +163,8 @@ impl Mission {
         arguments.set_item("rtol", rtol)?;
         Ok(Mission {
             inner: m,
+            law_name: law_name.to_string(),
+            a0,
             arguments: arguments.unbind(),
         })
     }
@@ -226,7 +233,7 @@ impl Mission {
         progress: Option<Py<PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let mut failure: Option<PyErr> = None;
-        let inner = &self.inner;
+        let inner = &self.fresh()?;
         let run = py.detach(|| {
             let mut cb = |t: f64| -> bool {
                 Python::attach(|py| {
@@ -257,6 +264,100 @@ impl Mission {
     fn __repr__(&self) -> String {
         format!("{:?}", self.inner)
     }
+}
+
+impl Mission {
+    /// The core mission with a law of its own: a law with state (the warm start of
+    /// `ConstrainedAttitude`) starts afresh, so every run of a mission starts alike and runs
+    /// of one mission in parallel share nothing.
+    fn fresh(&self) -> PyResult<ms::LeoMission> {
+        let mut m = self.inner.clone();
+        m.law = law(&self.law_name, self.a0)?;
+        Ok(m)
+    }
+}
+
+/// `_run_missions(missions, progress=None)`: the runs of a list of `Mission`s, in order,
+/// each bit-identical to `m.run()`: `sail_core::mission::run_missions` on rayon's global
+/// pool with the GIL released. `progress(done, total)` is called on the calling thread
+/// after each mission finishes; an exception it raises, or a KeyboardInterrupt, stops the
+/// runs under way and is raised. The first run that failed (in list order) raises its error,
+/// its argument name prefixed with `missions[k].`.
+#[pyfunction]
+#[pyo3(signature = (missions, progress = None))]
+pub fn _run_missions<'py>(
+    py: Python<'py>,
+    missions: &Bound<'py, PyAny>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Vec<Bound<'py, PyAny>>> {
+    let want = "a list of Mission";
+    let items = missions.cast::<pyo3::types::PyList>().map_err(|_| {
+        let ty = missions.get_type().name().map(|n| n.to_string());
+        invalid("missions", want, ty.unwrap_or_default())
+    })?;
+    let mut list = Vec::with_capacity(items.len());
+    for (k, item) in items.iter().enumerate() {
+        let m = item.cast::<Mission>().map_err(|_| {
+            let ty = item.get_type().name().map(|n| n.to_string());
+            invalid(
+                &format!("missions[{k}]"),
+                "a Mission",
+                ty.unwrap_or_default(),
+            )
+        })?;
+        list.push(m.get().fresh()?);
+    }
+    let total = list.len();
+    let stop = AtomicBool::new(false);
+    let mut failure: Option<PyErr> = None;
+    let runs = py.detach(|| {
+        let (tx, rx) = mpsc::channel::<usize>();
+        std::thread::scope(|scope| {
+            let (list, stop) = (&list, &stop);
+            let worker = scope.spawn(move || {
+                ms::run_missions(list, stop, &|k| {
+                    let _ = tx.send(k);
+                })
+            });
+            let mut finished = 0usize;
+            loop {
+                let event = rx.recv_timeout(Duration::from_millis(100));
+                if matches!(event, Err(mpsc::RecvTimeoutError::Disconnected)) {
+                    break;
+                }
+                if failure.is_some() {
+                    continue; // stopping: wait for the runs under way
+                }
+                finished += usize::from(event.is_ok());
+                let outcome = Python::attach(|py| -> PyResult<()> {
+                    py.check_signals()?;
+                    if let (Ok(_), Some(p)) = (event, &progress) {
+                        p.call1(py, (finished, total))?;
+                    }
+                    Ok(())
+                });
+                if let Err(e) = outcome {
+                    failure = Some(e);
+                    stop.store(true, Ordering::Relaxed);
+                }
+            }
+            worker
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+        })
+    });
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    let mut out = Vec::with_capacity(total);
+    for (k, run) in runs.into_iter().enumerate() {
+        let run = run.ok_or_else(|| invalid("missions", "runs not stopped", "a stopped run"))?;
+        let run = run
+            .map_err(|e| e.renamed(|name| format!("missions[{k}].{name}")))
+            .py()?;
+        out.push(result(py, &run)?);
+    }
+    Ok(out)
 }
 
 /// The record `MissionResult` (`solarsail._results`) of a run: the time series (SI units: s,
@@ -303,5 +404,7 @@ fn result<'py>(py: Python<'py>, run: &ms::LeoRun) -> PyResult<Bound<'py, PyAny>>
 /// Adds `Mission` (its `MissionResult` is a record of `solarsail._results`).
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Mission>()?;
+    // the native path of `solarsail.sweep` (private: not in __all__)
+    m.setattr("_run_missions", wrap_pyfunction!(_run_missions, m)?)?;
     Ok(())
 }
