@@ -20,17 +20,22 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _native, _results
+from . import _mission_file, _native, _results
 from ._native import *  # noqa: F401,F403  (the names in _native.__all__, __version__ too)
 from ._results import *  # noqa: F401,F403  (the result classes)
+from ._mission_file import load_mission as load_mission
 from ._sweep import sweep as sweep
 from .parametric import parametric_tensors as parametric_tensors
 
 # The exported names: the native module's (pyo3 lists every class, function and constant the
 # binding registers in `_native.__all__`), the result classes and the pure-Python helpers.
-__all__ = ["parametric_tensors", "sun_direction", "sweep"]
+__all__ = ["load_mission", "parametric_tensors", "sun_direction", "sweep"]
 __all__ += _native.__all__
 __all__ += _results.__all__
+
+# Mission files (solarsail._mission_file): defined in Python, attached to the native class.
+_native.Mission.from_toml = staticmethod(_mission_file.mission_from_toml)
+_native.Mission.from_dict = staticmethod(_mission_file.mission_from_dict)
 
 
 def sun_direction(alpha, delta=0.0):

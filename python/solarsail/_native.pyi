@@ -42,7 +42,7 @@ python/tests/test_domains.py probes each row on both sides of its bound.
 """
 
 from os import PathLike
-from typing import Any, Callable, Literal, Sequence, SupportsIndex, Union
+from typing import Any, Callable, Literal, Mapping, Sequence, SupportsIndex, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -443,6 +443,12 @@ class Mission:
         rtol: float = 1e-10,
     ) -> Mission: ...
     def run(self, progress: Callable[[float], bool] | None = None) -> MissionResult: ...
+    # mission files (defined in solarsail._mission_file, attached by the package): the
+    # sections [orbit], [sail], [law], [environment], [run] of leo_inclination's arguments
+    @staticmethod
+    def from_toml(path: Union[str, PathLike[str]]) -> Mission: ...
+    @staticmethod
+    def from_dict(d: Mapping[str, Any]) -> Mission: ...
     @staticmethod
     def _from_state(state: str | bytes) -> Mission: ...
 

@@ -154,6 +154,21 @@ class MissionResult(_Result):
     acceleration_tnh: Optional[_F]
     summary: dict
 
+    def to_csv(self, path: Any) -> None:
+        """Writes the time series to ``path`` as CSV: one row a sample, the header naming each
+        column with its unit (t_s, a_m, e, i_rad, raan_rad, argp_rad, perigee_altitude_m, and
+        a_t_m_s2, a_n_m_s2, a_h_m_s2 in the full mode); numbers written to round-trip."""
+        from ._mission_file import write_csv
+
+        write_csv(self, path)
+
+    def to_parquet(self, path: Any) -> None:
+        """Writes the columns of :meth:`to_csv` to ``path`` as Parquet (the summary in the
+        schema metadata, keys ``summary.<name>``). Needs pyarrow: ImportError otherwise."""
+        from ._mission_file import write_parquet
+
+        write_parquet(self, path)
+
 
 class MaxDotAttitude(_Result):
     """The attitude maximizing F.d (:func:`max_dot_attitude`): the Sun-to-sail unit vector in

@@ -657,6 +657,8 @@ def judge_exception(target: str, exc: BaseException, args: tuple, kwargs: dict, 
                 ok = _named(msg, names, bare=True) or _mentions_path(msg, args, kwargs)
             else:
                 ok = _named(msg, names)
+            if not ok and target in MISSION_FILE_TARGETS:  # a key of the document that is not in the schema
+                ok = "got an unknown key" in msg and bool(re.search(r"`[^`]+`", msg))
             if not ok:
                 return [dict(kind="message names no argument", exc_type=tname, message=msg,
                              detail=f"parameters: {', '.join(names) or '(none)'}")]

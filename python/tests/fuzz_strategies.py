@@ -688,6 +688,49 @@ entry("sweep", P("missions", st.lists(MISSIONS, max_size=3), SWEEP_BAD),
       P("executor", st.none(), st.sampled_from([1, "dask", object(), [], {}, call("Optics.ideal")]), optional=True),
       P("progress", st.none(), st.sampled_from(["yes", 3, 1.5, [], b"x"]), optional=True, keyword=True), weight=0.2)
 
+# --- mission files and results
+
+
+def _mission_doc(h, a, d, law, mode, shadow, j2, sample):
+    return {"schema_version": 1, "orbit": {"altitude_m": h}, "sail": {"a0": a}, "law": {"name": law},
+            "environment": {"shadow": shadow, "j2": j2}, "run": {"days": d, "mode": mode, "sample_days": sample}}
+
+
+MISSION_DOCS = st.builds(_mission_doc, _floats(3e5, 9e5), _floats(5e-5, 5e-4), _floats(0.01, 0.1),
+                         st.sampled_from(["paper", "srp_only", "no_drag"]), st.sampled_from(["full", "averaged"]),
+                         st.sampled_from(["off", "cylindrical", "conical"]), st.booleans(), _floats(0.005, 0.05))
+BAD_DOCS = st.one_of(
+    st.builds(lambda k, x: {"orbit": {"altitude_m": 7e5}, "run": {k: x}}, st.sampled_from(["days", "sample_days", "rtol", "floor_altitude_m"]),
+              st.one_of(bad_real, st.sampled_from(WRONG))),
+    st.builds(lambda x: {"orbit": {"altitude_m": x}}, st.one_of(bad_real, st.sampled_from([10**400, -(10**400)]))),
+    st.builds(lambda x: {"sail": {"a0": x}}, bad_real),
+    st.builds(lambda k, x: {"law": {k: x}}, st.sampled_from(["name", "attitude"]), bad_choice),
+    st.builds(lambda x: {"law": {"attitude": "held", "hold_s": x}}, bad_real),
+    st.builds(lambda k, x: {"environment": {k: x}}, st.sampled_from(["shadow", "atmosphere"]), bad_choice),
+    st.builds(lambda x: {"environment": {"j2": x}}, bad_bool),
+    st.sampled_from([3, None, [], "orbit", b"x", {"orbit": 3}, {"orbit": [1.0]}, {"bogus": {}}, {"orbit": {"altitude": 7e5}},
+                     {"schema_version": 2}, {"schema_version": True}, {"schema_version": "1"}, {1: {}}, {"run": {"days": {"x": 1}}},
+                     {"orbit": {"altitude_m": 7e5}, "sail": {"a0": 2e-4, "mass": 1.0}}]),
+)
+entry("Mission.from_dict", P("d", MISSION_DOCS, BAD_DOCS), weight=0.3)
+TOML_GOOD = st.sampled_from([("file", "toml_valid"), ("file", "toml_full"), ("file", "toml_empty")])
+TOML_BAD = st.one_of(
+    st.sampled_from([("file", k) for k in ["toml_unknown_key", "toml_unknown_section", "toml_wrong_type", "toml_bool_number",
+                                           "toml_out_of_range", "toml_nan", "toml_inf", "toml_huge_int", "toml_not_a_table", "toml_bad_law",
+                                           "toml_schema_2", "toml_garbage", "toml_binary", "toml_nested", "directory", "valid_obj"]]),
+    st.sampled_from(["/nonexistent/mission.toml", "", "\0", "a\0b.toml", "/dev/null", "/dev/zero", 3, None, b"/dev/null", ["m.toml"]]),
+)
+entry("Mission.from_toml", P("path", TOML_GOOD, TOML_BAD), weight=0.3)
+entry("load_mission", P("path", TOML_GOOD, TOML_BAD), weight=0.3)
+RESULTS = st.builds(lambda m: call("Mission.run", recv=m), MISSIONS)
+OUT_BAD = st.sampled_from([None, 3, 1.5, "", "\0", "a\0b", b"r.csv", ["r.csv"], "/nonexistent/folder/r.csv", ("file", "directory")])
+entry("MissionResult.to_csv", P("path", st.just(call("h:out_path", "result.csv")), OUT_BAD), recv=RESULTS, weight=0.2)
+# Only the path checks (made before pyarrow is imported): pyarrow maps about 200 MB more of a
+# worker's address space, under its 2 GiB cap, and the later large-array calls then run out.
+# test_mission_file.py writes and reads the Parquet file back.
+_PARQUET_PATHS = OUT_BAD.filter(lambda p: p not in ("/nonexistent/folder/r.csv", ("file", "directory")))
+entry("MissionResult.to_parquet", P("path", _PARQUET_PATHS, _PARQUET_PATHS), recv=RESULTS, weight=0.2, must_succeed=False)
+
 entry("aero_only_optimum", R("sigma_n", 0, 1, optional=True), R("sigma_t", 0, 1, optional=True), R("vb_over_v", 0, 0.5, optional=True), SIGN)
 
 # --- LEO: frames and elements
