@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _mission_file, _native, _results
+from . import _mission_file, _native, _results, _tensor_file
 from ._native import *  # noqa: F401,F403  (the names in _native.__all__, __version__ too)
 from ._results import *  # noqa: F401,F403  (the result classes)
 from ._mission_file import load_mission as load_mission
@@ -36,6 +36,9 @@ __all__ += _results.__all__
 # Mission files (solarsail._mission_file): defined in Python, attached to the native class.
 _native.Mission.from_toml = staticmethod(_mission_file.mission_from_toml)
 _native.Mission.from_dict = staticmethod(_mission_file.mission_from_dict)
+# Tensor files (solarsail._tensor_file): the pickle state as a JSON file.
+_native.SailTensors.save = _tensor_file.save
+_native.SailTensors.load = staticmethod(_tensor_file.load)
 
 
 def sun_direction(alpha, delta=0.0):

@@ -484,8 +484,16 @@ def out_path(name: str) -> str:
     return str(folder / name)
 
 
+def saved_tensors(t: Any) -> str:
+    """The path of a file ``t.save`` wrote (for SailTensors.load)."""
+    path = out_path(f"tensors-{id(t)}.json")
+    t.save(path)
+    return path
+
+
 HELPERS = {
     "out_path": out_path,
+    "saved_tensors": saved_tensors,
     "selftest_abort": selftest_abort,
     "selftest_segfault": selftest_segfault,
     "selftest_sleep": selftest_sleep,

@@ -566,6 +566,12 @@ entry("SailTensors.centres_of_pressure", recv=tensors)
 entry("SailTensors.reduced", P("centres", st.one_of(st.none(), good_tensors.map(lambda t: call("SailTensors.centres_of_pressure", recv=t))),
                                bad_object, optional=True), recv=tensors)
 entry("SailTensors.slice", C("name", ["j3", "k3"]), P("k", st.integers(0, 2), bad_int), recv=tensors)
+TENSOR_FILE_BAD = st.one_of(BAD_FILES, st.sampled_from([("file", "toml_valid"), "/dev/zero", "/dev/null", "", "\0", 3, None,
+                                                       b"t.json", ["t.json"], call("h:out_path", "never-written.json")]))
+entry("SailTensors.save", P("path", st.just(call("h:out_path", "tensors.json")),
+                            st.sampled_from([None, 3, "", "\0", b"t.json", ["t.json"], "/nonexistent/folder/t.json", ("file", "directory")])),
+      recv=good_tensors, weight=0.3)
+entry("SailTensors.load", P("path", good_tensors.map(lambda t: call("h:saved_tensors", t)), TENSOR_FILE_BAD), weight=0.3)
 
 # --- sail
 entry("Sail", P("tensors", good_tensors, st.one_of(bad_object, bad_tensors_recipe)), P("optics", good_optics, bad_object),
