@@ -208,11 +208,16 @@ def cmd_mission(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     stem = Path(args.file).stem
     tty = sys.stderr.isatty()
+    shown = [-1]  # the last tenth of the run printed (not on a terminal: one line a tenth)
 
     def progress(t_days: float) -> bool:
-        if not args.quiet:
-            end = "" if tty else "\n"
-            print(f"\r{PROG} mission: day {t_days:.1f} / {total:g}", end=end, file=sys.stderr, flush=True)
+        if args.quiet:
+            return True
+        if tty:
+            print(f"\r{PROG} mission: day {t_days:.1f} / {total:g}", end="", file=sys.stderr, flush=True)
+        elif int(10 * t_days / total) > shown[0]:
+            shown[0] = int(10 * t_days / total)
+            print(f"{PROG} mission: day {t_days:.1f} / {total:g}", file=sys.stderr, flush=True)
         return True
 
     result = m.run(progress)

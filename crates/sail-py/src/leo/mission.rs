@@ -10,6 +10,7 @@ use pyo3::types::PyDict;
 use sail_core::leo as l;
 use sail_core::mission::{self as ms, AttitudeMode, LeoAtmosphere, Propagation, Shadow, DAY_S};
 use sail_core::steering::{InclinationGoal, InclinationOptimum, PlateSteering};
+use sail_core::SailError;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{mpsc, Arc};
 use std::time::Duration;
@@ -281,8 +282,13 @@ impl Mission {
 /// each bit-identical to `m.run()`: `sail_core::mission::run_missions` on rayon's global
 /// pool with the GIL released. `progress(done, total)` is called on the calling thread
 /// after each mission finishes; an exception it raises, or a KeyboardInterrupt, stops the
-/// runs under way and is raised. The first run that failed (in list order) raises its error,
-/// its argument name prefixed with `missions[k].`.
+/// runs under way and is raised.
+///
+/// # Errors
+/// `InvalidInputError` naming `missions` (not a list) or `missions[k]` (not a `Mission`)
+/// before anything runs; the exception of `progress` or a KeyboardInterrupt; the error of the
+/// first run that failed (in list order), its argument name prefixed with `missions[k].`
+/// (other errors say `missions[k]: ...`).
 #[pyfunction]
 #[pyo3(signature = (missions, progress = None))]
 pub fn _run_missions<'py>(
@@ -353,7 +359,15 @@ pub fn _run_missions<'py>(
     for (k, run) in runs.into_iter().enumerate() {
         let run = run.ok_or_else(|| invalid("missions", "runs not stopped", "a stopped run"))?;
         let run = run
-            .map_err(|e| e.renamed(|name| format!("missions[{k}].{name}")))
+            .map_err(|e| match e {
+                SailError::InvalidArgument { .. } => {
+                    e.renamed(|name| format!("missions[{k}].{name}"))
+                }
+                other => SailError::During {
+                    context: format!("missions[{k}]"),
+                    source: Box::new(other),
+                },
+            })
             .py()?;
         out.push(result(py, &run)?);
     }
