@@ -11,7 +11,10 @@ use sail_core::mission::{
     self as ms, AttitudeMode, LeoAtmosphere, Propagation, Shadow, SunStart, DAY_S,
 };
 use sail_core::steering::{InclinationGoal, InclinationOptimum, PlateSteering};
-use std::sync::Arc;
+use sail_core::SailError;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{mpsc, Arc};
+use std::time::Duration;
 
 /// The longest mission, days (about 274 years).
 const MAX_DAYS: f64 = 1e5;
@@ -35,6 +38,9 @@ fn law(name: &str, a0: f64) -> PyResult<Arc<dyn PlateSteering>> {
 #[pyclass(module = "solarsail._native", name = "Mission", frozen)]
 pub struct Mission {
     inner: ms::LeoMission,
+    /// The law's name and the a0 it was built for (each run gets a law of its own).
+    law_name: String,
+    a0: f64,
     /// The arguments it was built from (its pickled state: rebuilt through the same checks).
     arguments: Py<PyDict>,
 }
@@ -189,6 +195,8 @@ impl Mission {
         arguments.set_item("ap", ap)?;
         Ok(Mission {
             inner: m,
+            law_name: law_name.to_string(),
+            a0,
             arguments: arguments.unbind(),
         })
     }
@@ -257,7 +265,7 @@ impl Mission {
         progress: Option<Py<PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let mut failure: Option<PyErr> = None;
-        let inner = &self.inner;
+        let inner = &self.fresh()?;
         let run = py.detach(|| {
             let mut cb = |t: f64| -> bool {
                 Python::attach(|py| {
@@ -288,6 +296,113 @@ impl Mission {
     fn __repr__(&self) -> String {
         format!("{:?}", self.inner)
     }
+}
+
+impl Mission {
+    /// The core mission with a law of its own: a law with state (the warm start of
+    /// `ConstrainedAttitude`) starts afresh, so every run of a mission starts alike and runs
+    /// of one mission in parallel share nothing.
+    fn fresh(&self) -> PyResult<ms::LeoMission> {
+        let mut m = self.inner.clone();
+        m.law = law(&self.law_name, self.a0)?;
+        Ok(m)
+    }
+}
+
+/// `_run_missions(missions, progress=None)`: the runs of a list of `Mission`s, in order,
+/// each bit-identical to `m.run()`: `sail_core::mission::run_missions` on rayon's global
+/// pool with the GIL released. `progress(done, total)` is called on the calling thread
+/// after each mission finishes; an exception it raises, or a KeyboardInterrupt, stops the
+/// runs under way and is raised.
+///
+/// # Errors
+/// `InvalidInputError` naming `missions` (not a list) or `missions[k]` (not a `Mission`)
+/// before anything runs; the exception of `progress` or a KeyboardInterrupt; the error of the
+/// first run that failed (in list order), its argument name prefixed with `missions[k].`
+/// (other errors say `missions[k]: ...`).
+#[pyfunction]
+#[pyo3(signature = (missions, progress = None))]
+pub fn _run_missions<'py>(
+    py: Python<'py>,
+    missions: &Bound<'py, PyAny>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Vec<Bound<'py, PyAny>>> {
+    let want = "a list of Mission";
+    let items = missions.cast::<pyo3::types::PyList>().map_err(|_| {
+        let ty = missions.get_type().name().map(|n| n.to_string());
+        invalid("missions", want, ty.unwrap_or_default())
+    })?;
+    let mut list = Vec::with_capacity(items.len());
+    for (k, item) in items.iter().enumerate() {
+        let m = item.cast::<Mission>().map_err(|_| {
+            let ty = item.get_type().name().map(|n| n.to_string());
+            invalid(
+                &format!("missions[{k}]"),
+                "a Mission",
+                ty.unwrap_or_default(),
+            )
+        })?;
+        list.push(m.get().fresh()?);
+    }
+    let total = list.len();
+    let stop = AtomicBool::new(false);
+    let mut failure: Option<PyErr> = None;
+    let runs = py.detach(|| {
+        let (tx, rx) = mpsc::channel::<usize>();
+        std::thread::scope(|scope| {
+            let (list, stop) = (&list, &stop);
+            let worker = scope.spawn(move || {
+                ms::run_missions(list, stop, &|k| {
+                    let _ = tx.send(k);
+                })
+            });
+            let mut finished = 0usize;
+            loop {
+                let event = rx.recv_timeout(Duration::from_millis(100));
+                if matches!(event, Err(mpsc::RecvTimeoutError::Disconnected)) {
+                    break;
+                }
+                if failure.is_some() {
+                    continue; // stopping: wait for the runs under way
+                }
+                finished += usize::from(event.is_ok());
+                let outcome = Python::attach(|py| -> PyResult<()> {
+                    py.check_signals()?;
+                    if let (Ok(_), Some(p)) = (event, &progress) {
+                        p.call1(py, (finished, total))?;
+                    }
+                    Ok(())
+                });
+                if let Err(e) = outcome {
+                    failure = Some(e);
+                    stop.store(true, Ordering::Relaxed);
+                }
+            }
+            worker
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+        })
+    });
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    let mut out = Vec::with_capacity(total);
+    for (k, run) in runs.into_iter().enumerate() {
+        let run = run.ok_or_else(|| invalid("missions", "runs not stopped", "a stopped run"))?;
+        let run = run
+            .map_err(|e| match e {
+                SailError::InvalidArgument { .. } => {
+                    e.renamed(|name| format!("missions[{k}].{name}"))
+                }
+                other => SailError::During {
+                    context: format!("missions[{k}]"),
+                    source: Box::new(other),
+                },
+            })
+            .py()?;
+        out.push(result(py, &run)?);
+    }
+    Ok(out)
 }
 
 /// The record `MissionResult` (`solarsail._results`) of a run: the time series (SI units: s,
@@ -377,5 +492,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Mission>()?;
     // private (not in __all__): read by `solarsail.table1`
     m.setattr("_paper_table1", wrap_pyfunction!(_paper_table1, m)?)?;
+    // the native path of `solarsail.sweep` (private: not in __all__)
+    m.setattr("_run_missions", wrap_pyfunction!(_run_missions, m)?)?;
     Ok(())
 }
