@@ -198,7 +198,8 @@ ATTITUDE = [("normal_alpha", "normal_alpha_rad"), ("normal_beta", "normal_beta_r
 
 def result_columns(result: Any) -> Dict[str, np.ndarray]:
     """The columns of a MissionResult, named with their units; the acceleration's three
-    columns, the normal's angles and the region (text) only in the full mode."""
+    columns, the normal's angles and the region (text; for a law with regions) only in the full
+    mode."""
     out = {name: np.asarray(getattr(result, field), dtype=float) for field, name in COLUMNS}
     acc = result.acceleration_tnh
     if acc is not None:
@@ -209,7 +210,7 @@ def result_columns(result: Any) -> Dict[str, np.ndarray]:
         x = getattr(result, field)
         if x is not None:
             out[name] = np.asarray(x, dtype=float)
-    if result.region is not None:
+    if result.region is not None and any(result.region):  # a law with regions
         out["region"] = np.asarray(result.region, dtype=str)
     return out
 

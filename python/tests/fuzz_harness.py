@@ -598,13 +598,9 @@ def param_names(target: str) -> list:
     if target.startswith("pickle:"):
         return ["state"] + list(DOCUMENT_KEYS) + pickle_fields(target.split(":", 1)[1])
     obj = getattr(ss, target.split(".")[0], None)
-    if inspect.isfunction(obj):  # the pure-Python functions
+    if inspect.isfunction(obj) and "." not in target:  # the pure-Python functions
         names = [n for n, p in inspect.signature(obj).parameters.items() if p.kind != p.VAR_KEYWORD]
         return names + (param_names(FORWARDS_OPTIONS[target]) if target in FORWARDS_OPTIONS else [])
-    if isinstance(obj, type) and issubclass(obj, Mapping):  # the result records
-        return list(obj._fields)
-    if inspect.isfunction(obj) and "." not in target:  # the pure-Python functions
-        return list(inspect.signature(obj).parameters)
     if isinstance(obj, type) and issubclass(obj, Mapping):  # the result records and their methods
         method = getattr(obj, target.split(".", 1)[1], None) if "." in target else None
         return list(inspect.signature(method).parameters)[1:] if inspect.isfunction(method) else list(obj._fields)

@@ -169,7 +169,7 @@ def test_mission_writes_csv_parquet_plot_and_prints_the_summary(tmp_path):
     assert res.returncode == 0, res.stderr
     out = tmp_path / "o"
     want = ss.Mission.from_toml(tmp_path / "short.toml").run()
-    data = np.loadtxt(out / "short.csv", delimiter=",", skiprows=1)
+    data = np.loadtxt(out / "short.csv", delimiter=",", skiprows=1, usecols=range(7))
     assert data[:, 1].tobytes() == want.a.tobytes()
     assert (out / "short.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     try:
