@@ -535,7 +535,7 @@ def _stub_params() -> dict:
         elif isinstance(node, ast.ClassDef):
             for m in node.body:
                 if isinstance(m, ast.FunctionDef):
-                    key = node.name if m.name == "__init__" else f"{node.name}.{m.name}"
+                    key = node.name if m.name in ("__init__", "__new__") else f"{node.name}.{m.name}"
                     out[key] = names(m)
             out.setdefault(node.name, [])
     return out
@@ -601,8 +601,6 @@ def param_names(target: str) -> list:
     if inspect.isfunction(obj):  # the pure-Python functions
         names = [n for n, p in inspect.signature(obj).parameters.items() if p.kind != p.VAR_KEYWORD]
         return names + (param_names(FORWARDS_OPTIONS[target]) if target in FORWARDS_OPTIONS else [])
-    if isinstance(obj, type) and issubclass(obj, Mapping):  # the result records
-        return list(obj._fields)
     if inspect.isfunction(obj) and "." not in target:  # the pure-Python functions
         return list(inspect.signature(obj).parameters)
     if isinstance(obj, type) and issubclass(obj, Mapping):  # the result records and their methods

@@ -54,7 +54,7 @@ def _stub_classes_with_init() -> set:
     src = (Path(ss.__file__).parent / "_native.pyi").read_text()
     out = set()
     for node in ast.parse(src).body:
-        if isinstance(node, ast.ClassDef) and any(isinstance(m, ast.FunctionDef) and m.name == "__init__" for m in node.body):
+        if isinstance(node, ast.ClassDef) and any(isinstance(m, ast.FunctionDef) and m.name in ("__init__", "__new__") for m in node.body):
             out.add(node.name)
     return out
 
@@ -92,7 +92,9 @@ def required_entries() -> list:
             if m.startswith("_") or not callable(v) and not isinstance(v, (staticmethod, classmethod)):
                 continue
             need.append(f"{name}.{m}")
-        need += [f"{name}.{m}" for m in _stub_dunders(name) if m not in ("__init__", "__reduce__")]
+        # the constructor is the class's own entry; __radd__ is the reflected slot of __add__
+        # (b.__radd__(a) is a + b), probed through the __add__ entry
+        need += [f"{name}.{m}" for m in _stub_dunders(name) if m not in ("__init__", "__new__", "__reduce__", "__radd__")]
         if "__reduce__" in vars(obj):
             need.append(f"pickle:{name}")
     return need

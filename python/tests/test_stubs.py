@@ -59,7 +59,7 @@ def test_stub_methods_match_signatures():
         real = {n for n in dir(cls) if not n.startswith("_")}
         assert set(k for k in stub_members if not k.startswith("_")) == real, node.name
         for name, fn in stub_members.items():
-            if name == "__init__":
+            if name in ("__init__", "__new__"):
                 obj = cls
             elif name.startswith("__"):
                 continue
@@ -72,7 +72,7 @@ def test_stub_methods_match_signatures():
             except (ValueError, TypeError):
                 continue
             real_params = [p for p in sig.parameters if p not in ("self", "cls", "$self", "$cls")]
-            stub_params = [a.arg for a in fn.args.args + fn.args.kwonlyargs if a.arg != "self"]
+            stub_params = [a.arg for a in fn.args.posonlyargs + fn.args.args + fn.args.kwonlyargs if a.arg not in ("self", "cls")]
             assert real_params == stub_params, f"{node.name}.{name}: {real_params} vs stub {stub_params}"
 
 
