@@ -1,4 +1,4 @@
-//! NRLMSISE-00 ([`crate::leo::Nrlmsise00`]) along a LEO trajectory ([`MsisAlongOrbit`]):
+//! NRLMSISE-00 ([`crate::leo::msis::Nrlmsise00`]) along a LEO trajectory ([`MsisAlongOrbit`]):
 //! constant space weather, a spherical Earth and the Earth's rotation from the Greenwich mean
 //! sidereal time, so that the density follows the day–night bulge and the season.
 //!
