@@ -535,7 +535,7 @@ def _stub_params() -> dict:
         elif isinstance(node, ast.ClassDef):
             for m in node.body:
                 if isinstance(m, ast.FunctionDef):
-                    key = node.name if m.name == "__init__" else f"{node.name}.{m.name}"
+                    key = node.name if m.name in ("__init__", "__new__") else f"{node.name}.{m.name}"
                     out[key] = names(m)
             out.setdefault(node.name, [])
     return out
