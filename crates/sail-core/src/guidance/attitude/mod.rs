@@ -21,6 +21,12 @@
 //! below 3e-9 of the acceleration scale and lies within 1e-6 rad of the seam (shortfalls of
 //! 3e-13 to 4e-12 of the scale): the SQP method converges slowly beside the kink there.
 //!
+//! The tensor sail (paper 000's sail, [`solve_tensor_attitude`]): `tests/attitude_tensor.rs`
+//! against a polished grid over the axis for the circular billowed sail, the flat-plate solve
+//! for a flat tensor sail, the three-parameter solve against the two-parameter one for an
+//! axisymmetric sail, and bad input (`ATTITUDE_TENSOR_GRID_CASES`,
+//! `ATTITUDE_TENSOR_PLATE_CASES`, `ATTITUDE_TENSOR_DOF_CASES` set the samples).
+//!
 //! ## Files
 //! | file | what it holds |
 //! |---|---|
@@ -29,6 +35,9 @@
 //! | `qp` | the Clarabel subproblem, built once per structure and updated in place |
 //! | `sqp` | the trust-region SQP method on one branch, and its [`Workspace`] |
 //! | `solve` | the global driver, [`AttitudeSolution`], statuses and regions |
+//! | `tensor_model` | the tensor sail's problem: acceleration, validity, flow regimes, attitude parameters |
+//! | `tensor_sqp` | the tensor sail's local SQP method (finite differences, Clarabel subproblems) |
+//! | `tensor` | the tensor sail's global driver and [`TensorAttitudeSolution`] |
 //! | `fast` | the paper's law from the structure of the plate's acceleration (closed forms and 1-D searches) |
 //! | `batch` | many rows at once on rayon's pool, independent or along a trajectory ([`AttitudeBatch`]) |
 
@@ -39,6 +48,9 @@ pub mod problem;
 mod qp;
 pub mod solve;
 pub mod sqp;
+pub mod tensor;
+pub mod tensor_model;
+mod tensor_sqp;
 
 pub use batch::{solve_cold, AttitudeBatch, BatchMode, CircularRow};
 pub use fast::solve_paper_law;
@@ -48,3 +60,5 @@ pub use solve::{
     SolveStatus,
 };
 pub use sqp::Workspace;
+pub use tensor::{polish_tensor_attitude, solve_tensor_attitude, TensorAttitudeSolution};
+pub use tensor_model::{axis_rotation, Dof, FlowRegime, TensorAttitudeProblem};

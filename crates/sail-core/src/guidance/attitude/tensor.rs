@@ -1,0 +1,287 @@
+//! The global driver for the tensor sail's attitude problem ([`super::tensor_model`]): the
+//! local SQP method of `tensor_sqp` on each flow regime from a deterministic lattice
+//! over the attitudes and from the flat plate's analytic candidates for the sail's cone axis,
+//! keeping the best feasible point.
+//!
+//! Starts: for [`Dof::Axis`], a Fibonacci lattice of [`TENSOR_LATTICE_POINTS`] axes; for
+//! [`Dof::Full`], each of those axes with [`ROLL_STARTS`] rolls about it. Every start is
+//! scored by objective − 10·violation on the regime it lies in, and the
+//! [`TENSOR_SCREENED_STARTS`] best of each regime are solved. Seeds: the plate of the same
+//! area, mass and gas ([`crate::leo::FlatPlate`], a0 = 2PA/m) gives its analytic candidates
+//! (no-drag solution, SRP-only and atmosphere-only optima) and its own optimum
+//! ([`super::solve_attitude`]), each solved on the regime it lies in, and the no-drag
+//! solutions and [`EDGE_STARTS`] edge-on axes on the band. When nothing is feasible, the
+//! plate's no-drag solution is returned, flagged.
+
+use super::problem::AttitudeProblem;
+use super::solve::{analytic_seeds, lattice, nds, solve_attitude, SolveStatus};
+use super::tensor_model::{axis_rotation, Dof, FlowRegime, TensorAttitudeProblem};
+use super::tensor_sqp::{solve_local, Local};
+use super::Workspace;
+use crate::check;
+use crate::error::Result;
+use crate::leo::FlatPlate;
+use crate::{Mat3, Vec3};
+
+/// Largest constraint violation (normalised) of a point called feasible.
+pub const TENSOR_FEASIBILITY_TOL: f64 = 1e-10;
+/// KKT residual (normalised) below which a solution is [`SolveStatus::Optimal`].
+pub const TENSOR_OPTIMALITY_TOL: f64 = 1e-6;
+/// Subproblems per local solve.
+pub const TENSOR_LOCAL_ITERATIONS: usize = 40;
+/// Subproblems of the final polish of a best start that stopped short.
+pub const TENSOR_POLISH_ITERATIONS: usize = 200;
+/// Relative loss of objective (normalised) to rounding up to which the polish of a best start
+/// that stopped short replaces it.
+pub const POLISH_SLACK: f64 = 1e-12;
+/// Axes of the Fibonacci lattice screened for starts.
+pub const TENSOR_LATTICE_POINTS: usize = 200;
+/// Rolls per lattice axis for [`Dof::Full`].
+pub const ROLL_STARTS: usize = 4;
+/// Lattice starts kept per flow regime.
+pub const TENSOR_SCREENED_STARTS: usize = 3;
+/// Evenly spaced lit edge-on axes started on the band.
+pub const EDGE_STARTS: usize = 4;
+
+/// The attitude found for a tensor sail.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TensorAttitudeSolution {
+    /// The rotation body → t,n,h.
+    pub rotation: Mat3,
+    /// The body +z axis in t,n,h (R ẑ).
+    pub axis_tnh: Vec3,
+    /// The acceleration (SRP + aerodynamic), t,n,h, m/s².
+    pub a_tnh: Vec3,
+    /// The objective Σ wₖ rateₖ at `a_tnh` (units of the rates).
+    pub objective: f64,
+    /// How the solve ended ([`SolveStatus::Optimal`] at a KKT residual ≤
+    /// [`TENSOR_OPTIMALITY_TOL`]).
+    pub status: SolveStatus,
+    /// `true` when nothing feasible was found and the plate's no-drag solution is returned.
+    pub fallback: bool,
+    /// The flow regime of the solution.
+    pub regime: FlowRegime,
+    /// KKT residual on the regime at the solution (normalised units).
+    pub kkt_residual: f64,
+    /// The largest constraint violation (normalised units).
+    pub max_violation: f64,
+    /// Subproblems (Clarabel solves) over all starts.
+    pub iterations: usize,
+}
+
+fn better(a: &Local, b: &Local) -> bool {
+    let fa = a.violation <= TENSOR_FEASIBILITY_TOL;
+    let fb = b.violation <= TENSOR_FEASIBILITY_TOL;
+    match (fa, fb) {
+        (true, false) => true,
+        (false, true) => false,
+        (true, true) => a.objective > b.objective,
+        (false, false) => a.violation < b.violation,
+    }
+}
+
+/// The attitude pointing the body +z axis along `n` (roll 0).
+fn attitude(n: &Vec3) -> Mat3 {
+    axis_rotation(&(n / n.norm()))
+}
+
+/// The flat plate of the sail's area, mass and gas (a0 = 2PA/m), and its problem.
+fn plate_problem(pb: &TensorAttitudeProblem) -> Option<AttitudeProblem> {
+    let area: f64 = pb.sail.parts().iter().map(|p| p.tensors.area_m2()).sum();
+    let am = area / pb.mass_kg;
+    let plate = FlatPlate::new(2.0 * pb.pressure * am, am, pb.aero.gas).ok()?;
+    // the rows are already normalised: rebuild the problem with the plate's scale
+    let mut p = AttitudeProblem {
+        plate,
+        conditions: pb.conditions,
+        q: 0.5 * pb.conditions.density * pb.conditions.speed.powi(2) * am,
+        scale: 0.0,
+        objective: pb.objective,
+        objective_norm: pb.objective_norm,
+        inequalities: Vec::new(),
+    };
+    let g = plate.gas;
+    p.scale = plate.a0 + 2.0 * p.q * (g.sigma_t + g.eps1() + g.eps2());
+    let ratio = if p.scale > 0.0 {
+        pb.scale / p.scale
+    } else {
+        0.0
+    };
+    p.inequalities = pb
+        .inequalities
+        .iter()
+        .map(|(row, b)| (*row, b * ratio))
+        .collect();
+    Some(p)
+}
+
+/// Sun-facing edge-on axes (t̂·N̂ = 0), centred on the Sun's projection.
+fn edge_axes(s: &Vec3) -> Vec<Vec3> {
+    let proj = Vec3::new(0.0, s.y, s.z);
+    let centre = if proj.norm() > 1e-12 {
+        proj / proj.norm()
+    } else {
+        Vec3::y()
+    };
+    let side = Vec3::x().cross(&centre);
+    (0..EDGE_STARTS)
+        .map(|k| {
+            let ang = std::f64::consts::PI * ((k as f64 + 0.5) / EDGE_STARTS as f64 - 0.5);
+            ang.cos() * centre + ang.sin() * side
+        })
+        .collect()
+}
+
+/// The screened lattice starts (module docs), as (regime, attitude).
+fn screened(pb: &TensorAttitudeProblem, dof: Dof, out: &mut Vec<(FlowRegime, Mat3)>) {
+    let rolls = match dof {
+        Dof::Axis => 1,
+        Dof::Full => ROLL_STARTS,
+    };
+    let mut g = Vec::new();
+    let mut scored: Vec<(f64, FlowRegime, Mat3)> = Vec::new();
+    for n in lattice(TENSOR_LATTICE_POINTS) {
+        let base = attitude(&n);
+        for k in 0..rolls {
+            let psi = std::f64::consts::TAU * k as f64 / rolls as f64;
+            let r = base * nalgebra::Rotation3::from_axis_angle(&Vec3::z_axis(), psi).matrix();
+            let regime = pb.regime(&r);
+            let v = pb.values(&r, regime);
+            pb.constraints(&v, regime, &mut g);
+            let viol = g.iter().fold(0.0_f64, |a, x| a.max(-x));
+            scored.push((pb.objective_value(&v) - 10.0 * viol, regime, r));
+        }
+    }
+    scored.sort_by(|a, b| b.0.total_cmp(&a.0));
+    for regime in [FlowRegime::Front, FlowRegime::Back, FlowRegime::Band] {
+        out.extend(
+            scored
+                .iter()
+                .filter(|(_, g, _)| *g == regime)
+                .take(TENSOR_SCREENED_STARTS)
+                .map(|(_, g, r)| (*g, *r)),
+        );
+    }
+}
+
+/// The best feasible attitude of `dof` for `pb` (a cold, global solve; module docs).
+///
+/// # Errors
+/// None for a validated problem (the plate's candidates are skipped where the plate of the
+/// sail's area is outside [`FlatPlate::new`]'s range).
+pub fn solve_tensor_attitude(
+    pb: &TensorAttitudeProblem,
+    dof: Dof,
+) -> Result<TensorAttitudeSolution> {
+    let mut starts: Vec<(FlowRegime, Mat3)> = Vec::new();
+    let s = pb.conditions.sun_tnh;
+    if let Some(pp) = plate_problem(pb) {
+        let mut seeds = Vec::new();
+        analytic_seeds(&pp, &mut seeds)?;
+        if let Ok(sol) = solve_attitude(&pp, None, &mut Workspace::new()) {
+            seeds.push(sol.normal_tnh);
+        }
+        for n in seeds {
+            let r = attitude(&n);
+            starts.push((pb.regime(&r), r));
+        }
+        starts.push((FlowRegime::Band, attitude(&nds(&pp)?)));
+    }
+    for n in edge_axes(&s) {
+        starts.push((FlowRegime::Band, attitude(&n)));
+    }
+    screened(pb, dof, &mut starts);
+    let mut iterations = 0;
+    let mut best: Option<Local> = None;
+    let mut done: Vec<(FlowRegime, Mat3)> = Vec::new();
+    for (regime, r) in starts {
+        if regime == FlowRegime::Band && pb.sin_half_angle > 0.0 && !pb.has_facets {
+            continue;
+        }
+        if done
+            .iter()
+            .any(|(g, m)| *g == regime && (m - r).norm() < 1e-9)
+        {
+            continue;
+        }
+        done.push((regime, r));
+        let l = solve_local(pb, dof, regime, &r, TENSOR_LOCAL_ITERATIONS);
+        iterations += l.iterations;
+        if best.as_ref().is_none_or(|b| better(&l, b)) {
+            best = Some(l);
+        }
+    }
+    if let Some(b) = best.filter(|b| !b.converged) {
+        let l = solve_local(pb, dof, b.regime, &b.r, TENSOR_POLISH_ITERATIONS);
+        iterations += l.iterations;
+        // the polish starts at the best point: a feasible end as good (to rounding) replaces
+        // it, with the polish's smaller KKT residual and convergence
+        let as_good = l.violation <= TENSOR_FEASIBILITY_TOL
+            && l.objective >= b.objective - POLISH_SLACK * b.objective.abs().max(1.0);
+        if better(&l, &b) || as_good {
+            best = Some(l);
+        }
+    }
+    conclude(pb, best, iterations)
+}
+
+/// The local SQP method of `dof` from the attitude `start` (body → t,n,h) on the flow regime
+/// it lies in: a warm solve along a trajectory, or the polish of a given attitude.
+///
+/// # Errors
+/// [`crate::SailError::InvalidArgument`] naming `start` when it is not a rotation.
+pub fn polish_tensor_attitude(
+    pb: &TensorAttitudeProblem,
+    dof: Dof,
+    start: &Mat3,
+) -> Result<TensorAttitudeSolution> {
+    let mut r = check::rotation("start", start)?;
+    if dof == Dof::Axis {
+        r = attitude(&(r * Vec3::z()));
+    }
+    let l = solve_local(pb, dof, pb.regime(&r), &r, TENSOR_POLISH_ITERATIONS);
+    let it = l.iterations;
+    conclude(pb, Some(l), it)
+}
+
+fn conclude(
+    pb: &TensorAttitudeProblem,
+    best: Option<Local>,
+    iterations: usize,
+) -> Result<TensorAttitudeSolution> {
+    let (r, regime, kkt, status, fallback) = match best {
+        Some(b) if b.violation <= TENSOR_FEASIBILITY_TOL => {
+            let status = if b.kkt <= TENSOR_OPTIMALITY_TOL {
+                SolveStatus::Optimal
+            } else {
+                SolveStatus::Stalled
+            };
+            (b.r, b.regime, b.kkt, status, false)
+        }
+        _ => {
+            let n = match plate_problem(pb) {
+                Some(pp) => nds(&pp)?,
+                None => pb.conditions.sun_tnh,
+            };
+            let r = attitude(&n);
+            let regime = pb.regime(&r);
+            (r, regime, f64::INFINITY, SolveStatus::Infeasible, true)
+        }
+    };
+    let v = pb.values(&r, regime);
+    let mut g = Vec::new();
+    pb.constraints(&v, regime, &mut g);
+    let a = pb.scale * Vec3::new(v[0], v[1], v[2]);
+    Ok(TensorAttitudeSolution {
+        rotation: r,
+        axis_tnh: r * Vec3::z(),
+        a_tnh: a,
+        objective: pb.objective_norm * pb.objective.dot(&a),
+        status,
+        fallback,
+        regime,
+        kkt_residual: kkt,
+        max_violation: g.iter().fold(0.0_f64, |a, x| a.max(-x)),
+        iterations,
+    })
+}
