@@ -50,6 +50,7 @@ import numpy.typing as npt
 from ._results import (
     AttitudeResult,
     AttitudeBatchResult,
+    TensorAttitudeResult,
     MissionResult,
     EquinoctialElements,
     EquinoctialRates,
@@ -81,7 +82,7 @@ __all__ = [
     "julian_date", "shadow_cylindrical", "shadow_conical", "j2_acceleration", "MU_EARTH",
     "MU_EARTH_PAPER", "R_EARTH_M", "R_EARTH_PAPER_M", "OMEGA_EARTH_RAD_S", "ETA_PAPER", "J2_EARTH",
     "OBLIQUITY_PAPER_RAD", "TROPICAL_YEAR_S", "optimal_attitude", "optimal_attitudes",
-    "Mission", "SolarsailError",
+    "optimal_attitude_tensor", "Mission", "SolarsailError",
     "InvalidInputError",
     "ModelValidityError", "MeshFileError", "NumericalError", "AU_M", "R_SUN_M", "P_1AU_N_M2",
     "__version__",
@@ -437,6 +438,11 @@ def optimal_attitude(plate: FlatPlate, sun_tnh: _ArrayLike, *, density: float, s
 # released; trajectory=True starts each row from the previous one (other objectives than the
 # paper's law, whose fast path needs no start). At most 2**22 rows.
 def optimal_attitudes(plate: FlatPlate, sun_tnh: _ArrayLike, *, density: _ArrayLike, speed: _ArrayLike, radius: _ArrayLike, cos_theta: _ArrayLike, objective: str = "inclination", constraint: str = "sma_nondecreasing", trajectory: bool = False) -> AttitudeBatchResult: ...
+
+# The tensor sail's constrained attitude (rotation body -> t,n,h): SRP from the tensors and
+# optics at 1 AU, free-molecular aerodynamics from the same tensors, every facet lit; dof "axis"
+# (body +z, roll fixed: an axially symmetric sail) or "full". The GIL is released.
+def optimal_attitude_tensor(sail: Sail, mass_kg: float, sun_tnh: _ArrayLike, *, density: float, speed: float, radius: float, cos_theta: float, objective: str = "inclination", constraint: str = "sma_nondecreasing", dof: Literal["axis", "full"] = "axis", sigma_n: float = 0.8, sigma_t: float = 0.8, vb_over_v: float = 0.05) -> TensorAttitudeResult: ...
 
 # LEO missions (paper 001 §V); SI units (s, m, rad) in the results.
 class Mission:

@@ -20,6 +20,7 @@ _F = npt.NDArray[np.float64]
 __all__ = [
     "AttitudeResult",
     "AttitudeBatchResult",
+    "TensorAttitudeResult",
     "MissionResult",
     "MaxDotAttitude",
     "StationaryPoint",
@@ -154,6 +155,29 @@ class AttitudeBatchResult(_Result):
     iterations: npt.NDArray[np.int64]
     kkt_residual: _F
     max_violation: _F
+
+
+class TensorAttitudeResult(_Result):
+    """The constrained attitude of a tensor sail (:func:`optimal_attitude_tensor`): the rotation
+    body → t, n, h (3 × 3), the body +z axis and the SRP + aerodynamic acceleration in t, n, h
+    [m/s²], the objective (the rate's units), the status ("optimal", "stalled", or "infeasible"
+    with the equivalent plate's no-drag solution returned as a ``fallback``), the flow regime
+    (``regime``: "front" or "back", the flow meeting one side of every facet, or "band", the
+    facet sum), the subproblems solved, and the KKT residual and largest constraint violation
+    (normalised units)."""
+
+    __slots__ = ("rotation", "axis_tnh", "a_tnh", "objective", "status", "fallback", "regime",
+                 "iterations", "kkt_residual", "max_violation")
+    rotation: _F
+    axis_tnh: _F
+    a_tnh: _F
+    objective: float
+    status: Literal["optimal", "stalled", "infeasible"]
+    fallback: bool
+    regime: Literal["front", "back", "band"]
+    iterations: int
+    kkt_residual: float
+    max_violation: float
 
 
 class MissionResult(_Result):

@@ -683,6 +683,23 @@ entry("optimal_attitudes", P("plate", PLATES, bad_object), P("sun_tnh", SUNS, ba
       C("constraint", ["sma_nondecreasing", "perigee_nondecreasing", "none"], optional=True, keyword=True),
       P("trajectory", st.booleans(), bad_bool, optional=True, keyword=True),
       weight=0.3)
+# sails whose normals lie in a cone below 90° (those the tensor attitude accepts)
+CONE_SAILS = st.builds(lambda t, o: call("Sail", t, o), st.one_of(
+    st.builds(lambda a: call("SailTensors.flat_plate", a), _floats(1.0, 500.0)),
+    st.builds(lambda r, a: call("SailTensors.circular_billowed", r, a), _floats(1.0, 20.0), _floats(-0.3, 0.3)),
+    st.builds(lambda r, a: call("SailTensors.circular_billowed_quadrature", r, a, 4, 16), _floats(1.0, 20.0),
+              _floats(-0.3, 0.3))), good_optics)
+entry("optimal_attitude_tensor", P("sail", CONE_SAILS, bad_object), R("mass_kg", 0.1, 100),
+      P("sun_tnh", UNIT1, bad_array((3,))),
+      P("density", good_real(0, 1e-10), bad_real, keyword=True), P("speed", good_real(6e3, 8e3), bad_real, keyword=True),
+      P("radius", good_real(6.7e6, 7.4e6), bad_real, keyword=True), P("cos_theta", good_real(-1, 1), bad_real, keyword=True),
+      C("objective", ["inclination", "-inclination", "a", "e", "perigee_radius", "raan"], optional=True, keyword=True),
+      C("constraint", ["sma_nondecreasing", "perigee_nondecreasing", "none"], optional=True, keyword=True),
+      C("dof", ["axis", "full"], optional=True, keyword=True),
+      P("sigma_n", good_real(0, 1), bad_real, optional=True, keyword=True),
+      P("sigma_t", good_real(0, 1), bad_real, optional=True, keyword=True),
+      P("vb_over_v", good_real(0, 0.5), bad_real, optional=True, keyword=True),
+      weight=0.15)
 MISSION_P = [R("altitude_m", 3e5, 9e5, optional=True), R("a0", 5e-5, 5e-4, optional=True), R("days", 0.01, 0.1, optional=True),
              C("law", ["paper", "paper_perigee", "srp_only", "no_drag"], optional=True),
              C("mode", ["full", "averaged"], optional=True, keyword=True),

@@ -198,6 +198,9 @@ fn the_billowed_sail_beats_the_polished_grid() {
             // misses or returns the plate's no-drag solution, flagged
             if ours.fallback {
                 assert_eq!(ours.status, SolveStatus::Infeasible, "case {k}");
+                // the plate's no-drag solution misses the constraints (by its residual)
+                assert!(ours.max_violation > 0.0, "case {k}");
+                assert_eq!(ours.kkt_residual, ours.max_violation, "case {k}");
                 infeasible += 1;
             } else {
                 assert!(ours.max_violation <= 1e-10, "case {k}");
@@ -256,8 +259,9 @@ fn three_dof_agrees_with_two_dof_for_an_axisymmetric_sail() {
     let gas = FreeMolecular::default();
     let mut rng = Rng(31);
     let mut worst = 0.0_f64;
-    for k in 0..cases("ATTITUDE_TENSOR_DOF_CASES", 3) {
-        let (cond, radius, ct, cons) = conditions(&mut rng, k);
+    for k in 0..cases("ATTITUDE_TENSOR_DOF_CASES", 2) {
+        // 3k: both signs of cos θ and both constraint sets within the first two cases
+        let (cond, radius, ct, cons) = conditions(&mut rng, 3 * k);
         let pb =
             TensorAttitudeProblem::inclination(&sail, &gas, 1.5, &cond, radius, ct, cons).unwrap();
         let two = solve_tensor_attitude(&pb, Dof::Axis).unwrap();
@@ -334,4 +338,27 @@ fn bad_input_is_named() {
         "start",
     );
     named(Dof::from_count(4).unwrap_err(), "dof");
+    // facets facing opposite ways: never every one lit
+    let two_sided = sail_core::SailTensors::from_facets(sail_core::FacetSet {
+        normals: vec![Vec3::z(), -Vec3::z()],
+        areas: vec![1.0, 1.0],
+        centroids: vec![Vec3::zeros(), Vec3::x()],
+        exact: true,
+    })
+    .unwrap();
+    let two_sided = Sail::new(two_sided, Optics::ideal()).unwrap();
+    named(
+        TensorAttitudeProblem::inclination(&two_sided, &gas, 1.0, &cond, r, 0.5, "none")
+            .unwrap_err(),
+        "sail",
+    );
+    // a vacuum and a grazing cos θ are valid: finite results, never NaN
+    let mut c = cond;
+    c.density = 0.0;
+    for ct in [0.0, -1.0] {
+        let pb = TensorAttitudeProblem::inclination(&sail, &gas, 1.0, &c, r, ct, "none").unwrap();
+        let sol = solve_tensor_attitude(&pb, Dof::Axis).unwrap();
+        assert!(sol.objective.is_finite() && sol.a_tnh.iter().all(|v| v.is_finite()));
+        assert!(sol.rotation.iter().all(|v| v.is_finite()) && sol.kkt_residual.is_finite());
+    }
 }

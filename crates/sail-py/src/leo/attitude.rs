@@ -1,10 +1,11 @@
 //! The constrained flat-plate attitude of paper 001 §III-C: `optimal_attitude`,
-//! `optimal_attitudes` (batched) and their results. Conversions only; the solver is
+//! `optimal_attitudes` (batched) and their results; the tensor sail's (paper 000's sail under
+//! the same law): `optimal_attitude_tensor`. Conversions only; the solver is
 //! `sail_core::guidance::attitude`.
 
 use super::plate::FlatPlate;
 use crate::batch::{self, Broadcast};
-use crate::convert::{array_out, vec_out, vector};
+use crate::convert::{array_out, mat_out, vec_out, vector};
 use crate::errors::{invalid, IntoPy};
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
@@ -212,4 +213,93 @@ pub(super) fn optimal_attitudes<'py>(
     };
     let sols = py.detach(|| b.solve(n, row, mode)).py()?;
     batch_result(py, &sols)
+}
+
+fn regime_name(r: att::FlowRegime) -> &'static str {
+    match r {
+        att::FlowRegime::Front => "front",
+        att::FlowRegime::Back => "back",
+        att::FlowRegime::Band => "band",
+    }
+}
+
+/// The record `TensorAttitudeResult` (`solarsail._results`) of a tensor sail's solution.
+fn tensor_result<'py>(
+    py: Python<'py>,
+    sol: &att::TensorAttitudeSolution,
+) -> PyResult<Bound<'py, PyAny>> {
+    let d = PyDict::new(py);
+    d.set_item("rotation", mat_out(py, &sol.rotation))?;
+    d.set_item("axis_tnh", vec_out(py, &sol.axis_tnh))?;
+    d.set_item("a_tnh", vec_out(py, &sol.a_tnh))?;
+    d.set_item("objective", sol.objective)?;
+    d.set_item("status", status_name(sol.status))?;
+    d.set_item("fallback", sol.fallback)?;
+    d.set_item("regime", regime_name(sol.regime))?;
+    d.set_item("iterations", sol.iterations)?;
+    d.set_item("kkt_residual", sol.kkt_residual)?;
+    d.set_item("max_violation", sol.max_violation)?;
+    crate::results::record(py, "TensorAttitudeResult", &d)
+}
+
+/// The attitude (rotation body -> t,n,h) of a tensor `sail` of `mass_kg` maximizing
+/// `objective` under `constraint` (as `optimal_attitude`), with SRP from the sail's tensors
+/// and optics at 1 AU (the sail's pressure model) and free-molecular aerodynamics (gas
+/// `sigma_n`, `sigma_t`, `vb_over_v`) from the same tensors, every facet lit and the flow on
+/// one side of every facet (or the facet sum where it meets both). `dof`: "axis" (the body
+/// +z axis, roll fixed by the minimal rotation from the identity: enough for an axially
+/// symmetric sail) or "full" (the whole rotation). Solved with the GIL released.
+#[pyfunction]
+#[pyo3(signature = (sail, mass_kg, sun_tnh, *, density, speed, radius, cos_theta, objective = "inclination", constraint = "sma_nondecreasing", dof = "axis", sigma_n = 0.8, sigma_t = 0.8, vb_over_v = 0.05))]
+#[allow(clippy::too_many_arguments)]
+pub(super) fn optimal_attitude_tensor<'py>(
+    py: Python<'py>,
+    sail: &Bound<'py, PyAny>,
+    mass_kg: f64,
+    sun_tnh: &Bound<'py, PyAny>,
+    density: f64,
+    speed: f64,
+    radius: f64,
+    cos_theta: f64,
+    objective: &str,
+    constraint: &str,
+    dof: &str,
+    sigma_n: f64,
+    sigma_t: f64,
+    vb_over_v: f64,
+) -> PyResult<Bound<'py, PyAny>> {
+    let sail = match sail.cast::<crate::sail::Sail>() {
+        Ok(s) => s.get().inner.clone(),
+        Err(_) => return Err(invalid("sail", "a Sail", "another type")),
+    };
+    let sun = vector(sun_tnh, "sun_tnh")?;
+    let dof = match dof {
+        "axis" => att::Dof::Axis,
+        "full" => att::Dof::Full,
+        other => return Err(invalid("dof", "\"axis\" or \"full\"", format!("{other:?}"))),
+    };
+    let gas = super::plate::gas(sigma_n, sigma_t, vb_over_v)?;
+    let obj = att::Objective::from_name(objective).py()?;
+    let bounds = att::RateBound::set_from_name(constraint).py()?;
+    let rows = att::GaussRows::circular(radius, l::MU_EARTH, cos_theta).py()?;
+    let cond = att::Conditions {
+        sun_tnh: sun,
+        density,
+        speed,
+    };
+    let problem = att::TensorAttitudeProblem::new(
+        &sail,
+        &gas,
+        mass_kg,
+        &cond,
+        sail_core::AU_M,
+        &rows,
+        &obj,
+        &bounds,
+    )
+    .py()?;
+    let sol = py
+        .detach(|| att::solve_tensor_attitude(&problem, dof))
+        .py()?;
+    tensor_result(py, &sol)
 }

@@ -89,6 +89,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("TROPICAL_YEAR_S", l::sun::TROPICAL_YEAR_S)?;
     m.add_function(wrap_pyfunction!(attitude::optimal_attitude, m)?)?;
     m.add_function(wrap_pyfunction!(attitude::optimal_attitudes, m)?)?;
+    m.add_function(wrap_pyfunction!(attitude::optimal_attitude_tensor, m)?)?;
     mission::register(m)?;
     Ok(())
 }

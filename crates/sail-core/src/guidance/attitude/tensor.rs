@@ -10,8 +10,10 @@
 //! area, mass and gas ([`crate::leo::FlatPlate`], a0 = 2PA/m) gives its analytic candidates
 //! (no-drag solution, SRP-only and atmosphere-only optima) and its own optimum
 //! ([`super::solve_attitude`]), each solved on the regime it lies in, and the no-drag
-//! solutions and [`EDGE_STARTS`] edge-on axes on the band. When nothing is feasible, the
-//! plate's no-drag solution is returned, flagged.
+//! solutions and [`EDGE_STARTS`] edge-on axes on the band. The band is solved only where it
+//! can be evaluated: for a flat sail (the seam) or a sail whose parts keep facets (the facet
+//! sum); a curved sail of closed-form tensors is held to the one-sided regimes. When nothing
+//! is feasible, the plate's no-drag solution is returned, flagged, with its violation.
 
 use super::problem::AttitudeProblem;
 use super::solve::{analytic_seeds, lattice, nds, solve_attitude, SolveStatus};
@@ -61,9 +63,11 @@ pub struct TensorAttitudeSolution {
     pub fallback: bool,
     /// The flow regime of the solution.
     pub regime: FlowRegime,
-    /// KKT residual on the regime at the solution (normalised units).
+    /// KKT residual on the regime at the solution (normalised units); for a fallback, which
+    /// has no multipliers, its largest constraint violation.
     pub kkt_residual: f64,
-    /// The largest constraint violation (normalised units).
+    /// The largest constraint violation (normalised units; ≤ [`TENSOR_FEASIBILITY_TOL`] unless
+    /// the solution is a fallback).
     pub max_violation: f64,
     /// Subproblems (Clarabel solves) over all starts.
     pub iterations: usize,
@@ -78,6 +82,12 @@ fn better(a: &Local, b: &Local) -> bool {
         (true, true) => a.objective > b.objective,
         (false, false) => a.violation < b.violation,
     }
+}
+
+/// Whether the band regime can be evaluated: a flat sail (the seam) or one whose parts keep
+/// facets (the facet sum).
+fn band_admissible(pb: &TensorAttitudeProblem) -> bool {
+    pb.sin_half_angle == 0.0 || pb.has_facets
 }
 
 /// The attitude pointing the body +z axis along `n` (roll 0).
@@ -195,7 +205,7 @@ pub fn solve_tensor_attitude(
     let mut best: Option<Local> = None;
     let mut done: Vec<(FlowRegime, Mat3)> = Vec::new();
     for (regime, r) in starts {
-        if regime == FlowRegime::Band && pb.sin_half_angle > 0.0 && !pb.has_facets {
+        if regime == FlowRegime::Band && !band_admissible(pb) {
             continue;
         }
         if done
@@ -264,14 +274,25 @@ fn conclude(
                 None => pb.conditions.sun_tnh,
             };
             let r = attitude(&n);
-            let regime = pb.regime(&r);
-            (r, regime, f64::INFINITY, SolveStatus::Infeasible, true)
+            let mut regime = pb.regime(&r);
+            if regime == FlowRegime::Band && !band_admissible(pb) {
+                // a curved sail without facets has no facet sum: the nearer one-sided regime
+                regime = if (r * pb.cone_axis).x >= 0.0 {
+                    FlowRegime::Front
+                } else {
+                    FlowRegime::Back
+                };
+            }
+            (r, regime, 0.0, SolveStatus::Infeasible, true)
         }
     };
     let v = pb.values(&r, regime);
     let mut g = Vec::new();
     pb.constraints(&v, regime, &mut g);
     let a = pb.scale * Vec3::new(v[0], v[1], v[2]);
+    let max_violation = g.iter().fold(0.0_f64, |a, x| a.max(-x));
+    // a fallback has no multipliers: its residual is the feasibility term, its violation
+    let kkt = if fallback { max_violation } else { kkt };
     Ok(TensorAttitudeSolution {
         rotation: r,
         axis_tnh: r * Vec3::z(),
@@ -281,7 +302,7 @@ fn conclude(
         fallback,
         regime,
         kkt_residual: kkt,
-        max_violation: g.iter().fold(0.0_f64, |a, x| a.max(-x)),
+        max_violation,
         iterations,
     })
 }
