@@ -9,6 +9,13 @@
 //!
 //! Accepted points are restored onto the constraints they cross (a least-norm tangent step
 //! on the violated linearizations), so that final points are feasible to rounding.
+//!
+//! The KKT residual of a point is the smallest over the multiplier estimates it has seen
+//! (those of the subproblem that led to it and of each subproblem solved there). The method
+//! stops at a residual below [`KKT_TOL`], or below [`STATIONARY_KKT`] once the step falls
+//! under [`STATIONARY_STEP`]: on an active constraint (e.g. the lit margin) the subproblem's
+//! step is then Clarabel's tolerance and its predicted decrease has either sign, so the trust
+//! region would otherwise shrink to nothing and report a converged point as stalled.
 
 use super::model::tangent_basis;
 use super::tensor_model::{axis_rotation, Dof, FlowRegime, TensorAttitudeProblem};
