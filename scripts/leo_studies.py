@@ -109,9 +109,12 @@ def baseline_md(cells: list, wall: float) -> str:
              "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
     for c in cells:
         star = " *" if c["printed_impact"] else ""
+        # a cell printed at Earth impact is not comparable as a percentage
+        ddi = "—" if star else f"{100 * (c['di_deg'] / c['printed_di_deg'] - 1):+.1f} %"
+        dda = "—" if star else f"{100 * (c['da_km'] / c['printed_da_km'] - 1):+.1f} %"
         lines.append(f"| {c['altitude_km']:.0f} | {c['a0_mm_s2']:.1f} | {c['di_deg']:.4f} | {c['printed_di_deg']:.4f}{star} | "
-                     f"{100 * (c['di_deg'] / c['printed_di_deg'] - 1):+.1f} % | {c['da_km']:.1f} | {c['printed_da_km']:.1f}{star} | "
-                     f"{100 * (c['da_km'] / c['printed_da_km'] - 1):+.1f} % | {c['min_perigee_km']:.1f} ({c['min_perigee_day']:.0f}) | {c['end']} |")
+                     f"{ddi} | {c['da_km']:.1f} | {c['printed_da_km']:.1f}{star} | {dda} | "
+                     f"{c['min_perigee_km']:.1f} ({c['min_perigee_day']:.0f}) | {c['end']} |")
     lines.append("")
     lines.append("\\* printed at Earth impact")
     return "\n".join(lines) + "\n"

@@ -70,3 +70,26 @@ def test_options_and_executor():
 def test_bad_input_names_the_argument(kwargs, name):
     with pytest.raises(ss.InvalidInputError, match=f"`{name}`"):
         ss.table1(**kwargs)
+
+
+def test_one_year_reproduces_the_printed_table():
+    """The nine one-year cells against the printed Table 1. The paper leaves the atmosphere
+    table's rows, the initial phase and the attitude's update open, so the test bounds the
+    difference rather than asking for the printed digits: Δi within 4 % of the printed value
+    in the eight cells without an impact (the largest difference measured is 3.4 %, at
+    700 km / 0.1 mm/s²; an independent implementation of the same conventions was within
+    4 %), Δa from 20 % below to 5 % above it (measured 4–17 % below, the independent one 4–18 %
+    below: the semi-major-axis gain is the more sensitive to the atmosphere), and at 500 km /
+    0.3 mm/s², printed as an impact, a perigee that dips below 50 km without reaching the
+    ground (measured: about 8 km near day 139, as the independent implementation found)."""
+    cells = ss.table1()
+    for c in cells:
+        where = f"{c['altitude_km']:.0f} km, {c['a0_mm_s2']:.1f} mm/s²"
+        if c["printed_impact"]:
+            assert c["end"] == "completed" and not c["impact"], where
+            assert 0.0 < c["min_perigee_km"] < 50.0, (where, c["min_perigee_km"])
+            assert 100.0 < c["min_perigee_day"] < 200.0, (where, c["min_perigee_day"])
+            continue
+        assert c["end"] == "completed", where
+        assert abs(c["di_deg"] / c["printed_di_deg"] - 1.0) < 0.04, (where, c["di_deg"], c["printed_di_deg"])
+        assert -0.20 < c["da_km"] / c["printed_da_km"] - 1.0 < 0.05, (where, c["da_km"], c["printed_da_km"])
