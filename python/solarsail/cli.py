@@ -279,6 +279,10 @@ def find_examples(explicit: Optional[str]) -> Path:
                    "solarsail checkout or pass --examples DIR")
 
 
+# Simulated days of each mission script under `reproduce --quick`.
+QUICK_DAYS = 10.0
+
+
 def registry(folder: Path) -> List[dict]:
     """The reproduction scripts of ``folder``: every ``<name>.py`` that takes ``--out`` (the
     PNG it writes), with the first line of its docstring."""
@@ -293,7 +297,8 @@ def registry(folder: Path) -> List[dict]:
             doc = ast.get_docstring(ast.parse(text)) or ""
         except SyntaxError:
             doc = ""
-        out.append({"name": path.stem, "path": path, "about": doc.strip().splitlines()[0] if doc.strip() else ""})
+        out.append({"name": path.stem, "path": path, "about": doc.strip().splitlines()[0] if doc.strip() else "",
+                    "quick": '"--quick"' in text, "days": '"--days"' in text})
     return out
 
 
@@ -315,6 +320,8 @@ def write_report(out: Path, runs: List[dict]) -> Path:
         if r["about"]:
             lines += [r["about"], ""]
         lines += [f"`python {r['command']}`: {r['status']}.", ""]
+        if r.get("quick_args"):
+            lines += [f"Quick run (`{' '.join(r['quick_args'])}`): not the paper's setting.", ""]
         if r["png"] is not None:
             lines += [f"![{r['name']}]({r['png'].name})", ""]
         log = r["stdout"].strip().splitlines()
@@ -354,6 +361,8 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         if png.exists():
             png.unlink()
         cmd = [sys.executable, str(s["path"]), "--out", str(png)]
+        if args.quick:  # coarse grids, and missions of QUICK_DAYS
+            cmd += ["--quick"] if s["quick"] else ["--days", f"{QUICK_DAYS:g}"] if s["days"] else []
         print(f"[{k}/{len(scripts)}] {s['name']} ...", end=" ", flush=True)
         t0 = time.monotonic()
         proc = subprocess.run(cmd, cwd=folder.parent, env=env, capture_output=True, text=True)
@@ -361,8 +370,10 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         status = "ok" if proc.returncode == 0 else f"failed (exit status {proc.returncode})"
         (out / f"{s['name']}.log").write_text(proc.stdout + proc.stderr, encoding="utf-8")
         print(f"{status} ({seconds:.1f} s)")
+        extra = cmd[4:]
         runs.append(dict(s, status=status, seconds=seconds, png=png if png.exists() else None, stdout=proc.stdout,
-                         stderr=proc.stderr, command=f"{Path(s['path']).relative_to(folder.parent)} --out {png.name}"))
+                         stderr=proc.stderr, quick_args=extra,
+                         command=" ".join([f"{Path(s['path']).relative_to(folder.parent)} --out {png.name}", *extra])))
     report = write_report(out, runs)
     print(f"wrote {report}")
     failed = [r["name"] for r in runs if r["status"] != "ok"]
@@ -439,6 +450,8 @@ def parser() -> argparse.ArgumentParser:
                                    "are not in the wheel: they are looked for in --examples DIR, else "
                                    f"${EXAMPLES_ENV}, else examples/ in the working directory or a parent.")
     r.add_argument("--list", action="store_true", help="list the scripts and exit")
+    r.add_argument("--quick", action="store_true",
+                   help=f"a smoke run: each script's --quick (coarse grids) or --days {QUICK_DAYS:g} (not the papers' year)")
     r.add_argument("--only", action="append", metavar="NAME", help="run only these (repeat or comma-separate)")
     r.add_argument("--out", default="out", metavar="DIR", help="output folder (default out)")
     r.add_argument("--examples", metavar="DIR", help="the folder of the scripts")

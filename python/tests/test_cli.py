@@ -211,6 +211,18 @@ def test_reproduce_runs_one_and_writes_the_report(tmp_path):
     assert "R_K2  = [  0.       0.     -88.5367]" in report  # the script's output, in the report
 
 
+def test_reproduce_quick_passes_each_script_its_short_form(tmp_path):
+    res = run("reproduce", "--quick", "--only", "attitude_fig8,leo_mission,four_quadrant", "--out", tmp_path, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    report = (tmp_path / "REPORT.md").read_text()
+    assert "attitude_fig8.py --out attitude_fig8.png --quick`" in report  # a script with --quick
+    assert "leo_mission.py --out leo_mission.png --days 10`" in report  # a mission script: --days
+    assert "four_quadrant.py --out four_quadrant.png`" in report  # neither: as it is
+    assert report.count("not the paper's setting") == 2
+    for name in ("attitude_fig8", "leo_mission", "four_quadrant"):
+        assert (tmp_path / f"{name}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
 def test_reproduce_reports_a_failing_script(tmp_path):
     ex = tmp_path / "examples"
     ex.mkdir()
