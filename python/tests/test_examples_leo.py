@@ -63,3 +63,15 @@ def test_leo_mission_example_with_progress(tmp_path):
     s = ss.Mission.leo_inclination(700e3, 2e-4, 2.0, sample_days=0.1).run().summary
     assert f"di = {math.degrees(s['delta_i_rad']):.4f} deg" in line
     assert f"da = {s['delta_a_m'] / 1e3:.2f} km" in line
+
+
+def test_sweep_map_example(tmp_path):
+    out = run("sweep_map.py", tmp_path / "map.png", "--days", "2", "--altitudes", "400,600,3", "--a0", "0.1,0.3,2")
+    rows = [line.split() for line in out.splitlines() if line[:6].strip() in ("400", "500", "600")]
+    assert len(rows) == 3
+    for row, h in zip(rows, (400e3, 500e3, 600e3)):
+        for cell, a0 in zip(row[1:], (1e-4, 3e-4)):
+            s = ss.Mission.leo_inclination(altitude_m=h, a0=a0, days=2.0, mode="averaged").run().summary
+            assert float(cell.rstrip("*")) == round(math.degrees(s["delta_i_rad"]), 3)
+            assert cell.endswith("*") == (s["end"] == "impact")
+    assert "6 missions of 2 days (averaged)" in out
