@@ -302,32 +302,8 @@ impl AttitudeProblem {
         let q = 0.5 * density * speed * speed * plate.area_to_mass;
         let g = plate.gas;
         let scale = plate.a0 + 2.0 * q * (g.sigma_t + g.eps1() + g.eps2());
-        let w = objective.row(rows)?;
-        let wn = w.norm();
-        let mut inequalities = Vec::new();
-        for b in bounds {
-            if b.lower.is_nan() || b.upper.is_nan() || b.lower > b.upper {
-                return Err(SailError::invalid(
-                    "bounds",
-                    "lower ≤ upper, neither NaN",
-                    [b.lower, b.upper],
-                ));
-            }
-            let c = rows.row(b.rate)?;
-            let cn = c.norm();
-            for (sign, value) in [(1.0, b.lower), (-1.0, b.upper)] {
-                if !value.is_finite() {
-                    continue;
-                }
-                let bound = sign * value;
-                if cn > 0.0 && scale > 0.0 {
-                    inequalities.push((sign * c / cn, bound / (cn * scale)));
-                } else {
-                    // the rate is identically 0: a constant constraint 0 ≥ bound
-                    inequalities.push((Vec3::zeros(), if bound <= 0.0 { -1.0 } else { 1.0 }));
-                }
-            }
-        }
+        let (objective, objective_norm, inequalities) =
+            normalised_rows(rows, objective, bounds, scale)?;
         Ok(AttitudeProblem {
             plate,
             conditions: Conditions {
@@ -337,8 +313,8 @@ impl AttitudeProblem {
             },
             q,
             scale,
-            objective: if wn > 0.0 { w / wn } else { Vec3::zeros() },
-            objective_norm: wn,
+            objective,
+            objective_norm,
             inequalities,
         })
     }
@@ -366,4 +342,46 @@ impl AttitudeProblem {
             &bounds,
         )
     }
+}
+
+/// The unit objective row, its length, and the normalised inequalities.
+type NormalisedRows = (Vec3, f64, Vec<(Vec3, f64)>);
+
+/// The unit objective row, its length, and the normalised inequalities (as
+/// [`AttitudeProblem`] holds
+/// them; the tensor sail's problem builds its rows the same way).
+pub(crate) fn normalised_rows(
+    rows: &GaussRows,
+    objective: &Objective,
+    bounds: &[RateBound],
+    scale: f64,
+) -> Result<NormalisedRows> {
+    let w = objective.row(rows)?;
+    let wn = w.norm();
+    let mut inequalities = Vec::new();
+    for b in bounds {
+        if b.lower.is_nan() || b.upper.is_nan() || b.lower > b.upper {
+            return Err(SailError::invalid(
+                "bounds",
+                "lower ≤ upper, neither NaN",
+                [b.lower, b.upper],
+            ));
+        }
+        let c = rows.row(b.rate)?;
+        let cn = c.norm();
+        for (sign, value) in [(1.0, b.lower), (-1.0, b.upper)] {
+            if !value.is_finite() {
+                continue;
+            }
+            let bound = sign * value;
+            if cn > 0.0 && scale > 0.0 {
+                inequalities.push((sign * c / cn, bound / (cn * scale)));
+            } else {
+                // the rate is identically 0: a constant constraint 0 ≥ bound
+                inequalities.push((Vec3::zeros(), if bound <= 0.0 { -1.0 } else { 1.0 }));
+            }
+        }
+    }
+    let unit = if wn > 0.0 { w / wn } else { Vec3::zeros() };
+    Ok((unit, wn, inequalities))
 }

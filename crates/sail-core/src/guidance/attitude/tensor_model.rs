@@ -178,7 +178,7 @@ impl TensorAttitudeProblem {
             * area
             / mass_kg;
         let (objective, objective_norm, inequalities) =
-            normalised_rows(rows, objective, bounds, scale)?;
+            super::problem::normalised_rows(rows, objective, bounds, scale)?;
         Ok(TensorAttitudeProblem {
             sail: sail.clone(),
             aero: TensorAero::new(gas),
@@ -362,45 +362,4 @@ fn validity_cone(sail: &Sail) -> Option<(Vec3, f64)> {
     // the bound's own cone when no region says more (tensors assembled by hand)
     best.filter(|_| !regions.is_empty())
         .or_else(|| Some((bound.axis(), bound.half_angle()?)))
-}
-
-/// The unit objective row, its length, and the normalised inequalities.
-type NormalisedRows = (Vec3, f64, Vec<(Vec3, f64)>);
-
-/// The unit objective row, its length, and the normalised inequalities (as
-/// [`super::AttitudeProblem`] builds them).
-fn normalised_rows(
-    rows: &GaussRows,
-    objective: &Objective,
-    bounds: &[RateBound],
-    scale: f64,
-) -> Result<NormalisedRows> {
-    let w = objective.row(rows)?;
-    let wn = w.norm();
-    let mut inequalities = Vec::new();
-    for b in bounds {
-        if b.lower.is_nan() || b.upper.is_nan() || b.lower > b.upper {
-            return Err(SailError::invalid(
-                "bounds",
-                "lower ≤ upper, neither NaN",
-                [b.lower, b.upper],
-            ));
-        }
-        let c = rows.row(b.rate)?;
-        let cn = c.norm();
-        for (sign, value) in [(1.0, b.lower), (-1.0, b.upper)] {
-            if !value.is_finite() {
-                continue;
-            }
-            let bound = sign * value;
-            if cn > 0.0 && scale > 0.0 {
-                inequalities.push((sign * c / cn, bound / (cn * scale)));
-            } else {
-                // the rate is identically 0: a constant constraint 0 ≥ bound
-                inequalities.push((Vec3::zeros(), if bound <= 0.0 { -1.0 } else { 1.0 }));
-            }
-        }
-    }
-    let unit = if wn > 0.0 { w / wn } else { Vec3::zeros() };
-    Ok((unit, wn, inequalities))
 }
