@@ -14,9 +14,14 @@
 //! So the optimum is one of: the no-drag solution (the best point of the seam, closed form,
 //! [`crate::leo::optima::no_drag_solution`]); the best point of the boundary a_t = 0, c < 0 —
 //! for each c the boundary holds the two normals with u = u_req(c), and S·N_h is a function
-//! of c alone, minimized by a scan and a golden-section search; or an interior stationary
-//! point of S·a_h (c < 0, a_t > 0), found by Newton's method on the sphere from the SRP-only
-//! optimum (eq 24) and from the best boundary point.
+//! of c alone (`Boundary`), maximized by a scan and a safeguarded Newton search on its
+//! derivative; or an interior stationary point of S·a_h (c < 0, a_t > 0), found by Newton's
+//! method on the sphere from the SRP-only optimum (eq 24) and, where the objective rises from
+//! it into a_t > 0, from the best boundary point.
+//!
+//! Where the boundary's value rises all the way to c = 0 its supremum is the seam point with
+//! u = u_req(0) (k0u² = kqσ_t, a_h = −k0u²N_h there as on the seam), which is feasible on the
+//! seam and so no better than the NDS: the search stops early there.
 
 use super::model::{pull_back, retract, tangent_basis, Model};
 use super::problem::AttitudeProblem;
@@ -29,9 +34,15 @@ use crate::Vec3;
 /// Samples of the boundary scan over c ∈ (−1, 0).
 const SCAN: usize = 96;
 
-/// Width in c at which the golden-section search of the boundary stops (a parabolic step
-/// follows).
-const GOLDEN_WIDTH: f64 = 1e-6;
+/// Step halvings of one Newton iteration on the interior before it gives up (a step that
+/// keeps leaving a_t > 0 is heading for the boundary, whose best point is a candidate anyway).
+const BACKTRACKS: usize = 8;
+
+/// Width in c at which the search of the boundary's maximum stops.
+const BRACKET: f64 = 1e-13;
+
+/// Iterations of the safeguarded Newton search of the boundary's maximum.
+const REFINE: usize = 40;
 
 /// Largest departure of the objective row from ±ĥ, and of the bound's row from t̂, taken as
 /// the paper's law (rounding in the Gauss rows of an osculating orbit).
@@ -48,44 +59,120 @@ pub fn paper_law_sign(p: &AttitudeProblem) -> Option<f64> {
     (on_h && sma).then_some(s)
 }
 
-/// The boundary point(s) at `c`: the normal with u = u_req(c) minimizing S·N_h, if any.
-fn boundary_point(m: &Model, sg: f64, c: f64) -> Option<Vec3> {
-    let s = m.sun;
-    let sp2 = s.y * s.y + s.z * s.z;
-    if sp2 < 1e-24 || m.k0 <= 0.0 {
-        return None;
-    }
-    let ac = c.abs();
-    let ureq = (m.kq * (m.sigma_t + m.e1 * ac + m.e2 * c * c) / m.k0).sqrt();
-    let rho2 = 1.0 - c * c;
-    // N = (c, y, z) with s_y y + s_z z = ureq − s_x c =: d and y² + z² = ρ²
-    let d = ureq - s.x * c;
-    let disc = rho2 - d * d / sp2;
-    if disc < 0.0 {
-        return None;
-    }
-    let r = disc.max(0.0).sqrt() / sp2.sqrt();
-    // the two points: d (s_y, s_z)/|s⊥|² ± r (−s_z, s_y)
-    let (y0, z0) = (d * s.y / sp2, d * s.z / sp2);
-    let a = Vec3::new(c, y0 - r * s.z, z0 + r * s.y);
-    let b = Vec3::new(c, y0 + r * s.z, z0 - r * s.y);
-    Some(if sg * a.z <= sg * b.z { a } else { b })
+/// The boundary a_t = 0, c < 0 of one problem as a function of c (module docs).
+///
+/// With d(c) = u_req(c) − s_x c, the normals of the boundary at c are
+/// N = (c, d s⊥/|s⊥|² ± √D (−s_z, s_y)/|s⊥|²), D(c) = |s⊥|²(1 − c²) − d², |s⊥|² = s_y² + s_z²;
+/// of the two, the one with the larger −S·N_h has −S·N_h = (−S s_z d + |s_y| √D)/|s⊥|²,
+/// the boundary's value. It is smooth where D > 0, and its derivative tends to +∞ into the
+/// interval at a root of D (when s_y ≠ 0), so its maximum is a zero of the derivative.
+struct Boundary {
+    sg: f64,
+    sun: Vec3,
+    sp2: f64,
+    /// u_req² = q0 + q1|c| + q2c².
+    q: [f64; 3],
 }
 
-fn boundary_value(m: &Model, sg: f64, c: f64) -> f64 {
-    boundary_point(m, sg, c).map_or(f64::NEG_INFINITY, |n| -sg * n.z)
+impl Boundary {
+    fn of(m: &Model, sg: f64) -> Option<Boundary> {
+        let s = m.sun;
+        let sp2 = s.y * s.y + s.z * s.z;
+        if sp2 < 1e-24 || m.k0 <= 0.0 || m.kq <= 0.0 {
+            return None;
+        }
+        let r = m.kq / m.k0;
+        Some(Boundary {
+            sg,
+            sun: s,
+            sp2,
+            q: [r * m.sigma_t, r * m.e1, r * m.e2],
+        })
+    }
+
+    /// (d, D) at c < 0.
+    fn d_and_disc(&self, c: f64) -> (f64, f64) {
+        let ureq = (self.q[0] - self.q[1] * c + self.q[2] * c * c).sqrt();
+        let d = ureq - self.sun.x * c;
+        (d, self.sp2 * (1.0 - c * c) - d * d)
+    }
+
+    /// The value −S·N_h at c, −∞ where the boundary has no point.
+    fn value(&self, c: f64) -> f64 {
+        let (d, disc) = self.d_and_disc(c);
+        if disc < 0.0 {
+            return f64::NEG_INFINITY;
+        }
+        (-self.sg * self.sun.z * d + self.sun.y.abs() * disc.sqrt()) / self.sp2
+    }
+
+    /// The value and its first two derivatives in c where D > 0.
+    fn jet(&self, c: f64) -> Option<(f64, f64, f64)> {
+        let [q0, q1, q2] = self.q;
+        let big_q = q0 - q1 * c + q2 * c * c;
+        let ureq = big_q.sqrt();
+        let (dq, ddq) = (-q1 + 2.0 * q2 * c, 2.0 * q2);
+        let du = 0.5 * dq / ureq;
+        let ddu = (0.5 * ddq - du * du) / ureq;
+        let d = ureq - self.sun.x * c;
+        let dd = du - self.sun.x;
+        let disc = self.sp2 * (1.0 - c * c) - d * d;
+        if disc <= 0.0 {
+            return None;
+        }
+        let ddisc = -2.0 * self.sp2 * c - 2.0 * d * dd;
+        let dddisc = -2.0 * self.sp2 - 2.0 * (dd * dd + d * ddu);
+        let root = disc.sqrt();
+        let (a, b) = (-self.sg * self.sun.z, self.sun.y.abs());
+        let v = (a * d + b * root) / self.sp2;
+        let dv = (a * dd + b * 0.5 * ddisc / root) / self.sp2;
+        let ddv =
+            (a * ddu + b * (0.5 * dddisc / root - 0.25 * ddisc * ddisc / (disc * root))) / self.sp2;
+        Some((v, dv, ddv))
+    }
+
+    /// The boundary's normal at c with the larger −S·N_h, if any.
+    fn point(&self, c: f64) -> Option<Vec3> {
+        let (d, disc) = self.d_and_disc(c);
+        if disc < 0.0 {
+            return None;
+        }
+        let s = self.sun;
+        let r = disc.sqrt() / self.sp2;
+        let (y0, z0) = (d * s.y / self.sp2, d * s.z / self.sp2);
+        let a = Vec3::new(c, y0 - r * s.z, z0 + r * s.y);
+        let b = Vec3::new(c, y0 + r * s.z, z0 - r * s.y);
+        let n = if self.sg * a.z <= self.sg * b.z { a } else { b };
+        Some(n / n.norm())
+    }
 }
 
-/// The best point of the boundary a_t = 0, c < 0: scan, then golden section around the best
-/// sample. Returns (normal, evaluations).
+/// The best point of the boundary a_t = 0, c < 0: a scan of its value, then a safeguarded
+/// Newton search for the zero of its derivative between the best sample's neighbours (a
+/// bisection step on the derivative's sign where Newton leaves the bracket or does not rise;
+/// a point off the boundary counts as lying beyond the maximum). Returns (normal,
+/// evaluations).
 fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
-    if m.kq <= 0.0 || m.k0 <= 0.0 {
+    let Some(bd) = Boundary::of(m, sg) else {
         return (None, 0);
-    }
+    };
     let x = |i: usize| -1.0 + i as f64 / SCAN as f64;
+    // the scan without branches (so that it vectorizes), in units of |s⊥|²·value
+    let [q0, q1, q2] = bd.q;
+    let (a, b) = (-sg * bd.sun.z, bd.sun.y.abs());
+    let mut scaled = [0.0; SCAN];
+    for (i, v) in scaled.iter_mut().enumerate() {
+        let c = x(i);
+        let d = (q0 - q1 * c + q2 * c * c).sqrt() - bd.sun.x * c;
+        let disc = bd.sp2 * (1.0 - c * c) - d * d;
+        *v = if disc >= 0.0 {
+            a * d + b * disc.max(0.0).sqrt()
+        } else {
+            f64::NEG_INFINITY
+        };
+    }
     let mut best = (f64::NEG_INFINITY, 0);
-    for i in 1..SCAN {
-        let v = boundary_value(m, sg, x(i));
+    for (i, &v) in scaled.iter().enumerate().skip(1) {
         if v > best.0 {
             best = (v, i);
         }
@@ -93,47 +180,56 @@ fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
     if best.0 == f64::NEG_INFINITY {
         return (None, SCAN);
     }
-    let (mut a, mut b) = (x(best.1 - 1), x(best.1 + 1).min(-1e-300));
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    let mut x1 = b - g * (b - a);
-    let mut x2 = a + g * (b - a);
-    let (mut f1, mut f2) = (boundary_value(m, sg, x1), boundary_value(m, sg, x2));
-    let mut evals = SCAN + 2;
-    while b - a > GOLDEN_WIDTH {
-        if f1 >= f2 {
-            b = x2;
-            (x2, f2) = (x1, f1);
-            x1 = b - g * (b - a);
-            f1 = boundary_value(m, sg, x1);
-        } else {
-            a = x1;
-            (x1, f1) = (x2, f2);
-            x2 = a + g * (b - a);
-            f2 = boundary_value(m, sg, x2);
-        }
+    let best = (bd.value(x(best.1)), best.1);
+    let mut evals = SCAN;
+    let c0 = x(best.1);
+    let seam = x(best.1 + 1).min(-1e-300);
+    let (mut lo, mut hi) = (x(best.1 - 1), seam);
+    let (mut c, mut top) = (c0, (best.0, c0));
+    for _ in 0..REFINE {
         evals += 1;
-    }
-    let (mut c, f0) = if f1 >= f2 { (x1, f1) } else { (x2, f2) };
-    // one parabolic step through c ± h (the maximum is smooth there): from a bracket of
-    // GOLDEN_WIDTH to ~1e-13 in c, where the golden section alone needs 30 more evaluations
-    let h = GOLDEN_WIDTH;
-    if c - h > -1.0 && c + h < 0.0 {
-        let (fm, fp) = (boundary_value(m, sg, c - h), boundary_value(m, sg, c + h));
-        evals += 2;
-        let curv = fp - 2.0 * f0 + fm;
-        if fm.is_finite() && fp.is_finite() && curv < 0.0 {
-            let step = -0.5 * h * (fp - fm) / curv;
-            if step.abs() <= h {
-                let fc = boundary_value(m, sg, c + step);
-                evals += 1;
-                if fc >= f0 {
-                    c += step;
+        let next = match bd.jet(c) {
+            Some((v, dv, ddv)) => {
+                if v > top.0 {
+                    top = (v, c);
+                }
+                if dv > 0.0 {
+                    lo = c;
+                } else {
+                    hi = c;
+                }
+                let newton = c - dv / ddv;
+                // rising towards c = 0 with nothing to stop it: the supremum is the seam's
+                // point, which the NDS beats (module docs)
+                if hi == seam && best.1 + 1 == SCAN && dv > 0.0 && (ddv >= 0.0 || newton >= hi) {
+                    break;
+                }
+                if ddv < 0.0 && newton > lo && newton < hi {
+                    newton
+                } else {
+                    0.5 * (lo + hi)
                 }
             }
+            // off the boundary (D ≤ 0): the maximum lies on the best sample's side
+            None if c == c0 => break,
+            None => {
+                if c > c0 {
+                    hi = c;
+                } else {
+                    lo = c;
+                }
+                0.5 * (lo + hi)
+            }
+        };
+        let done = (next - c).abs() <= 4.0 * f64::EPSILON || hi - lo <= BRACKET;
+        c = next;
+        if done {
+            break;
         }
     }
-    let n = boundary_point(m, sg, c).or_else(|| boundary_point(m, sg, x(best.1)));
-    (n.map(|n| n / n.norm()), evals)
+    let c = if bd.value(c) >= top.0 { c } else { top.1 };
+    let n = bd.point(c).or_else(|| bd.point(x(best.1)));
+    (n, evals)
 }
 
 /// a_t·(1/scale) of the model (true |c|).
@@ -169,7 +265,7 @@ fn interior(m: &Model, sg: f64, start: &Vec3, iters: &mut usize) -> Option<Vec3>
             [0.1 * g[0] / gn, 0.1 * g[1] / gn]
         };
         let mut accepted = false;
-        for _ in 0..30 {
+        for _ in 0..BACKTRACKS {
             let plen = (p[0] * p[0] + p[1] * p[1]).sqrt();
             if plen > 0.5 {
                 p = [0.5 * p[0] / plen, 0.5 * p[1] / plen];
@@ -223,7 +319,16 @@ fn candidates(m: &Model, sg: f64) -> Result<Candidates> {
     if let Some(n) = bnd {
         consider(n);
     }
-    for s in std::iter::once(&srp).chain(bnd.as_ref()) {
+    // from the boundary's best point only where the objective rises into a_t > 0 (else that
+    // point is a KKT point of a_t ≥ 0 and Newton's ascent leaves the region at once)
+    let rises = |n: &Vec3| {
+        let tangent = |g: Vec3| g - g.dot(n) * n;
+        let gf = tangent(m.functional(&Vec3::new(0.0, 0.0, sg), 0.0, -1.0, n).g);
+        let ga = tangent(m.functional(&Vec3::x(), 0.0, -1.0, n).g);
+        gf.dot(&ga) > 0.0
+    };
+    let from_boundary = bnd.filter(|n| rises(n));
+    for s in std::iter::once(&srp).chain(from_boundary.as_ref()) {
         if let Some(n) = interior(m, sg, s, &mut iters) {
             consider(n);
         }
@@ -282,4 +387,61 @@ pub fn paper_law_seam_switch(p: &AttitudeProblem) -> Result<Option<f64>> {
     };
     let c = candidates(&Model::of(p), sg)?;
     Ok(Some(c.back.map_or(-1.0, |(v, _)| v - c.nds.0)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model(sun: Vec3) -> Model {
+        Model {
+            k0: 0.6,
+            kq: 0.3,
+            sigma_t: 0.8,
+            e1: 0.04,
+            e2: 0.4,
+            sun: sun.normalize(),
+        }
+    }
+
+    #[test]
+    fn the_boundary_jet_matches_finite_differences_and_the_points() {
+        for (sun, sg) in [
+            (Vec3::new(-0.3, -0.5, 0.8), 1.0),
+            (Vec3::new(-0.6, 0.4, -0.3), -1.0),
+            (Vec3::new(0.2, 0.9, 0.1), 1.0),
+        ] {
+            let m = model(sun);
+            let bd = Boundary::of(&m, sg).unwrap();
+            let mut checked = 0;
+            for i in 1..40 {
+                let c = -1.0 + i as f64 / 40.0;
+                let Some((v, dv, ddv)) = bd.jet(c) else {
+                    continue;
+                };
+                let h = 1e-5;
+                let (vp, vm) = (bd.value(c + h), bd.value(c - h));
+                if !(vp.is_finite() && vm.is_finite() && bd.jet(c + 2.0 * h).is_some()) {
+                    continue;
+                }
+                assert!((v - bd.value(c)).abs() < 1e-15);
+                assert!(
+                    ((vp - vm) / (2.0 * h) - dv).abs() < 1e-6 * (1.0 + dv.abs()),
+                    "c {c} fd {} dv {dv} disc {:?}",
+                    (vp - vm) / (2.0 * h),
+                    bd.d_and_disc(c)
+                );
+                let (_, dp, _) = bd.jet(c + h).unwrap();
+                let (_, dm, _) = bd.jet(c - h).unwrap();
+                assert!(((dp - dm) / (2.0 * h) - ddv).abs() < 1e-5 * (1.0 + ddv.abs()));
+                // the point is on the boundary (a_t = 0, unit) with −S·N_h the value
+                let n = bd.point(c).unwrap();
+                assert!((n.norm() - 1.0).abs() < 1e-15);
+                assert!((-sg * n.z - v).abs() < 1e-14, "{} vs {v}", -sg * n.z);
+                assert!(m.accel(&n).x.abs() < 1e-14);
+                checked += 1;
+            }
+            assert!(checked >= 5, "{checked} points checked");
+        }
+    }
 }
