@@ -332,6 +332,44 @@ pub trait PlateSteering: Send + Sync {
     fn region(&self, _ctx: &LeoContext) -> Result<Option<&'static str>> {
         Ok(None)
     }
+
+    /// The branch of each switching function the law is on at `ctx` ([`Branches`]): what
+    /// [`PlateSteering::normal_tnh_on`] holds over one integration segment. The default holds
+    /// nothing.
+    ///
+    /// # Errors
+    /// Whatever the law cannot evaluate at `ctx` (the default never fails).
+    fn branches(&self, _ctx: &LeoContext) -> Result<Branches> {
+        Ok(Branches::NONE)
+    }
+
+    /// The normal at `ctx` on `branches`: the law's smooth continuation past its switches
+    /// (where a switching function has changed sign since `branches` were taken), for an
+    /// integrator that locates each switch and restarts there, so that no trial step sees the
+    /// jump. Where a held branch does not exist at `ctx` the law's own normal is returned. The
+    /// default ignores `branches` ([`PlateSteering::normal_tnh`]).
+    ///
+    /// # Errors
+    /// As [`PlateSteering::normal_tnh`].
+    fn normal_tnh_on(&self, ctx: &LeoContext, _branches: &Branches) -> Result<Vec3> {
+        self.normal_tnh(ctx)
+    }
+}
+
+/// The branches of a law's switching functions held over an integration segment
+/// ([`PlateSteering::branches`]): entry k is +1 or −1, the sign of switching function k the
+/// law is on, or 0 where nothing is held.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Branches(pub [i8; 4]);
+
+impl Branches {
+    /// Nothing held.
+    pub const NONE: Branches = Branches([0; 4]);
+
+    /// Whether anything is held.
+    pub fn any(&self) -> bool {
+        self.0.iter().any(|&b| b != 0)
+    }
 }
 
 /// A normal fixed in t,n,h (t̂: face-on to the flow; n̂ or ĥ: edge-on, no drag).

@@ -602,3 +602,52 @@ fn the_paper_law_switches_where_its_normal_jumps() {
     // both sides of the seam switch occur along these orbits
     assert!(seen[0] && seen[1], "{seen:?}");
 }
+
+#[test]
+fn the_held_branches_continue_the_paper_law_past_its_switches() {
+    use sail_core::guidance::attitude::fast::{
+        paper_law_normal, paper_law_normal_on, paper_law_seam_switch, paper_law_sign,
+    };
+    use sail_core::leo::optima::{no_drag_solution, Extremum};
+    let mut rng = Rng(23);
+    let mut off_seam = 0;
+    for k in 0..400 {
+        let mut c = random_case(&mut rng, 4 * (k / 2) + k % 2);
+        let p = problem(&c);
+        let s = paper_law_sign(&p).unwrap();
+        let seam = paper_law_seam_switch(&p).unwrap().unwrap() <= 0.0;
+        off_seam += usize::from(!seam);
+        let own = paper_law_normal(&p).unwrap().unwrap();
+        // on the branches it is on, the held law is the law
+        assert_eq!(
+            paper_law_normal_on(&p, s, seam).unwrap(),
+            Some(own),
+            "case {k}"
+        );
+        if !seam {
+            // off the seam the held law is the law wherever the seam is not held
+            assert_eq!(paper_law_normal_on(&p, s, false).unwrap(), Some(own));
+        }
+        // the seam held: the NDS of the held sign, whatever the law would choose
+        let ext = if s > 0.0 {
+            Extremum::Max
+        } else {
+            Extremum::Min
+        };
+        let nds = no_drag_solution(&p.conditions.sun_tnh, ext).unwrap();
+        assert_eq!(paper_law_normal_on(&p, s, true).unwrap(), Some(nds));
+        // the other sign held: the law of the problem on the other side of cos θ = 0
+        c.cos_theta = -c.cos_theta;
+        let flipped = paper_law_normal(&problem(&c)).unwrap().unwrap();
+        assert_eq!(
+            paper_law_normal_on(&p, -s, false).unwrap(),
+            Some(flipped),
+            "case {k}"
+        );
+    }
+    assert!(off_seam > 40, "{off_seam} of 400 off the seam");
+    // not the paper's structure (d(a(1 − e))/dt ≥ 0): nothing to continue
+    let c = random_case(&mut rng, 2);
+    assert_eq!(c.constraint, "perigee_nondecreasing");
+    assert_eq!(paper_law_normal_on(&problem(&c), 1.0, false).unwrap(), None);
+}

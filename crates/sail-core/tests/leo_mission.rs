@@ -415,3 +415,56 @@ fn the_equinoctial_full_run_agrees_with_a_tight_cartesian_one() {
         .iter()
         .all(|s| s.attitude.is_some_and(|x| x.region.is_some())));
 }
+
+#[test]
+fn a_held_segment_continues_the_law_and_the_table_row_smoothly() {
+    use sail_core::leo::ExponentialAtmosphere;
+    use sail_core::mission::Held;
+    use sail_core::orbit::OrbitState;
+    use sail_core::steering::Branches;
+    let a0 = 2e-4;
+    let m = LeoMission::paper(700e3, a0, DAY, sail_core::mission::paper_law(a0).unwrap()).unwrap();
+    let model = m.force_model(m.law.clone()).unwrap();
+    // an inclined orbit crossing the 700 km row boundary: r = R + 699.9 km and + 700.1 km
+    let state = |alt_km: f64, t: f64| {
+        let r = R_EARTH_PAPER_M + alt_km * 1e3;
+        let v = (MU_EARTH_PAPER / r).sqrt();
+        let (c, s, z) = (t.cos(), t.sin(), 0.19f64.sqrt());
+        OrbitState::new(
+            Vec3::new(r * c, r * s * 0.9, r * s * z),
+            Vec3::new(-v * s, v * c * 0.9, v * c * z),
+        )
+    };
+    let below = state(699.9, 0.7);
+    let held = model.held_at(0.0, &below).unwrap();
+    assert_eq!(held.piece, Some(ExponentialAtmosphere::row_index(699.9e3)));
+    assert_eq!(VALLADO_TABLE[held.piece.unwrap()].0, 600.0);
+    assert!(held.branches.0[0] != 0, "{held:?}");
+    let holding = model.holding(held);
+    // where the branches and the row are the ones held, the held model is the model
+    let (a, b) = (
+        model.evaluate(0.0, &below).unwrap(),
+        holding.evaluate(0.0, &below).unwrap(),
+    );
+    assert_eq!(a.normal_tnh, b.normal_tnh);
+    assert_eq!(a.context.density_kg_m3, b.context.density_kg_m3);
+    // past the row boundary the held model continues the lower row's exponential
+    let above = state(700.1, 0.7);
+    let (a, b) = (
+        model.evaluate(0.0, &above).unwrap(),
+        holding.evaluate(0.0, &above).unwrap(),
+    );
+    let row = VALLADO_TABLE[held.piece.unwrap()];
+    let alt_km = (above.r_m.norm() - R_EARTH_PAPER_M) / 1e3;
+    let continued = row.1 * (-(alt_km - row.0) / row.2).exp();
+    assert!((b.context.density_kg_m3 / continued - 1.0).abs() < 1e-12);
+    // (the table jumps by ~3e-4 at 700 km, and the scale heights differ)
+    assert!((a.context.density_kg_m3 / continued - 1.0).abs() > 1e-4);
+    // nothing held: the model itself
+    let none = model.holding(Held::default());
+    assert_eq!(
+        none.evaluate(0.0, &above).unwrap().context.density_kg_m3,
+        a.context.density_kg_m3
+    );
+    assert!(!Branches::NONE.any());
+}

@@ -52,9 +52,29 @@ impl ExponentialAtmosphere {
 
     /// The row (h0 km, ρ0, H km) used at `altitude_m`.
     fn row(altitude_m: f64) -> (f64, f64, f64) {
+        VALLADO_TABLE[Self::row_index(altitude_m)]
+    }
+
+    /// The index in [`VALLADO_TABLE`] of the row used at `altitude_m` (0 below the surface
+    /// or for NaN).
+    pub fn row_index(altitude_m: f64) -> usize {
         let h_km = altitude_m / 1e3;
-        let idx = VALLADO_TABLE.iter().rposition(|r| r.0 <= h_km).unwrap_or(0);
-        VALLADO_TABLE[idx]
+        VALLADO_TABLE.iter().rposition(|r| r.0 <= h_km).unwrap_or(0)
+    }
+
+    /// Density at `altitude_m` from row `index` of [`VALLADO_TABLE`] whatever the altitude
+    /// (the row's exponential continued past its ends), kg/m³: the smooth piece an integrator
+    /// holds up to a located row crossing.
+    ///
+    /// # Errors
+    /// As [`ExponentialAtmosphere::density`]; [`SailError::InvalidArgument`] naming `row` past
+    /// the table's end.
+    pub fn density_on_row(&self, altitude_m: f64, index: usize) -> Result<f64> {
+        self.density(altitude_m)?;
+        let &(h0, rho0, big_h) = VALLADO_TABLE
+            .get(index)
+            .ok_or_else(|| SailError::invalid("row", "an index of the table (0 to 27)", index))?;
+        Ok(rho0 * (-(altitude_m / 1e3 - h0) / big_h).exp())
     }
 
     /// Density at geometric altitude `altitude_m` (m above the reference sphere), kg/m³.

@@ -43,7 +43,7 @@ use crate::math::Vec3;
 use crate::orbit::frames::relative_velocity;
 use crate::orbit::{OrbitState, Tnh};
 use crate::propagation::ForceModel;
-use crate::steering::{LeoContext, PlateSteering};
+use crate::steering::{Branches, LeoContext, PlateSteering};
 use std::sync::Arc;
 
 /// The J2 perturbation of the central body alone (add [`crate::propagation::PointMassGravity`] for the
@@ -119,6 +119,26 @@ pub trait AtmosphereModel: Send + Sync {
     /// # Errors
     /// Whatever the model cannot give there (named in the error).
     fn density_kg_m3(&self, t_s: f64, r_m: &Vec3, altitude_m: f64) -> Result<f64>;
+
+    /// The smooth piece of a piecewise model in use at `altitude_m` (the exponential table's
+    /// row), `None` for a smooth model (the default).
+    fn piece(&self, _altitude_m: f64) -> Option<usize> {
+        None
+    }
+
+    /// Density continued on `piece` (the default ignores it: a smooth model has one).
+    ///
+    /// # Errors
+    /// As [`AtmosphereModel::density_kg_m3`], or naming `row` for a piece the model lacks.
+    fn density_on_piece(
+        &self,
+        t_s: f64,
+        r_m: &Vec3,
+        altitude_m: f64,
+        _piece: usize,
+    ) -> Result<f64> {
+        self.density_kg_m3(t_s, r_m, altitude_m)
+    }
 }
 
 impl AtmosphereModel for ExponentialAtmosphere {
@@ -128,6 +148,25 @@ impl AtmosphereModel for ExponentialAtmosphere {
     /// [`crate::SailError::InvalidArgument`] naming `altitude_m` below −100 km or not finite.
     fn density_kg_m3(&self, _t_s: f64, _r_m: &Vec3, altitude_m: f64) -> Result<f64> {
         self.density(altitude_m)
+    }
+
+    /// [`ExponentialAtmosphere::row_index`].
+    fn piece(&self, altitude_m: f64) -> Option<usize> {
+        Some(ExponentialAtmosphere::row_index(altitude_m))
+    }
+
+    /// [`ExponentialAtmosphere::density_on_row`].
+    ///
+    /// # Errors
+    /// As [`ExponentialAtmosphere::density_on_row`].
+    fn density_on_piece(
+        &self,
+        _t_s: f64,
+        _r_m: &Vec3,
+        altitude_m: f64,
+        piece: usize,
+    ) -> Result<f64> {
+        self.density_on_row(altitude_m, piece)
     }
 }
 
@@ -203,6 +242,17 @@ pub struct FlatPlateLeo {
     mu_m3_s2: f64,
     omega_rad_s: f64,
     name: String,
+    held: Held,
+}
+
+/// What [`FlatPlateLeo::held_at`] holds over an integration segment: the law's branches and
+/// the atmosphere's piece.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Held {
+    /// The law's branches ([`PlateSteering::branches`]).
+    pub branches: Branches,
+    /// The atmosphere's piece ([`AtmosphereModel::piece`]).
+    pub piece: Option<usize>,
 }
 
 impl std::fmt::Debug for FlatPlateLeo {
@@ -238,6 +288,7 @@ impl FlatPlateLeo {
             mu_m3_s2: MU_EARTH_PAPER,
             omega_rad_s: 0.0,
             name,
+            held: Held::default(),
         })
     }
 
@@ -260,6 +311,33 @@ impl FlatPlateLeo {
         let am = check::positive("area_m2 / mass_kg", area / mass, "m²/kg")?;
         let a0 = srp::characteristic_acceleration(eta, crate::P_1AU_N_M2, am)?;
         Self::new(FlatPlate::new(a0, am, gas)?, law)
+    }
+
+    /// The branches of the law and the piece of the atmosphere in use at `state`: what
+    /// [`FlatPlateLeo::holding`] holds.
+    ///
+    /// # Errors
+    /// As [`FlatPlateLeo::context`] and [`PlateSteering::branches`].
+    pub fn held_at(&self, t_s: f64, state: &OrbitState) -> Result<Held> {
+        let ctx = self.context(t_s, state)?;
+        Ok(Held {
+            branches: self.law.branches(&ctx)?,
+            piece: self
+                .atmosphere
+                .piece(state.r_m.norm() - self.earth_radius_m),
+        })
+    }
+
+    /// The same model holding `held`: the law continued on its branches
+    /// ([`PlateSteering::normal_tnh_on`]) and the atmosphere on its piece
+    /// ([`AtmosphereModel::density_on_piece`]), so that its acceleration is smooth up to and
+    /// past the switches where they change — for an integration segment that ends at the first
+    /// located switch ([`super::run_full`]). [`Held::default`] holds nothing.
+    pub fn holding(&self, held: Held) -> FlatPlateLeo {
+        FlatPlateLeo {
+            held,
+            ..self.clone()
+        }
     }
 
     /// The same model with another Sun ephemeris.
@@ -343,7 +421,10 @@ impl FlatPlateLeo {
         check::finite_vec("sun_position", &sun)?;
         let sun_dir = check::unit("sun_position", &(sun - r))?;
         let altitude = r.norm() - self.earth_radius_m;
-        let density = self.atmosphere.density_kg_m3(t_s, &r, altitude)?;
+        let density = match self.held.piece {
+            Some(piece) => self.atmosphere.density_on_piece(t_s, &r, altitude, piece)?,
+            None => self.atmosphere.density_kg_m3(t_s, &r, altitude)?,
+        };
         check::non_negative("density", density, "kg/m³ from the atmosphere model")?;
         let v_rel = relative_velocity(state, self.omega_rad_s)?;
         let sunlit = match self.shadow {
@@ -374,7 +455,12 @@ impl FlatPlateLeo {
     /// `normal_tnh` if the law's normal is zero or not finite.
     pub fn evaluate(&self, t_s: f64, state: &OrbitState) -> Result<PlateEvaluation> {
         let (ctx, frame, v_rel) = self.context_and_frame(t_s, state)?;
-        let n = check::unit("normal_tnh", &self.law.normal_tnh(&ctx)?)?;
+        let n = if self.held.branches.any() {
+            self.law.normal_tnh_on(&ctx, &self.held.branches)?
+        } else {
+            self.law.normal_tnh(&ctx)?
+        };
+        let n = check::unit("normal_tnh", &n)?;
         let srp = if ctx.sunlit_fraction > 0.0 {
             ctx.sunlit_fraction * self.plate.srp_acceleration(&n, &ctx.sun_tnh)?
         } else {

@@ -428,4 +428,13 @@ impl AtmosphereModel for AboveSurface {
     fn density_kg_m3(&self, t_s: f64, r_m: &Vec3, altitude_m: f64) -> Result<f64> {
         self.0.density_kg_m3(t_s, r_m, altitude_m.max(0.0))
     }
+
+    fn piece(&self, altitude_m: f64) -> Option<usize> {
+        self.0.piece(altitude_m.max(0.0))
+    }
+
+    fn density_on_piece(&self, t_s: f64, r_m: &Vec3, altitude_m: f64, piece: usize) -> Result<f64> {
+        self.0
+            .density_on_piece(t_s, r_m, altitude_m.max(0.0), piece)
+    }
 }

@@ -13,6 +13,13 @@
 //!   (at most ~1e-6 s) until the switching function has its new sign, so the first stage
 //!   of the new segment already sees the new branch. The step is at most a sixth of the
 //!   initial period so that no two switches fall in one step.
+//!   Each such segment holds the law's branches and the table's row of its start
+//!   ([`FlatPlateLeo::held_at`], [`FlatPlateLeo::holding`]: for the paper's law the sign of
+//!   cos θ, and the seam where the law is on the NDS): its right-hand side is the smooth
+//!   continuation of the start's branch, so a trial step that reaches past the next switch
+//!   sees no jump, is accepted, and the switch is located on its dense output. Without the
+//!   hold an adaptive step halves its way down to every jump (at 700 km, a0 = 0.2 mm/s²,
+//!   30 days: 426 563 evaluations with 47 % of the steps rejected, against 211 732 held).
 //! - With [`AttitudeMode::Held`], each segment is one hold interval: the law is asked at its
 //!   start and its normal is held fixed in t,n,h (the right-hand side is then smooth).
 //! - Segments also end every `progress_step_s`, where the progress callback is called.
@@ -139,6 +146,16 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
     let mut last_progress = 0.0;
     let end = loop {
         let (seg_model, seg_end) = match m.attitude {
+            // with the switches located, the segment holds the law's branches and the table's
+            // row of its start: the right-hand side stays smooth up to (and past) the first
+            // switch, which ends the segment, so no trial step straddles a jump
+            AttitudeMode::Recomputed if locate && t >= calm_until => {
+                let held = model.held_at(t, &OrbitState::from_slice(&y)?)?;
+                (
+                    Arc::new(model.holding(held)),
+                    (t + m.progress_step_s).min(m.duration_s),
+                )
+            }
             AttitudeMode::Recomputed => (model.clone(), (t + m.progress_step_s).min(m.duration_s)),
             AttitudeMode::Held { interval_s } => {
                 let n = model.evaluate(t, &OrbitState::from_slice(&y)?)?.normal_tnh;
@@ -226,7 +243,14 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
                     calm_until = (t + m.progress_step_s).min(m.duration_s);
                     chatter = 0;
                 }
-                (t, y) = nudge(&dynamics, &cartesian[k], crossing, t, &y)?;
+                (t, y) = nudge(
+                    &dynamics,
+                    [&cartesian[k], &events[k]],
+                    coords,
+                    crossing,
+                    t,
+                    &y,
+                )?;
                 while next < times.len() && times[next] <= t {
                     samples.push(sample(&seg_model, m, times[next], &y)?);
                     next += 1;
@@ -323,6 +347,17 @@ impl Coords {
     }
 
     /// |r| − `radius_m` (non-terminal, both directions).
+    /// `y` (an ECI state [r, v]) in these coordinates, as a segment starts from it.
+    fn integrated(self, y: &[f64; 6]) -> Result<Vec<f64>> {
+        match self {
+            Coords::Cartesian => Ok(y.to_vec()),
+            Coords::Equinoctial(mu) => {
+                let e = Equinoctial::from_state(&OrbitState::from_slice(y)?, mu)?;
+                Ok(vec![e.p_m, e.f, e.g, e.h, e.k, e.l_rad])
+            }
+        }
+    }
+
     fn radius_crossing(self, name: impl Into<String>, radius_m: f64) -> Event {
         Event::new(name, move |_, y| match self.cartesian(y) {
             Ok([x, y, z, ..]) => (x * x + y * y + z * z).sqrt() - radius_m,
@@ -366,7 +401,8 @@ impl OdeSystem for EquinoctialSystem<'_> {
 /// The error of the step, O(dt²·|a|), is far below any tolerance.
 fn nudge(
     dynamics: &Dynamics,
-    event: &Event,
+    [event, integrated]: [&Event; 2],
+    coords: Coords,
     crossing: Crossing,
     t: f64,
     y: &[f64],
@@ -379,9 +415,14 @@ fn nudge(
         Crossing::Falling => g < 0.0,
         Crossing::Either => g != 0.0,
     };
+    // past the zero in the Cartesian state and in the integrated coordinates it restarts in
+    // (their rounding differs: the next segment would find the zero again at once)
+    let past = |t: f64, y: &[f64; 6]| -> Result<bool> {
+        Ok(arrived(event.value(t, y)?) && arrived(integrated.value(t, &coords.integrated(y)?)?))
+    };
     let mut out = [0.0; 6];
     out.copy_from_slice(y);
-    if arrived(event.value(t, y)?) {
+    if past(t, &out)? {
         return Ok((t, out));
     }
     let mut dt = 4.0 * f64::EPSILON * t.abs().max(1.0);
@@ -391,7 +432,7 @@ fn nudge(
         for i in 0..6 {
             y1[i] = y[i] + dt * f[i];
         }
-        if arrived(event.value(t1, &y1)?) {
+        if past(t1, &y1)? {
             return Ok((t1, y1));
         }
         dt *= 2.0;

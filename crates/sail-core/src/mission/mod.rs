@@ -32,7 +32,9 @@ pub use heliocentric::{
     heliocentric_run, HeliocentricConfig, HeliocentricRecord, HeliocentricRun, Sample, Summary,
     DAY_S, MU_SUN_M3_S2,
 };
-pub use leo::{AtmosphereModel, FlatPlateLeo, J2Gravity, NoAtmosphere, PlateEvaluation, Shadow};
+pub use leo::{
+    AtmosphereModel, FlatPlateLeo, Held, J2Gravity, NoAtmosphere, PlateEvaluation, Shadow,
+};
 pub use sail_force::SailForce;
 pub use table1::{
     paper_law, paper_law_perigee, table1_missions, PrintedCell, PRINTED_TABLE1, TABLE1_DURATION_S,

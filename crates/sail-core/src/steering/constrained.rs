@@ -2,11 +2,11 @@
 //! Gauss rates: at each instant the plate normal of
 //! [`crate::guidance::attitude`], warm-started from the previous solution.
 
-use super::{LeoContext, PlateSteering};
+use super::{Branches, LeoContext, PlateSteering};
 use crate::check;
 use crate::error::Result;
 use crate::guidance::attitude::{
-    fast::{paper_law_normal, paper_law_seam_switch, paper_law_sign},
+    fast::{paper_law_normal, paper_law_normal_on, paper_law_seam_switch, paper_law_sign},
     solve_attitude, solve_attitude_warm, solve_paper_law, AttitudeProblem, AttitudeSolution,
     Conditions, GaussRows, Objective, Rate, RateBound, SolutionBranch, Workspace,
 };
@@ -186,6 +186,50 @@ impl PlateSteering for ConstrainedAttitude {
             }
             _ => Ok(0.0),
         }
+    }
+
+    /// For the paper's law: entry 0 the sign S of the objective (S·a_h maximized) where the
+    /// switching function 0 is nonzero and has that sign (an inclined orbit: on an equatorial
+    /// one cos θ is measured from the x axis and no event marks its zeros, so nothing is
+    /// held), entry 1 −1 where the law is on the seam (the NDS; 0 off it: nothing held).
+    /// Other laws hold nothing.
+    ///
+    /// # Errors
+    /// As [`ConstrainedAttitude::problem_at`].
+    fn branches(&self, ctx: &LeoContext) -> Result<Branches> {
+        if !self.paper_form {
+            return Ok(Branches::NONE);
+        }
+        let p = self.problem_at(ctx)?;
+        let Some(sign) = paper_law_sign(&p) else {
+            return Ok(Branches::NONE);
+        };
+        let g0 = ctx.cos_latitude_switch();
+        let s = if g0 != 0.0 && g0.signum() == sign {
+            sign as i8
+        } else {
+            0
+        };
+        // the seam is held where the law is on it (off it, the best point off the seam can
+        // merge continuously into the NDS as t̂·N̂ → 0⁻ and has no continuation past that)
+        let seam = paper_law_seam_switch(&p)?.unwrap_or(-1.0);
+        Ok(Branches([s, if seam > 0.0 { 0 } else { -1 }, 0, 0]))
+    }
+
+    /// The paper's law continued on `branches` ([`paper_law_normal_on`]) where the sign is
+    /// held; otherwise [`PlateSteering::normal_tnh`].
+    ///
+    /// # Errors
+    /// As [`ConstrainedAttitude::problem_at`].
+    fn normal_tnh_on(&self, ctx: &LeoContext, branches: &Branches) -> Result<Vec3> {
+        let [s, b, ..] = branches.0;
+        if self.paper_form && s != 0 {
+            let p = self.problem_at(ctx)?;
+            if let Some(n) = paper_law_normal_on(&p, f64::from(s), b < 0)? {
+                return Ok(n);
+            }
+        }
+        self.normal_tnh(ctx)
     }
 
     /// The region of the solution: `"no_drag"`, `"full"` or `"srp_dominated"`.

@@ -59,6 +59,45 @@ pub fn paper_law_sign(p: &AttitudeProblem) -> Option<f64> {
     (on_h && sma).then_some(s)
 }
 
+/// Whether `p` has the structure of the paper's law whatever the sign of its objective:
+/// the objective row along ĥ (or zero) and the only bound a_t ≥ 0, each to
+/// [`ROW_TOLERANCE`].
+fn paper_law_structure(p: &AttitudeProblem) -> bool {
+    let w = p.objective;
+    let sma = matches!(p.inequalities.as_slice(),
+        [(row, b)] if (row - Vec3::x()).amax() <= ROW_TOLERANCE && *b == 0.0);
+    sma && w.x.abs() <= ROW_TOLERANCE && w.y.abs() <= ROW_TOLERANCE
+}
+
+/// The paper's law on held branches: the optimum of S·a_h with S = `sign` (±1) whatever the
+/// sign of `p`'s objective — on the seam (the NDS) if `on_seam`, else the better of the NDS
+/// and the best point off the seam, as [`paper_law_normal`] chooses. This is the law's
+/// continuation past a switch of cos θ, and past a switch from the seam to the back branch
+/// ([`crate::steering::PlateSteering::normal_tnh_on`]). `None` when `p` does not have the
+/// paper's structure.
+///
+/// # Errors
+/// None for a validated problem.
+pub fn paper_law_normal_on(p: &AttitudeProblem, sign: f64, on_seam: bool) -> Result<Option<Vec3>> {
+    if !paper_law_structure(p) {
+        return Ok(None);
+    }
+    let sg = if sign < 0.0 { -1.0 } else { 1.0 };
+    if on_seam {
+        let ext = if sg > 0.0 {
+            Extremum::Max
+        } else {
+            Extremum::Min
+        };
+        return Ok(Some(optima::no_drag_solution(&p.conditions.sun_tnh, ext)?));
+    }
+    let c = candidates(&Model::of(p), sg)?;
+    Ok(Some(match c.back {
+        Some((v, n)) if v > c.nds.0 => n,
+        _ => c.nds.1,
+    }))
+}
+
 /// The boundary a_t = 0, c < 0 of one problem as a function of c (module docs).
 ///
 /// With d(c) = u_req(c) − s_x c, the normals of the boundary at c are
