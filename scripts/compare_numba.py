@@ -7,44 +7,76 @@ Needs numba, which solarsail does not depend on:
     /tmp/nb-venv/bin/python scripts/compare_numba.py attitude [--cases 1000] [--seed 1] [--dense]
     /tmp/nb-venv/bin/python scripts/compare_numba.py mission [--altitude-km 700] [--a0 0.2] [--days 10] [--step-s 60]
 
-The model (as compare_scipy.py re-implements it): in t, n, h with c = t.N, u = s.N >= 0,
-kq = rho v^2 A/m, eq 12 SRP -a0 u^2 N and eqs 4-10 free-molecular flow
--kq [sigma_t |c| t + (eps1 + eps2 |c|) c N], eps1 = sigma_n vb/v, eps2 = 2 - sigma_n - sigma_t,
-sigma_n = sigma_t = 0.8, vb/v = 0.05, A/m = a0 / (2 eta P), eta = 0.85, P = 4.56e-6 N/m^2.
+Model (as compare_scipy.py's): in t, n, h with c = t.N, u = s.N >= 0, kq = rho v^2 A/m, SRP
+-a0 u^2 N (eq 12) plus free-molecular flow -kq [sigma_t |c| t + (eps1 + eps2 |c|) c N] (eqs 4-10),
+eps1 = sigma_n vb/v, eps2 = 2 - sigma_n - sigma_t, sigma_n = sigma_t = 0.8, vb/v = 0.05,
+A/m = a0 / (2 eta P), eta = 0.85, P = 4.56e-6 N/m^2.
 
-The solver (``solve``, @njit) maximizes S a_h (S = sign cos theta) subject to a_t >= 0 and
-u >= 0 from the model's algebra. With drag, c > 0 gives a_t < 0; the seam c = 0 gives a_t = 0;
-for c = -w < 0, a_t = w [a0 u^2 - kq g(w)] with g = sigma_t + eps1 w + eps2 w^2, and
-S a_h = -S N_h [a0 u^2 - kq (eps1 w + eps2 w^2)], a cubic in N. The optimum is the best of:
-  1. the seam (the no-drag solution), closed form: with s_n + i s_h = p e^{i psi} and
-     chi = phi - psi, S a_h = -S a0 p^2 sin(phi) cos^2(chi) on N = (0, cos phi, sin phi) is
-     stationary where 3 cos(2 chi + psi) = cos psi; every root with |chi| <= pi/2 compared;
-  2. the boundary a_t = 0, c < 0, where S a_h = -S kq sigma_t N_h: at each w it is a circle cut
-     by the plane s.N = u_req = sqrt(kq g(w)/a0), whose better point has -S N_h =
-     -S d s_h/p^2 + |s_n| sqrt(D)/p (d = u_req + s_t w, D = 1 - w^2 - d^2/p^2), smooth in w:
-     scanned (48 samples; the feasible intervals' edges and slivers found as roots of D, D'),
-     each local maximum a root of its analytic derivative (regula falsi, to 1e-15 in w);
-  3. interior stationary points (c < 0, a_t > 0): Newton ascents on the sphere with the
-     cubic's exact gradient and Hessian, stopped where a step would leave the feasible set,
-     from every discrete local maximum of an 8 x 32 grid over the back hemisphere (polar angle
-     from -t; peaks more than 0.1 scale below the best seam/boundary value skipped), from each
-     seam stationary point nudged to c < 0 and from the boundary optimum nudged inwards (the
-     last two catch optima hugging the seam or the boundary, finer than any grid).
-``--dense`` re-solves every case with a 192 x 768 grid, a 4096-sample scan and no skipped
-peak; before choosing the defaults, 20 000 cases (seeds 11-30) gave the same optimum (to
-2.3e-14 relative; 4 x 16 up to 16 x 64 grids alike) as a 128 x 512 grid with 4096 samples.
+Solver (``solve``, @njit): maximize S a_h (S = sign cos theta) subject to a_t >= 0, u >= 0.
+With drag c > 0 gives a_t < 0 and the seam c = 0 gives a_t = 0; at c = -w < 0,
+a_t = w [a0 u^2 - kq g(w)], g = sigma_t + eps1 w + eps2 w^2, and S a_h = -S N_h [a0 u^2 -
+kq (eps1 w + eps2 w^2)], a cubic in N (and nothing off the seam is feasible if a0 < kq sigma_t).
+The optimum is the best of: (1) the seam, closed form: on N = (0, cos phi, sin phi), with
+s_n + i s_h = p e^{i psi}, chi = phi - psi, S a_h = -S a0 p^2 sin(phi) cos^2(chi) is stationary
+where 3 cos(2 chi + psi) = cos psi (every root with |chi| <= pi/2 compared: the no-drag
+solution); (2) the boundary a_t = 0, c < 0, where S a_h = -S kq sigma_t N_h: at each w a circle
+cut by the plane s.N = sqrt(kq g(w)/a0), whose better point has -S N_h = -S d s_h/p^2 +
+|s_n| sqrt(D)/p (d = u_req + s_t w, D = 1 - w^2 - d^2/p^2), smooth in w: 48 samples, interval
+edges and slivers as roots of D and D', each maximum a root of its analytic derivative (regula
+falsi to 1e-15 in w); (3) interior stationary points: Newton ascents on the sphere (exact
+gradient and Hessian of the cubic, stopped where a step would leave the feasible set) from the
+discrete local maxima of an 8 x 32 grid over the back hemisphere (peaks over 0.1 scale below
+the best seam/boundary value skipped), from each seam stationary point nudged to c < 0 and
+from the boundary optimum nudged inwards (optima hugging the seam or the boundary, which a
+grid misses at any density). ``--dense`` re-solves every case on a 192 x 768 grid with 4096
+samples and no peak skipped; 20 000 cases (seeds 11-30) gave the same optimum (to 2.3e-14
+relative) on grids from 4 x 16 to 16 x 64 as on 128 x 512 with 4096 samples.
 
-Mission (paper 001 section V, the conventions of ss.Mission.leo_inclination): mu = 398600
-km^3/s^2, R_E = 6378.16 km, r0 = (R_E + h0, 0, 0), v0 = (0, sqrt(mu/r0), 0), Sun s = (cos L,
-cos eps sin L, sin eps sin L), eps = 23.44 deg, L = 2 pi t / 365.25 d, Vallado's exponential
-table (VALLADO_TABLE of crates/sail-core/src/leo/atmosphere.rs), q from the inertial speed, no
-shadow, S from the node vector z x h (+x while exactly equatorial); fixed-step RK4, the
-attitude solved at every stage, either free (the law's jumps fall inside steps: first order)
-or with S and the branch (seam / off it) held over a step and a step where either changes cut
-at the switch (regula falsi to 1e-6 s), as an integrator with events does; gains are final
-minus initial osculating elements. Each is run at the step and half of it.
+Mission (section V with ss.Mission.leo_inclination's conventions): mu = 398600 km^3/s^2,
+R_E = 6378.16 km, r0 = (R_E + h0, 0, 0), v0 = (0, sqrt(mu/r0), 0), Sun (cos L, cos eps sin L,
+sin eps sin L), eps = 23.44 deg, L = 2 pi t / 365.25 d, Vallado's table (VALLADO_TABLE of
+crates/sail-core/src/leo/atmosphere.rs), q from the inertial speed, no shadow, S from the node
+vector z x h (+x while exactly equatorial). Fixed-step RK4 with the attitude solved at every
+stage, either "law free" (the law's jumps fall inside steps) or "switches located" (S and the
+branch, seam or off it, held over a step; a step where either changes is cut at the switch,
+regula falsi to 1e-6 s, as an integrator with events does); gains are final minus initial
+osculating elements; each run at the step, half and (located) a quarter of it.
 
-Measured (PLACEHOLDER).
+Measured 2026-12-21 (UTC) on a 2-core machine shared with other jobs (cargo builds and tests
+throughout, load 1.6-2.8: absolute times moved by up to 50 % between runs, ratios less), numba
+0.68.1, the wheel of main at b8d5c31.
+
+attitude --cases 1000 --seed 1 --dense, two runs (15:13, 15:16 UTC): numba per call (median
+of 7, dispatch included) 7.18 / 6.26 us (mean 7.05 / 6.53, max 20.0 / 23.9), in one kernel
+4.64 / 4.87 us a row; ss.optimal_attitude 20.69 / 19.02 us (mean 21.6 / 19.6, max 39.6 /
+43.9); ratio numba/ss per call median 0.30 / 0.30 (0.11 to 1.03); at 15:07, a quieter minute
+and before the a0 < kq sigma_t exit, 5.47 against 13.62 us (0.34). Batch (one plate, the
+first case's, on all rows): ss.optimal_attitudes 7.32 / 4.24 us a row on rayon's 2 threads,
+numba 4.57 / 5.12 us on 1 thread, 8.00 / 2.67 us with prange on 2. Objectives
+(numba - ss)/max(|ss|, floor): median 3.8e-16, none beyond 1e-9 either way (per call or
+batched); the largest, 1.7e-11, case 947 (sun [0.224847, 0.212007, -0.951051], 617.3 km,
+a0 0.1696 mm/s^2, cos theta -4.53e-6), has the same normal and a_tnh from both: ss's
+objective is 1.7e-11 off (r cos theta / h) a_h, its rate rounded at a tiny cos theta. The
+branches agree case by case (seam/nds 735, boundary/full 13, interior/srp_dominated 252).
+Dense check: -2.2e-15 to +1.4e-14.
+
+mission (700 km, 0.2 mm/s^2, 10 days, step 60 s; 15:14): switches located, 60 s: 0.0945 s a
+simulated day (34.5 s a year), di 0.1993639 deg, da 27.7967 km; 30 s: 0.1449 s/day,
+0.1993917 deg, 28.0381 km (step check: di -2.8e-5 deg, -1.4e-4 relative; da -241 m, RK4's
+drift at ~98 steps an orbit); 15 s: 0.2277 s/day, 0.1993929 deg, 28.0469 km. Law free: 60 s
+0.0501 s/day, 0.2100396 deg; 30 s 0.1967327 deg (step check +1.3e-2 deg, +6.8e-2: not
+converged). ss full (rtol 1e-10): 0.1483 s/day (54.2 s a year), 0.1994580 deg, 28.0480 km;
+rtol 1e-12: 0.2177 s/day, 0.1994033 deg, 28.0472 km; averaged: 0.0986 s/day, 0.1993924 deg,
+27.9819 km. Time numba (located, 60 s)/ss: 0.64 (full), 0.43 (full at 1e-12), 0.96
+(averaged). The located runs converge to 0.199393 deg; ss full lies 6.5e-5 deg (3.3e-4) above
+at its default rtol, 1.0e-5 deg (5.2e-5) at 1e-12: ss's tolerance is the larger error here;
+da at 15 s is within 1.1 m of ss (0.3 m at 1e-12). A run at 15:11: the same figures, 0.0974
+s/day against ss's 0.1227.
+mission (500 km, 0.3 mm/s^2, 3 days; 15:15): a0 < kq sigma_t throughout, only the seam is
+feasible: located 60 s 0.0076 s/day (2.8 s a year), di 0.0957830 deg, da -70.4 m (30 s
+-2.2 m, 15 s -0.1 m: RK4's drift; the no-drag solution keeps a), step check -7.5e-7 deg
+(-7.8e-6); ss full 0.0225 s/day (8.2 s a year), 0.0957838 deg, da -0.0 km; time ratio 0.33
+(0.22 against rtol 1e-12, 0.43 against averaged).
 """
 
 from __future__ import annotations
@@ -95,11 +127,6 @@ def config(nxi: int = 8, nphi: int = 32, samples: int = 48, margin: float = 0.1)
 @njit
 def dot(a, b):
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-
-
-@njit
-def cross(a, b):
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
 
 
 @njit
@@ -285,7 +312,7 @@ def candidates(s, k0, kn, sg, cfg):
     n_seam, roots = seam(s, k0, sg)
     v_seam = _value(n_seam, s, k0, kn, sg)
     n_off, v_off, kind = n_seam, -math.inf, 0
-    if kn <= 0.0 or k0 <= 0.0:
+    if k0 <= 0.0 or k0 < kn * SIGMA_T:  # off the seam a_t >= 0 needs a0 >= a0 u^2 >= kq sigma_t
         return n_seam, v_seam, n_off, v_off, kind
     ns = roots.shape[0]
     seeds = np.empty((ns + 1, 3))
@@ -450,7 +477,7 @@ def attitude(args) -> None:
     w = int(np.argmax(np.abs(rel)))
     kw_, rw = ks[w], rows[w]
     print(f"worst case {w}: sun {np.round(kw_['sun'], 6).tolist()}, altitude {kw_['h_km']:.1f} km, a0 "
-          f"{kw_['a0'] * 1e3:.4f} mm/s^2, cos theta {kw_['cos_theta']:.4f}: numba {rw[5]:.12e} rad/s ({names[rw[3]]}, "
+          f"{kw_['a0'] * 1e3:.4f} mm/s^2, cos theta {kw_['cos_theta']:.6g}: numba {rw[5]:.12e} rad/s ({names[rw[3]]}, "
           f"N {np.round(rw[6], 8).tolist()}), ss {rw[4].objective:.12e} ({rw[4].branch}, {rw[4].status}, N "
           f"{np.round(rw[4].normal_tnh, 8).tolist()}, its a_t/a0 in this model "
           f"{accel(*rw[4].normal_tnh, kw_['sun'], kw_['a0'], kw_['kq'])[0] / kw_['a0']:.1e})")
@@ -481,9 +508,9 @@ def rhs(t, y, a0, am, cfg, sg, cls):
     used. sg = 0: the sign at y, else held; cls: -1 the best branch, else held (solve)."""
     r, v = y[:3], y[3:]
     rn, vn = math.sqrt(dot(r, r)), math.sqrt(dot(v, v))
-    th, hh = v / vn, cross(r, v)
+    th, hh = v / vn, np.cross(r, v)
     hh /= math.sqrt(dot(hh, hh))
-    nh = cross(hh, th)
+    nh = np.cross(hh, th)
     L = 2.0 * math.pi * t / YEAR_S
     sun = np.array([math.cos(L), math.cos(OBLIQUITY) * math.sin(L), math.sin(OBLIQUITY) * math.sin(L)])
     node = np.array([-hh[1], hh[0], 0.0])  # z x h
@@ -556,42 +583,44 @@ def elements(y: np.ndarray) -> tuple:
 
 
 def mission(args) -> None:
-    h0, a0, days = args.altitude_km * 1e3, args.a0 * 1e-3, args.days
+    h0, a0, days, dt = args.altitude_km * 1e3, args.a0 * 1e-3, args.days, args.step_s
     am, r0, cfg = a0 / (2.0 * ETA * P_SRP), RE_PAPER + h0, config()
     y0 = np.array([r0, 0.0, 0.0, 0.0, math.sqrt(MU_PAPER / r0), 0.0])
     t0 = time.perf_counter()
     for located in (False, True):
         rk4(y0, 60.0, 60.0 / 86400.0, a0, am, cfg, located)
     print(f"JIT compile (rk4 with the solver inlined): {time.perf_counter() - t0:.1f} s")
-    a_start, i_start = elements(y0)
     print(f"mission: {args.altitude_km:g} km, a0 {args.a0:g} mm/s^2, {days:g} days")
+    a_start, i_start = elements(y0)
     runs = {}
-    for located in (True, False):
-        for dt in (args.step_s, args.step_s / 2):
-            t0 = time.perf_counter()
-            y, t, low, steps, sw = rk4(y0, dt, days, a0, am, cfg, located)
-            wall, sim = time.perf_counter() - t0, t / 86400.0
-            a, i = elements(y)
-            runs[located, dt] = di, da, per_day = math.degrees(i - i_start), (a - a_start) / 1e3, wall / sim
-            print(f"numba RK4 {'switches located' if located else 'law free        '}, step {dt:g} s: {steps} steps, "
-                  f"{sw} switches, {wall:.2f} s ({per_day:.4f} s a simulated day, {per_day * 365.25:.1f} s a year); "
-                  f"to day {sim:.3f}: di {di:.6f} deg, da {da:.4f} km, lowest altitude {low / 1e3:.1f} km")
-        (d1, a1, _), (d2, a2, _) = runs[located, args.step_s], runs[located, args.step_s / 2]
-        print(f"  step check: di({args.step_s:g} s) - di({args.step_s / 2:g} s) = {d1 - d2:+.2e} deg "
-              f"({(d1 - d2) / d2:+.1e} relative), da {(a1 - a2) * 1e3:+.2f} m")
-    for mode in ("full", "averaged"):
-        m = ss.Mission.leo_inclination(altitude_m=h0, a0=a0, days=days, mode=mode)
+    for located, step in [(True, dt), (True, dt / 2), (True, dt / 4), (False, dt), (False, dt / 2)]:
+        t0 = time.perf_counter()
+        y, t, low, steps, sw = rk4(y0, step, days, a0, am, cfg, located)
+        wall, sim = time.perf_counter() - t0, t / 86400.0
+        a, i = elements(y)
+        name = f"numba RK4 {'switches located' if located else 'law free'}, step {step:g} s"
+        runs[name] = (math.degrees(i - i_start), (a - a_start) / 1e3, wall / sim)
+        print(f"{name}: {wall:.2f} s ({wall / sim:.4f} s a simulated day, {wall / sim * 365.25:.1f} s a year), "
+              f"{steps} steps, {sw} switches; to day {sim:.3f}: di {runs[name][0]:.7f} deg, da {runs[name][1]:.4f} km, "
+              f"lowest altitude {low / 1e3:.1f} km")
+        if step == dt / 2:
+            (d1, a1, _), (d2, a2, _) = runs[name.replace(f"step {step:g}", f"step {dt:g}")], runs[name]
+            print(f"  step check: di({dt:g} s) - di({step:g} s) = {d1 - d2:+.2e} deg ({(d1 - d2) / d2:+.1e} "
+                  f"relative), da {(a1 - a2) * 1e3:+.1f} m")
+    refs = {}
+    for mode, rtol in (("full", 1e-10), ("full", 1e-12), ("averaged", 1e-10)):
+        m = ss.Mission.leo_inclination(altitude_m=h0, a0=a0, days=days, mode=mode, rtol=rtol)
         t0 = time.perf_counter()
         sm = m.run().summary
         wall, sim = time.perf_counter() - t0, sm["final_t_s"] / 86400.0
-        di, da = math.degrees(sm["delta_i_rad"]), sm["delta_a_m"] / 1e3
-        print(f"ss {mode:8s}: {wall:.2f} s ({wall / sim:.4f} s a simulated day, {wall / sim * 365.25:.1f} s a year), "
-              f"{sm['end']} at day {sim:.3f}, {sm['evaluations']} evaluations, {sm['switches']} switches: di "
-              f"{di:.6f} deg, da {da:.4f} km")
-        for located, dt in runs:
-            ndi, nda, per = runs[located, dt]
-            print(f"  numba ({'located' if located else 'free'}, {dt:g} s) - ss: di {ndi - di:+.2e} deg "
-                  f"({(ndi - di) / di:+.1e}), da {(nda - da) * 1e3:+.1f} m; time numba/ss {per / (wall / sim):.2f}")
+        refs[mode, rtol] = di, da, per = math.degrees(sm["delta_i_rad"]), sm["delta_a_m"] / 1e3, wall / sim
+        print(f"ss {mode} rtol {rtol:g}: {wall:.2f} s ({per:.4f} s a simulated day, {per * 365.25:.1f} s a year), "
+              f"{sm['end']} at day {sim:.3f}, {sm['evaluations']} evaluations, {sm['switches']} switches: "
+              f"di {di:.7f} deg, da {da:.4f} km")
+    for name, (ndi, nda, per) in runs.items():
+        print(f"{name} vs ss: " + "; ".join(
+            f"{mode} {rtol:g}: di {ndi - di:+.2e} deg ({(ndi - di) / di:+.1e}), da {(nda - da) * 1e3:+.1f} m, "
+            f"time {per / p:.2f}" for (mode, rtol), (di, da, p) in refs.items()))
 
 
 def main() -> None:
