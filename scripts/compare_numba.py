@@ -39,7 +39,7 @@ crates/sail-core/src/leo/atmosphere.rs), q from the inertial speed, no shadow, S
 vector z x h (+x while exactly equatorial). Fixed-step RK4 with the attitude solved at every
 stage, either "law free" (the law's jumps fall inside steps) or "switches located" (S and the
 branch, seam or off it, held over a step; a step where either changes is cut at the switch,
-regula falsi to 1e-6 s, as an integrator with events does); gains are final minus initial
+regula falsi to 1e-3 s, as an integrator with events does); gains are final minus initial
 osculating elements; each run at the step, half and (located) a quarter of it.
 
 Measured 2026-12-21 (UTC) on a 2-core machine shared with other jobs (cargo builds and tests
@@ -60,23 +60,34 @@ objective is 1.7e-11 off (r cos theta / h) a_h, its rate rounded at a tiny cos t
 branches agree case by case (seam/nds 735, boundary/full 13, interior/srp_dominated 252).
 Dense check: -2.2e-15 to +1.4e-14.
 
-mission (700 km, 0.2 mm/s^2, 10 days, step 60 s; 15:14): switches located, 60 s: 0.0945 s a
-simulated day (34.5 s a year), di 0.1993639 deg, da 27.7967 km; 30 s: 0.1449 s/day,
+mission (700 km, 0.2 mm/s^2, 10 days, step 60 s; 15:26): switches located, 60 s: 0.1026 s a
+simulated day (37.5 s a year), di 0.1993639 deg, da 27.7967 km; 30 s: 0.1303 s/day,
 0.1993917 deg, 28.0381 km (step check: di -2.8e-5 deg, -1.4e-4 relative; da -241 m, RK4's
-drift at ~98 steps an orbit); 15 s: 0.2277 s/day, 0.1993929 deg, 28.0469 km. Law free: 60 s
-0.0501 s/day, 0.2100396 deg; 30 s 0.1967327 deg (step check +1.3e-2 deg, +6.8e-2: not
-converged). ss full (rtol 1e-10): 0.1483 s/day (54.2 s a year), 0.1994580 deg, 28.0480 km;
-rtol 1e-12: 0.2177 s/day, 0.1994033 deg, 28.0472 km; averaged: 0.0986 s/day, 0.1993924 deg,
-27.9819 km. Time numba (located, 60 s)/ss: 0.64 (full), 0.43 (full at 1e-12), 0.96
+drift at ~98 steps an orbit); 15 s: 0.2227 s/day, 0.1993928 deg, 28.0469 km. Law free: 60 s
+0.0512 s/day, 0.2100396 deg; 30 s 0.1967327 deg (step check +1.3e-2 deg, +6.8e-2: not
+converged). ss full (rtol 1e-10): 0.1540 s/day (56.2 s a year), 0.1994580 deg, 28.0480 km;
+rtol 1e-12: 0.2276 s/day, 0.1994033 deg, 28.0472 km; averaged: 0.0804 s/day, 0.1993924 deg,
+27.9819 km. Time numba (located, 60 s)/ss: 0.67 (full), 0.45 (full at 1e-12), 1.28
 (averaged). The located runs converge to 0.199393 deg; ss full lies 6.5e-5 deg (3.3e-4) above
-at its default rtol, 1.0e-5 deg (5.2e-5) at 1e-12: ss's tolerance is the larger error here;
-da at 15 s is within 1.1 m of ss (0.3 m at 1e-12). A run at 15:11: the same figures, 0.0974
-s/day against ss's 0.1227.
-mission (500 km, 0.3 mm/s^2, 3 days; 15:15): a0 < kq sigma_t throughout, only the seam is
-feasible: located 60 s 0.0076 s/day (2.8 s a year), di 0.0957830 deg, da -70.4 m (30 s
+at its default rtol, 1.0e-5 deg (5.2e-5) at 1e-12: ss's tolerance is the larger error over 10
+days; da at 15 s is within 1.1 m of ss (0.3 m at 1e-12). Two earlier runs (15:11, 15:14, the
+switches located to 1e-6 s): di the same to 1e-7 deg, 0.0974 / 0.0945 s/day against ss's
+0.1227 / 0.1483.
+The same for the whole year (--days 365.25; 15:27-15:34): located 60 s 20.3 s, di 9.2142819
+deg, da 1472.658 km (step check -2.5e-2 deg, -2.7e-3; da -17.0 km); 30 s 32.9 s, 9.2396221
+deg, 1489.700 km; 15 s 84.7 s, 9.2408386 deg, 1490.067 km; law free 60 s 11.7 s, 9.2214048
+deg, 1494.344 km; 30 s 36.2 s, 9.2281962 deg, 1469.295 km. ss full 57.9 s, 9.2409992 deg,
+1490.339 km (README's Table 1 cell: 9.2410, 1490.3); at rtol 1e-12 81.9 s, 9.2409370 deg,
+1490.111 km; averaged 11.2 s, 9.2408252 deg, 1491.192 km. So a year at 60 s takes 0.35 of
+ss's time but is 2.9e-3 low in di and 17.7 km in da; at 15 s it is within 1.7e-5 (di) and
+272 m (da) of ss, 1.1e-5 and 44 m of ss at 1e-12, in 1.46 of ss's time. An earlier year run
+(15:18, switches to 1e-6 s): located 39.9 / 47.5 / 62.5 s, ss 51.3 s (1e-12 83.9 s, averaged
+13.2 s), di alike to 2e-5 deg.
+mission (500 km, 0.3 mm/s^2, 3 days; 15:27): a0 < kq sigma_t throughout, only the seam is
+feasible: located 60 s 0.0089 s/day (3.2 s a year), di 0.0957830 deg, da -70.4 m (30 s
 -2.2 m, 15 s -0.1 m: RK4's drift; the no-drag solution keeps a), step check -7.5e-7 deg
-(-7.8e-6); ss full 0.0225 s/day (8.2 s a year), 0.0957838 deg, da -0.0 km; time ratio 0.33
-(0.22 against rtol 1e-12, 0.43 against averaged).
+(-7.8e-6); ss full 0.0177 s/day (6.5 s a year), 0.0957838 deg, da -0.0 km; time ratio 0.50
+(0.36 against rtol 1e-12, 0.46 against averaged); a run at 15:15: 0.0076 against 0.0225 (0.33).
 """
 
 from __future__ import annotations
@@ -555,7 +566,7 @@ def rk4(y0, dt, days, a0, am, cfg, located):
                 flo = sg * gs if which == 0 else (gc if cls == 1 else -gc)
                 fhi = sg * gs1 if which == 0 else (gc1 if cls == 1 else -gc1)
                 for _ in range(60):
-                    if hi - lo <= 1e-6:
+                    if hi - lo <= 1e-3:  # s: 1e-6 moved di by 4e-8 relative over 10 days
                         break
                     m = 0.5 * (lo + hi)
                     if math.isfinite(flo) and math.isfinite(fhi) and flo != fhi:
