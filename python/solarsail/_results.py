@@ -50,6 +50,9 @@ def _field_eq(a: Any, b: Any) -> bool:
     return bool(a == b)
 
 
+_set = object.__setattr__
+
+
 class _Result(Mapping):
     """A read-only record whose fields are also its keys."""
 
@@ -61,6 +64,18 @@ class _Result(Mapping):
         cls._fields = tuple(cls.__slots__)
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
+        fields = self._fields
+        if not args and len(kwargs) == len(fields):
+            # every field by keyword, as the native module builds a record: no checks needed
+            # beyond each field being there (then no other key can be)
+            try:
+                values = [kwargs[f] for f in fields]
+            except KeyError:
+                pass
+            else:
+                for f, v in zip(fields, values):
+                    _set(self, f, v)
+                return
         cls = type(self).__name__
         if len(args) > len(self._fields):
             raise TypeError(f"{cls} takes {len(self._fields)} fields, got {len(args)}")

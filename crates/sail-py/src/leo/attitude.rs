@@ -84,9 +84,14 @@ pub(super) fn optimal_attitude<'py>(
         speed,
     };
     let problem = att::AttitudeProblem::new(&p, &cond, &rows, &obj, &bounds).py()?;
-    let sol = py
-        .detach(|| att::solve_cold(&problem, &mut att::Workspace::new()))
-        .py()?;
+    let solve = || att::solve_cold(&problem, &mut att::Workspace::new());
+    // the paper's law takes the fast path (a few µs): releasing the GIL would cost a part of it
+    let sol = if att::fast::paper_law_sign(&problem).is_some() {
+        solve()
+    } else {
+        py.detach(solve)
+    }
+    .py()?;
     result(py, &sol)
 }
 
