@@ -348,8 +348,11 @@ fn integrator_runs_are_reproduced_bit_for_bit() {
             r#"t = 19904.028100982378, y0 = -6274275.86558007, stats = Stats { accepted: 52, rejected: 6, failed: 0, evaluations: 697 }, events = 0, samples = 0, steps = 0"#,
         ),
         (
-            0x61af_60c4_02ad_3cc2, // flaky
-            r#"t = 14928.021075736782, y0 = 11652226.453743339, stats = Stats { accepted: 65, rejected: 6, failed: 11, evaluations: 1156 }, events = 6, samples = 20, steps = 66"#,
+            // flaky: the dense stages are computed only for a step that needs them (a sample or
+            // an event inside it), so a step whose dense stages alone would have reached past
+            // the wall is no longer retried shorter; the other runs are unchanged
+            0xd131_001e_e81a_9e39,
+            r#"t = 14928.021075736782, y0 = 11652226.453325376, stats = Stats { accepted: 62, rejected: 6, failed: 10, evaluations: 1100 }, events = 6, samples = 20, steps = 63"#,
         ),
         (
             0x3a1f_978f_6081_f5d3, // flaky_plain
@@ -359,9 +362,10 @@ fn integrator_runs_are_reproduced_bit_for_bit() {
             // heliocentric: the orbit frame (r̂, θ̂, ĥ) is normalised by `orbit::Rth` and e is
             // the length of the eccentricity vector, whose rounding differs in the last bits
             // from the former per-law normalisation and element route; the step sequence and
-            // counters are the same.
+            // counters are the same. Evaluations 197 -> 173: the dense stages of the steps
+            // without a sample (the solution is the same to the bit).
             0x4a51_0d26_7971_c417,
-            r#"Summary { law: "flat_sail_max_energy", final_t_s: 5184000.0, final_a_au: 1.1617009406764816, final_e: 0.1642351580056674, final_energy_km2_s2: -381.8228239500925, initial_energy_km2_s2: -443.56393375457316, final_r_au: 1.070622270962135, stop: Completed, stats: Stats { accepted: 13, rejected: 0, failed: 0, evaluations: 197 } }"#,
+            r#"Summary { law: "flat_sail_max_energy", final_t_s: 5184000.0, final_a_au: 1.1617009406764816, final_e: 0.1642351580056674, final_energy_km2_s2: -381.8228239500925, initial_energy_km2_s2: -443.56393375457316, final_r_au: 1.070622270962135, stop: Completed, stats: Stats { accepted: 13, rejected: 0, failed: 0, evaluations: 173 } }"#,
         ),
     ];
     let expected_errors: [&str; 5] = [

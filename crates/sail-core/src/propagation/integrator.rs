@@ -7,6 +7,11 @@
 //! h·min(6, max(1/3, 0.9·err^(−1/8))) (the constants of `dop853.f`). The first step is
 //! Hairer's estimate unless given.
 //!
+//! The dense output costs three more evaluations a step; they are made only for an accepted
+//! step that needs them: one whose dense output is kept, that holds a sample time, or over
+//! which an event function changes sign (the event functions are evaluated at every step's
+//! end).
+//!
 //! A right-hand side that fails (returns an error or non-finite values) at a trial stage
 //! rejects the step and retries it four times shorter; if the failure persists down to the
 //! smallest representable step, the run ends with that error, stamped with the time at which
@@ -328,7 +333,6 @@ type StageFailure = (f64, SailError);
 /// An accepted step: err^(1/8) of its error test and its dense output (when needed).
 struct Accepted {
     fac11: f64,
-    dense: Option<DenseStep>,
 }
 
 /// Integrates `system` from (t0, y0) to `t_end` (> t0) with DOP853.
@@ -356,18 +360,33 @@ pub fn integrate<S: OdeSystem + ?Sized>(
         }
         run.check_progress()?;
         let last = run.clamp_to_end();
-        let Some(Accepted { fac11, dense }) = run.attempt() else {
+        let Some(Accepted { fac11 }) = run.attempt() else {
             continue;
         };
         let t_new = if last { t_end } else { run.t + run.h };
+        let g1 = run.events_at_end(t_new)?;
+        // the dense output (three more stages) only for a step that needs it: kept, sampled
+        // or holding an event
+        let dense = if run.needs_dense(&g1, t_new) {
+            match run.dense() {
+                Ok(d) => Some(d),
+                Err(failure) => {
+                    run.reject_for(failure);
+                    continue;
+                }
+            }
+        } else {
+            None
+        };
         if let Some(d) = &dense {
-            let stop_at = run.locate_events(d, t_new)?;
+            let stop_at = run.locate_events(d, t_new, &g1)?;
             let t_stop = stop_at.map_or(f64::INFINITY, |s| s.0);
             run.emit_samples(d, t_new, t_stop.min(t_new));
             if let Some((te, ev)) = stop_at {
                 return Ok(run.stop_at_event(d, te, ev));
             }
         }
+        run.g_prev = g1;
         run.accept(dense, t_new);
         if last {
             return Ok(run.finish());
@@ -425,8 +444,6 @@ struct Run<'a, S: ?Sized> {
     output: &'a Output,
     t_end: f64,
     h_max: f64,
-    /// Whether accepted steps need their dense output (kept, sampled or searched for events).
-    need_dense: bool,
     w: Work,
     /// Current time and state; f(t, y) is in `w.k[0]`.
     t: f64,
@@ -504,7 +521,6 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
             output,
             t_end,
             h_max,
-            need_dense: output.keep_dense || !events.is_empty() || !times.is_empty(),
             w,
             t: t0,
             y: y0.to_vec(),
@@ -578,23 +594,59 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
             self.rejected_last = true;
             return Ok(None);
         }
-        let dense = if self.need_dense {
-            Some(dense_step(system, t, &self.y, h, &mut self.w, stats)?)
-        } else {
-            None
-        };
         stats.accepted += 1;
-        Ok(Some(Accepted { fac11, dense }))
+        Ok(Some(Accepted { fac11 }))
+    }
+
+    /// The event functions at the end (t_new, y1) of the accepted step.
+    fn events_at_end(&self, t_new: f64) -> Result<Vec<f64>> {
+        self.events
+            .iter()
+            .map(|ev| ev.value(t_new, &self.w.y1))
+            .collect()
+    }
+
+    /// Whether the accepted step ending at `t_new` (event functions `g1` there) needs its
+    /// dense output: kept, a sample inside it, or an event function changing sign.
+    fn needs_dense(&self, g1: &[f64], t_new: f64) -> bool {
+        let times = &self.output.sample_times;
+        self.output.keep_dense
+            || (self.next_sample < times.len() && times[self.next_sample] <= t_new)
+            || self
+                .events
+                .iter()
+                .zip(self.g_prev.iter().zip(g1))
+                .any(|(ev, (&g0, &g1))| ev.direction.detect(g0, g1).is_some())
+    }
+
+    /// The dense output of the accepted step (its stages still in the workspace).
+    fn dense(&mut self) -> std::result::Result<DenseStep, StageFailure> {
+        let stats = &mut self.sol.stats;
+        dense_step(self.system, self.t, &self.y, self.h, &mut self.w, stats)
+    }
+
+    /// Takes back an accepted step whose dense stages failed: it is retried four times
+    /// shorter, as a step with a failing stage is.
+    fn reject_for(&mut self, failure: StageFailure) {
+        self.sol.stats.accepted -= 1;
+        self.failure = Some(failure);
+        self.sol.stats.failed += 1;
+        self.h *= 0.25;
     }
 
     /// Records the events that occur inside (t, t_new] of the accepted step `d`, up to the
     /// first terminal one, and returns that one's time and index.
-    fn locate_events(&mut self, d: &DenseStep, t_new: f64) -> Result<Option<(f64, usize)>> {
+    fn locate_events(
+        &mut self,
+        d: &DenseStep,
+        t_new: f64,
+        g_end: &[f64],
+    ) -> Result<Option<(f64, usize)>> {
         let (t, events) = (self.t, self.events);
         let mut hits: Vec<EventHit> = Vec::new();
         let mut buf = vec![0.0; self.y.len()];
         for (i, ev) in events.iter().enumerate() {
-            let g1 = ev.value(t_new, &self.w.y1)?;
+            let g1 = g_end[i];
             if let Some(crossing) = ev.direction.detect(self.g_prev[i], g1) {
                 let tol = 4.0 * f64::EPSILON * t.abs().max(t_new.abs());
                 let te = brent(
@@ -619,7 +671,6 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
                     crossing,
                 });
             }
-            self.g_prev[i] = g1;
         }
         hits.sort_by(|a, b| a.t.total_cmp(&b.t));
         let stop_at = hits
