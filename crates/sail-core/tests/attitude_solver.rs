@@ -173,8 +173,11 @@ fn solver_beats_the_polished_grid_on_random_conditions() {
         if g.abs() > 1e-6 {
             worst_rel = worst_rel.max((g - v) / g.abs());
         }
+        // 1e-9 relative to the optimum, or to the objective's own scale where the optimum is
+        // smaller (|w·a/scale| ≤ |w|: an optimum ~1e-10 of it, as in a case whose best
+        // feasible rate is nearly zero, is resolved to the solver's absolute accuracy)
         assert!(
-            v >= g - 1e-9 * g.abs() - 1e-13,
+            v >= g - 1e-9 * g.abs().max(p.objective.norm()),
             "case {k}: solver {v:e} < grid {g:e}; {sol:?}"
         );
     }
