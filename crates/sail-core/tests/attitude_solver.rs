@@ -654,3 +654,18 @@ fn the_held_branches_continue_the_paper_law_past_its_switches() {
     assert_eq!(c.constraint, "perigee_nondecreasing");
     assert_eq!(paper_law_normal_on(&problem(&c), 1.0, false).unwrap(), None);
 }
+
+#[test]
+fn the_fast_path_reports_its_exact_optima_as_optimal() {
+    // the paper's law solved from its structure is the global optimum (checked above against
+    // the general solver and the grid); on the seam its KKT estimate must say so too
+    let mut rng = Rng(31);
+    let mut seam = 0;
+    for k in 0..2000 {
+        let c = random_case(&mut rng, 4 * (k / 2) + k % 2);
+        let sol = solve_paper_law(&problem(&c)).unwrap().unwrap();
+        assert_eq!(sol.status, SolveStatus::Optimal, "case {k}: {sol:?}");
+        seam += usize::from(sol.branch == sail_core::guidance::attitude::SolutionBranch::NoDrag);
+    }
+    assert!(seam > 200, "{seam} of 2000 on the seam");
+}

@@ -454,7 +454,15 @@ pub(crate) fn kkt_estimate(p: &AttitudeProblem, n: &Vec3, branch: Branch) -> f64
         cols.push((tang(p.conditions.sun_tnh), true));
     }
     match branch {
-        Branch::Seam => cols.push((tang(Vec3::x()), false)),
+        Branch::Seam => {
+            // on the seam the gradient of a_t (and of any rate of a_t alone) is along t̂: the
+            // seam equality's column already spans it, and the two collinear columns would
+            // share its multiplier by least squares, giving the inequality a sign at random
+            let x = tang(Vec3::x());
+            let xx = x.norm_squared();
+            cols.retain(|(g, _)| xx == 0.0 || (g - g.dot(&x) / xx * x).norm() > 1e-9 * g.norm());
+            cols.push((x, false));
+        }
         _ if n.x.abs() <= 1e-9 => cols.push((tang(sg * Vec3::x()), true)),
         _ => {}
     }
