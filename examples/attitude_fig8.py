@@ -12,9 +12,8 @@ What the paper states (section III-C, Fig 8 and its discussion) and what our run
 full grid of 73 x 37 points):
 
 * "there will always be a sail orientation which will have a_t >= 0 and a_h >= 0": every
-  point has a feasible optimum (no fallback; 2531 "optimal", 170 "stalled" — feasible, KKT
-  residual above the solver's 1e-8), with min a_h = 0 and min a_t = -4.7e-20 m/s^2
-  (rounding). Agrees.
+  point has a feasible optimum (no fallback; all 2701 "optimal"), with min a_h = 0 and
+  min a_t = -5.4e-20 m/s^2 (rounding). Agrees.
 * Worst case for a_t with the Sun ahead (alpha = beta = 0): any edge-on normal gives
   a_t = 0. Ours: the NDS with a_t = 0 there. Agrees.
 * The largest a_h with the Sun directly below (beta = -pi/2), decreasing as beta grows
@@ -24,7 +23,7 @@ full grid of 73 x 37 points):
 * The region a_t > 0 lies "largely around the alpha = pi line" (Sun behind); elsewhere the
   a_t plot "is flat at 0". Ours: a_t > 1e-12 m/s^2 only for alpha in [1.635, 4.648] rad
   (about pi/2 to 3 pi/2), 0 elsewhere; its largest value, 7.25e-5 m/s^2, is at
-  alpha = 3.18, beta = -0.44 (Sun behind and below). Agrees.
+  alpha = 3.10, beta = -0.44 (Sun behind and below). Agrees.
 
 The paper's figure itself is not in the text we have, so contour levels cannot be compared;
 the script prints the numbers above.

@@ -1,4 +1,4 @@
-"""The attitude figure scripts of examples/ (paper 001 Figs 8, 12, 13) run on their coarse
+"""The attitude figure scripts of examples/ (paper 001 Figs 3-8, 12, 13) run on their coarse
 grid (--quick): each writes its PNG and prints key numbers that agree with the paper's
 statements."""
 
@@ -71,3 +71,23 @@ def test_fig13(tmp_path):
         srp_share.append(number(r"srp_dominated (\S+);", ln))
     # from the NDS towards the SRP-dominated solution as the ratio grows
     assert srp_share[0] == 0.0 and srp_share[-1] > 0.3
+
+
+def test_fig3_7(tmp_path):
+    text = run("attitude_fig3_7", tmp_path)
+    # Fig 3: the Sun above the plane, so the largest downward a_SRP,h beats the upward one,
+    # both at alpha_N = alpha_sun = pi/4 (eq 24), and the closed forms match the grid
+    assert "downward exceeds upward (Sun above the plane): True" in text
+    assert number(r"max a_SRP,h/a0 = \S+ at alpha_N = (\S+)", text) == pytest.approx(0.7854, abs=1e-4)
+    assert number(r"min \S+ at alpha_N = (\S+)", text) == pytest.approx(0.7854, abs=1e-4)
+    assert 0 <= number(r"closed form minus grid (\S+)\n", text) < 1e-3
+    # Fig 5: symmetric / antisymmetric, the optimum at an angle of attack of about 54 deg
+    assert number(r"symmetric about alpha_N = 0 to (\S+),", text) < 1e-12
+    assert number(r"antisymmetric about beta_N = 0 to (\S+);", text) < 1e-12
+    assert number(r"angle of attack (\S+) deg", text) == pytest.approx(54.0, abs=0.1)
+    # Fig 6: drag only
+    assert number(r"Fig 6: .* in \[\S+, (\S+)\]", text) <= 0.0
+    # Fig 7: the printed A/m = 25.79 m^2/kg and 0.5 rho v^2 A/m = 2.63e-2 mm/s^2
+    assert number(r"A/m = (\S+) m\^2/kg", text) == pytest.approx(25.79, abs=0.01)
+    assert number(r"0.5 rho v\^2 A/m = (\S+) mm/s\^2", text) == pytest.approx(2.63e-2, rel=3e-3)
+    assert number(r"against FlatPlate.acceleration: (\S+) m/s\^2", text) < 1e-15
