@@ -51,3 +51,30 @@ def test_max_dot_attitude_returns_a_consistent_rotation(optics):
     assert f @ d == pytest.approx(out["value_n"], rel=1e-12)
     with pytest.raises(ss.InvalidInputError, match="d"):
         ss.max_dot_attitude(sail, [0, 0, 0], s)
+
+
+def test_the_guidance_equations_example_reproduces_eqs_105_109_110(tmp_path):
+    import pathlib
+    import re
+    import subprocess
+    import sys
+
+    root = pathlib.Path(__file__).resolve().parents[2]
+    out = tmp_path / "g.png"
+    p = subprocess.run([sys.executable, str(root / "examples" / "guidance_equations.py"), "--out", str(out)],
+                       capture_output=True, text=True, timeout=600, env={**__import__("os").environ, "MPLBACKEND": "Agg"})
+    assert p.returncode == 0, p.stderr
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    text = p.stdout
+    # eq 105: every printed coefficient to its 4 decimals
+    for printed, ours in re.findall(r"printed ([+-][\d.]+), ours ([+-][\d.]+)", text):
+        assert abs(float(printed) - float(ours)) <= 6e-5
+    assert len(re.findall(r"printed [+-][\d.]+, ours", text)) == 4
+    # eq 109: the printed ratio, and the maximum at 0
+    ratio = re.search(r"c0/c2 printed ([\d.]+) .*, ours ([\d.]+);", text)
+    assert abs(float(ratio.group(1)) - float(ratio.group(2))) < 5e-4
+    assert "whole sail at a = 0.0000 deg" in text
+    # eq 110: our quartic's roots beside the printed ones (-6.096 a misprint of -6.0856)
+    roots = re.search(r"ours (\S+) and (\S+) deg\n", text)
+    assert float(roots.group(1)) == pytest.approx(-6.0856, abs=5e-4)
+    assert float(roots.group(2)) == pytest.approx(83.913, abs=5e-3)
