@@ -28,12 +28,15 @@ search (each on one core), their ratio, and the relative objective difference
 SLSQP's best beats ours by more than 1e-9 relative (relative to |ours|, floored at 1e-6 of
 the largest possible |di/dt|, (r |cos theta| / h) times the scale, where the optimum is 0).
 
-Measured (200 cases, seed 1, --workers 2 on a 2-core machine shared with other jobs; two
-runs): ours 0.011 and 0.014 ms a call (median; the paper's law takes the fast path), SLSQP
-1.5 and 2.4 s a case (median), time ratio median 1.3e5 and 1.7e5 (smallest 934); SLSQP's
-best minus ours, relative: median 9.1e-16, largest 2.0e-11 (case 163, where SLSQP's end
-violates a_t >= 0 by 1.5e-13 of the scale and ours by 5.6e-17), none above 1e-9, with
-either feasibility count.
+Measured 2026-12-21 (1000 cases, seed 1, --workers 2 on this project's 2-core machine, otherwise
+idle; scipy 1.16 in a separate venv with the wheel of main): ours 0.007 ms a call (median; mean
+0.008, max 0.061; the paper's law takes the fast path), 0.002 ms a row batched over the 1000
+rows on both cores; SLSQP 0.557 s a case (median; mean 0.620); time ratio per call median
+7.4e4 (smallest 5818, largest 3.2e5), per batched row about 2.8e5. SLSQP's best minus ours,
+relative: median 9.9e-16, largest 2.0e-11 (case 163, where SLSQP's end violates a_t >= 0 by
+1.5e-13 of the scale and ours by 0), none above 1e-9, with either feasibility count; ours is
+never worse. An earlier run (200 cases, a loaded machine, an older build) had SLSQP at 1.5-2.4 s
+a case and ratios of 1.3e5-1.7e5.
 """
 
 from __future__ import annotations
