@@ -29,7 +29,7 @@ SLSQP's best beats ours by more than 1e-9 relative (relative to |ours|, floored 
 the largest possible |di/dt|, (r |cos theta| / h) times the scale, where the optimum is 0).
 
 Measured 2026-12-21 (1000 cases, seed 1, --workers 2 on this project's 2-core machine, otherwise
-idle; scipy 1.16 in a separate venv with the wheel of main): ours 0.007 ms a call (median; mean
+idle; scipy 1.17.1 in a separate venv with the wheel of main): ours 0.007 ms a call (median; mean
 0.008, max 0.061; the paper's law takes the fast path), 0.002 ms a row batched over the 1000
 rows on both cores; SLSQP 0.557 s a case (median; mean 0.620); time ratio per call median
 7.4e4 (smallest 5818, largest 3.2e5), per batched row about 2.8e5. SLSQP's best minus ours,
