@@ -464,14 +464,9 @@ impl InclinationOptimum {
     }
 }
 
-impl PlateSteering for InclinationOptimum {
-    /// The optimum normal for the extremum of a_h that moves i towards the goal here.
-    ///
-    /// # Errors
-    /// [`SailError::InvalidArgument`] naming `r, v` (no orbit plane) or `sun` (not a unit
-    /// vector) from [`crate::leo::optima`].
-    fn normal_tnh(&self, ctx: &LeoContext) -> Result<Vec3> {
-        let raise_here = ctx.cos_latitude_sign()? > 0.0;
+impl InclinationOptimum {
+    /// The optimum where di/dt per unit a_h is positive (`raise_here`) or negative.
+    fn normal_on_side(&self, ctx: &LeoContext, raise_here: bool) -> Result<Vec3> {
         let extremum = if raise_here == (self.goal == InclinationGoal::Raise) {
             Extremum::Max
         } else {
@@ -480,6 +475,43 @@ impl PlateSteering for InclinationOptimum {
         match self.kind {
             OptimumKind::SrpOnly => optima::srp_only_optimum(&ctx.sun_tnh, extremum),
             OptimumKind::NoDrag => optima::no_drag_solution(&ctx.sun_tnh, extremum),
+        }
+    }
+}
+
+impl PlateSteering for InclinationOptimum {
+    /// The optimum normal for the extremum of a_h that moves i towards the goal here.
+    ///
+    /// # Errors
+    /// [`SailError::InvalidArgument`] naming `r, v` (no orbit plane) or `sun` (not a unit
+    /// vector) from [`crate::leo::optima`].
+    fn normal_tnh(&self, ctx: &LeoContext) -> Result<Vec3> {
+        self.normal_on_side(ctx, ctx.cos_latitude_sign()? > 0.0)
+    }
+
+    /// Entry 0: the sign of cos θ where the switching function is nonzero and agrees with it
+    /// (an inclined orbit; nothing is held on an equatorial one, where θ is measured from the
+    /// x axis and no event marks its zeros).
+    ///
+    /// # Errors
+    /// As [`LeoContext::cos_latitude_sign`].
+    fn branches(&self, ctx: &LeoContext) -> Result<Branches> {
+        let (sign, g) = (ctx.cos_latitude_sign()?, ctx.cos_latitude_switch());
+        Ok(if g != 0.0 && g.signum() == sign {
+            Branches([sign as i8, 0, 0, 0])
+        } else {
+            Branches::NONE
+        })
+    }
+
+    /// The optimum for the side of cos θ held in `branches` (else [`PlateSteering::normal_tnh`]).
+    ///
+    /// # Errors
+    /// As [`PlateSteering::normal_tnh`].
+    fn normal_tnh_on(&self, ctx: &LeoContext, branches: &Branches) -> Result<Vec3> {
+        match branches.0[0] {
+            0 => self.normal_tnh(ctx),
+            s => self.normal_on_side(ctx, s > 0),
         }
     }
 

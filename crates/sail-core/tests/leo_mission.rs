@@ -468,3 +468,46 @@ fn a_held_segment_continues_the_law_and_the_table_row_smoothly() {
     );
     assert!(!Branches::NONE.any());
 }
+
+#[test]
+fn the_inclination_optimum_holds_the_side_of_cos_theta() {
+    use sail_core::orbit::OrbitState;
+    use sail_core::steering::{Branches, InclinationOptimum, OptimumKind};
+    let law = InclinationOptimum::new(OptimumKind::NoDrag, InclinationGoal::Raise);
+    let m = LeoMission::paper(700e3, 2e-4, DAY, Arc::new(law)).unwrap();
+    let model = m.force_model(m.law.clone()).unwrap();
+    let r = R_EARTH_PAPER_M + 700e3;
+    let v = (MU_EARTH_PAPER / r).sqrt();
+    let mut seen = [false; 2];
+    for k in 0..24 {
+        let u = k as f64 * std::f64::consts::TAU / 24.0 + 0.1;
+        // an orbit inclined by 0.3 rad, at argument of latitude u
+        let (ci, si) = (0.3f64.cos(), 0.3f64.sin());
+        let s = OrbitState::new(
+            Vec3::new(r * u.cos(), r * u.sin() * ci, r * u.sin() * si),
+            Vec3::new(-v * u.sin(), v * u.cos() * ci, v * u.cos() * si),
+        );
+        let ctx = model.context(0.0, &s).unwrap();
+        let b = law.branches(&ctx).unwrap();
+        let sign = if u.cos() > 0.0 { 1 } else { -1 };
+        assert_eq!(b, Branches([sign, 0, 0, 0]), "u = {u}");
+        seen[usize::from(sign > 0)] = true;
+        // on its own side the held law is the law; held on the other, the other extremum
+        assert_eq!(
+            law.normal_tnh_on(&ctx, &b).unwrap(),
+            law.normal_tnh(&ctx).unwrap()
+        );
+        let other = law
+            .normal_tnh_on(&ctx, &Branches([-sign, 0, 0, 0]))
+            .unwrap();
+        let lower = InclinationOptimum::new(OptimumKind::NoDrag, InclinationGoal::Lower);
+        assert_eq!(other, lower.normal_tnh(&ctx).unwrap());
+    }
+    assert!(seen[0] && seen[1]);
+    // exactly equatorial: nothing held
+    let s = OrbitState::new(Vec3::new(r, 0.0, 0.0), Vec3::new(0.0, v, 0.0));
+    assert_eq!(
+        law.branches(&model.context(0.0, &s).unwrap()).unwrap(),
+        Branches::NONE
+    );
+}
