@@ -183,13 +183,22 @@ pub(crate) fn finish(
 
 /// The better of two local results: feasible first, then the larger objective.
 fn better(a: &Local, b: &Local) -> bool {
-    let fa = a.violation <= FEASIBILITY_TOL;
-    let fb = b.violation <= FEASIBILITY_TOL;
-    match (fa, fb) {
+    ranks_above(
+        (a.violation, a.objective),
+        (b.violation, b.objective),
+        FEASIBILITY_TOL,
+    )
+}
+
+/// Whether candidate `a` = (violation, objective) ranks above `b`: a feasible one (violation
+/// ≤ `tol`) above an infeasible one, the larger objective among feasible ones, the smaller
+/// violation among infeasible ones (the flat plate's and the tensor sail's solvers alike).
+pub(crate) fn ranks_above(a: (f64, f64), b: (f64, f64), tol: f64) -> bool {
+    match (a.0 <= tol, b.0 <= tol) {
         (true, false) => true,
         (false, true) => false,
-        (true, true) => a.objective > b.objective,
-        (false, false) => a.violation < b.violation,
+        (true, true) => a.1 > b.1,
+        (false, false) => a.0 < b.0,
     }
 }
 

@@ -74,14 +74,11 @@ pub struct TensorAttitudeSolution {
 }
 
 fn better(a: &Local, b: &Local) -> bool {
-    let fa = a.violation <= TENSOR_FEASIBILITY_TOL;
-    let fb = b.violation <= TENSOR_FEASIBILITY_TOL;
-    match (fa, fb) {
-        (true, false) => true,
-        (false, true) => false,
-        (true, true) => a.objective > b.objective,
-        (false, false) => a.violation < b.violation,
-    }
+    super::solve::ranks_above(
+        (a.violation, a.objective),
+        (b.violation, b.objective),
+        TENSOR_FEASIBILITY_TOL,
+    )
 }
 
 /// Whether the band regime can be evaluated: a flat sail (the seam) or one whose parts keep
