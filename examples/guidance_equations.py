@@ -31,8 +31,8 @@ import numpy as np
 import solarsail as ss
 
 
-def quartic_roots_deg(j3: np.ndarray) -> list:
-    """Real roots (deg) of eq 110's quartic from J3: |F|^2 = 4 P^2 cos^4 a |J3:ww|^2 with
+def quartic_roots_deg(j3: np.ndarray) -> tuple:
+    """The coefficients (u^0..u^4) and real roots (deg) of eq 110's quartic from J3: |F|^2 = 4 P^2 cos^4 a |J3:ww|^2 with
     w = (tan a, 0, 1), stationary where P'(u)(1 + u^2) - 4 u P(u) = 0, u = tan a."""
     comp = [np.array([j3[i, 2, 2], 2 * j3[i, 0, 2], j3[i, 0, 0]]) for i in range(3)]  # in u^0..u^2
     pp = sum(np.convolve(c, c) for c in comp)  # |J3:ww|^2, u^0..u^4
@@ -42,7 +42,7 @@ def quartic_roots_deg(j3: np.ndarray) -> list:
     quartic = quartic[:5] / quartic[4]  # the u^5 terms cancel
     roots = np.polynomial.polynomial.polyroots(quartic)
     real = sorted(np.degrees(np.arctan(r.real)) for r in roots if abs(r.imag) < 1e-9)
-    return [quartic, real]
+    return quartic, real
 
 
 def main() -> None:

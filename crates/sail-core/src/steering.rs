@@ -279,6 +279,18 @@ impl LeoContext {
         })
     }
 
+    /// `sign` (±1, the side of cos θ a law is on) as the branch a [`Branches`] entry holds, or 0
+    /// where [`LeoContext::cos_latitude_switch`] is zero or disagrees with it (an equatorial
+    /// orbit: θ is measured from the x axis there and no event marks its zeros).
+    pub fn cos_latitude_branch(&self, sign: f64) -> i8 {
+        let g = self.cos_latitude_switch();
+        if g != 0.0 && g.signum() == sign {
+            sign as i8
+        } else {
+            0
+        }
+    }
+
     /// (|r|² v_z − z (r·v))/(|r|²|v|) = cos θ sin i cos γ (γ the flight-path angle): smooth in
     /// the state, with the sign of cos θ on an inclined orbit (0 for a zero state).
     pub fn cos_latitude_switch(&self) -> f64 {
@@ -496,12 +508,8 @@ impl PlateSteering for InclinationOptimum {
     /// # Errors
     /// As [`LeoContext::cos_latitude_sign`].
     fn branches(&self, ctx: &LeoContext) -> Result<Branches> {
-        let (sign, g) = (ctx.cos_latitude_sign()?, ctx.cos_latitude_switch());
-        Ok(if g != 0.0 && g.signum() == sign {
-            Branches([sign as i8, 0, 0, 0])
-        } else {
-            Branches::NONE
-        })
+        let s = ctx.cos_latitude_branch(ctx.cos_latitude_sign()?);
+        Ok(Branches([s, 0, 0, 0]))
     }
 
     /// The optimum for the side of cos θ held in `branches` (else [`PlateSteering::normal_tnh`]).

@@ -12,8 +12,8 @@ pub fn record<'py>(
     fields: &Bound<'py, PyDict>,
 ) -> PyResult<Bound<'py, PyAny>> {
     static MODULE: PyOnceLock<Py<PyModule>> = PyOnceLock::new();
-    static SET: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
-    static NEW: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
+    // `object.__new__` and `object.__setattr__`
+    static OBJECT: PyOnceLock<(Py<PyAny>, Py<PyAny>)> = PyOnceLock::new();
     let m = MODULE.get_or_try_init(py, || py.import("solarsail._results").map(Bound::unbind))?;
     let cls = m.bind(py).getattr(class)?;
     // the fields straight into the slots (what `_Result.__init__` does once it has checked
@@ -21,17 +21,12 @@ pub fn record<'py>(
     // loop: a third of a small call's time
     let fields_of = cls.getattr("_fields")?;
     if fields_of.len()? == fields.len() {
-        let set = SET.get_or_try_init(py, || {
-            py.import("builtins")?
-                .getattr("object")?
-                .getattr("__setattr__")
-                .map(Bound::unbind)
-        })?;
-        let new = NEW.get_or_try_init(py, || {
-            py.import("builtins")?
-                .getattr("object")?
-                .getattr("__new__")
-                .map(Bound::unbind)
+        let (new, set) = OBJECT.get_or_try_init(py, || -> PyResult<_> {
+            let object = py.import("builtins")?.getattr("object")?;
+            Ok((
+                object.getattr("__new__")?.unbind(),
+                object.getattr("__setattr__")?.unbind(),
+            ))
         })?;
         let obj = new.bind(py).call1((&cls,))?;
         for (k, v) in fields.iter() {

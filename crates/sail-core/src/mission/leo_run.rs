@@ -18,9 +18,10 @@
 //!   cos θ, and the seam where the law is on the NDS): its right-hand side is the smooth
 //!   continuation of the start's branch, so a trial step that reaches past the next switch
 //!   sees no jump, is accepted, and the switch is located on its dense output. Without the
-//!   hold an adaptive step halves its way down to every jump (at 700 km, a0 = 0.2 mm/s²,
-//!   30 days: 426 563 evaluations with 47 % of the steps rejected, against 211 732 held, and
-//!   183 151 with the dense stages computed only for the steps that need them).
+//!   hold an adaptive step halves its way down to every jump (at 700 km, a0 = 0.2 mm/s²: over
+//!   10 days 2968 rejected trial steps against 6339 accepted, 32 % of the trials; over 30
+//!   days 426 563 evaluations, against 211 732 held, and 183 151 with the dense stages
+//!   computed only for the steps that need them).
 //! - With [`AttitudeMode::Held`], each segment is one hold interval: the law is asked at its
 //!   start and its normal is held fixed in t,n,h (the right-hand side is then smooth).
 //! - Segments also end every `progress_step_s`, where the progress callback is called.

@@ -364,10 +364,10 @@ pub fn integrate<S: OdeSystem + ?Sized>(
             continue;
         };
         let t_new = if last { t_end } else { run.t + run.h };
-        let g1 = run.events_at_end(t_new)?;
+        run.events_at_end(t_new)?;
         // the dense output (three more stages) only for a step that needs it: kept, sampled
         // or holding an event
-        let dense = if run.needs_dense(&g1, t_new) {
+        let dense = if run.needs_dense(t_new) {
             match run.dense() {
                 Ok(d) => Some(d),
                 Err(failure) => {
@@ -379,14 +379,14 @@ pub fn integrate<S: OdeSystem + ?Sized>(
             None
         };
         if let Some(d) = &dense {
-            let stop_at = run.locate_events(d, t_new, &g1)?;
+            let stop_at = run.locate_events(d, t_new)?;
             let t_stop = stop_at.map_or(f64::INFINITY, |s| s.0);
             run.emit_samples(d, t_new, t_stop.min(t_new));
             if let Some((te, ev)) = stop_at {
                 return Ok(run.stop_at_event(d, te, ev));
             }
         }
-        run.g_prev = g1;
+        std::mem::swap(&mut run.g_prev, &mut run.g_end);
         run.accept(dense, t_new);
         if last {
             return Ok(run.finish());
@@ -457,6 +457,8 @@ struct Run<'a, S: ?Sized> {
     attempts: usize,
     /// The event functions at (t, y).
     g_prev: Vec<f64>,
+    /// The event functions at the end of the accepted step being processed.
+    g_end: Vec<f64>,
     /// Index of the first sample time not yet emitted.
     next_sample: usize,
     /// What the run has produced so far.
@@ -528,6 +530,7 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
             rejected_last: false,
             failure: None,
             attempts: 0,
+            g_end: vec![0.0; g_prev.len()],
             g_prev,
             next_sample,
             sol,
@@ -571,9 +574,7 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
         match self.trial() {
             Ok(accepted) => accepted,
             Err(failure) => {
-                self.failure = Some(failure);
-                self.sol.stats.failed += 1;
-                self.h *= 0.25;
+                self.retry_shorter(failure);
                 self.rejected_last = true;
                 None
             }
@@ -598,24 +599,24 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
         Ok(Some(Accepted { fac11 }))
     }
 
-    /// The event functions at the end (t_new, y1) of the accepted step.
-    fn events_at_end(&self, t_new: f64) -> Result<Vec<f64>> {
-        self.events
-            .iter()
-            .map(|ev| ev.value(t_new, &self.w.y1))
-            .collect()
+    /// The event functions at the end (t_new, y1) of the accepted step, into `g_end`.
+    fn events_at_end(&mut self, t_new: f64) -> Result<()> {
+        for (g, ev) in self.g_end.iter_mut().zip(self.events) {
+            *g = ev.value(t_new, &self.w.y1)?;
+        }
+        Ok(())
     }
 
-    /// Whether the accepted step ending at `t_new` (event functions `g1` there) needs its
+    /// Whether the accepted step ending at `t_new` (event functions `g_end` there) needs its
     /// dense output: kept, a sample inside it, or an event function changing sign.
-    fn needs_dense(&self, g1: &[f64], t_new: f64) -> bool {
+    fn needs_dense(&self, t_new: f64) -> bool {
         let times = &self.output.sample_times;
         self.output.keep_dense
             || (self.next_sample < times.len() && times[self.next_sample] <= t_new)
             || self
                 .events
                 .iter()
-                .zip(self.g_prev.iter().zip(g1))
+                .zip(self.g_prev.iter().zip(&self.g_end))
                 .any(|(ev, (&g0, &g1))| ev.direction.detect(g0, g1).is_some())
     }
 
@@ -629,6 +630,11 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
     /// shorter, as a step with a failing stage is.
     fn reject_for(&mut self, failure: StageFailure) {
         self.sol.stats.accepted -= 1;
+        self.retry_shorter(failure);
+    }
+
+    /// Records a failing stage and shortens the step four times for its retry.
+    fn retry_shorter(&mut self, failure: StageFailure) {
         self.failure = Some(failure);
         self.sol.stats.failed += 1;
         self.h *= 0.25;
@@ -636,17 +642,12 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
 
     /// Records the events that occur inside (t, t_new] of the accepted step `d`, up to the
     /// first terminal one, and returns that one's time and index.
-    fn locate_events(
-        &mut self,
-        d: &DenseStep,
-        t_new: f64,
-        g_end: &[f64],
-    ) -> Result<Option<(f64, usize)>> {
+    fn locate_events(&mut self, d: &DenseStep, t_new: f64) -> Result<Option<(f64, usize)>> {
         let (t, events) = (self.t, self.events);
         let mut hits: Vec<EventHit> = Vec::new();
         let mut buf = vec![0.0; self.y.len()];
         for (i, ev) in events.iter().enumerate() {
-            let g1 = g_end[i];
+            let g1 = self.g_end[i];
             if let Some(crossing) = ev.direction.detect(self.g_prev[i], g1) {
                 let tol = 4.0 * f64::EPSILON * t.abs().max(t_new.abs());
                 let te = brent(

@@ -204,12 +204,7 @@ impl PlateSteering for ConstrainedAttitude {
         let Some(sign) = paper_law_sign(&p) else {
             return Ok(Branches::NONE);
         };
-        let g0 = ctx.cos_latitude_switch();
-        let s = if g0 != 0.0 && g0.signum() == sign {
-            sign as i8
-        } else {
-            0
-        };
+        let s = ctx.cos_latitude_branch(sign);
         // the seam is held where the law is on it (off it, the best point off the seam can
         // merge continuously into the NDS as t̂·N̂ → 0⁻ and has no continuation past that)
         let seam = paper_law_seam_switch(&p)?.unwrap_or(-1.0);

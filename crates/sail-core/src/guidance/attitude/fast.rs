@@ -53,10 +53,8 @@ pub const ROW_TOLERANCE: f64 = 1e-12;
 pub fn paper_law_sign(p: &AttitudeProblem) -> Option<f64> {
     let w = p.objective;
     let s = w.z.signum();
-    let on_h = (w - s * Vec3::z()).amax() <= ROW_TOLERANCE && w.z != 0.0;
-    let sma = matches!(p.inequalities.as_slice(),
-        [(row, b)] if (row - Vec3::x()).amax() <= ROW_TOLERANCE && *b == 0.0);
-    (on_h && sma).then_some(s)
+    let on_h = (w.z - s).abs() <= ROW_TOLERANCE && w.z != 0.0;
+    (on_h && paper_law_structure(p)).then_some(s)
 }
 
 /// Whether `p` has the structure of the paper's law whatever the sign of its objective:
@@ -196,22 +194,9 @@ fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
         return (None, 0);
     };
     let x = |i: usize| -1.0 + i as f64 / SCAN as f64;
-    // the scan without branches (so that it vectorizes), in units of |s⊥|²·value
-    let [q0, q1, q2] = bd.q;
-    let (a, b) = (-sg * bd.sun.z, bd.sun.y.abs());
-    let mut scaled = [0.0; SCAN];
-    for (i, v) in scaled.iter_mut().enumerate() {
-        let c = x(i);
-        let d = (q0 - q1 * c + q2 * c * c).sqrt() - bd.sun.x * c;
-        let disc = bd.sp2 * (1.0 - c * c) - d * d;
-        *v = if disc >= 0.0 {
-            a * d + b * disc.max(0.0).sqrt()
-        } else {
-            f64::NEG_INFINITY
-        };
-    }
     let mut best = (f64::NEG_INFINITY, 0);
-    for (i, &v) in scaled.iter().enumerate().skip(1) {
+    for i in 1..SCAN {
+        let v = bd.value(x(i));
         if v > best.0 {
             best = (v, i);
         }
@@ -219,7 +204,6 @@ fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
     if best.0 == f64::NEG_INFINITY {
         return (None, SCAN);
     }
-    let best = (bd.value(x(best.1)), best.1);
     let mut evals = SCAN;
     let c0 = x(best.1);
     let seam = x(best.1 + 1).min(-1e-300);
