@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Runs every cargo-fuzz target of fuzz/ (the OBJ and STL mesh readers and the sail JSON
-# documents of sail-core) for SECONDS each (default 150), on the committed seed corpus.
+# Runs every cargo-fuzz target of fuzz/ (the OBJ and STL mesh readers, the sail JSON
+# documents and the mission TOML file of sail-core) for SECONDS each (default 150), on the
+# committed seed corpus.
 # Needs a nightly toolchain and cargo-fuzz (`cargo install cargo-fuzz`); not part of CI.
 # A crash leaves its input in fuzz/artifacts/TARGET/ and stops the script with its status.
 #   usage: scripts/fuzz_rust.sh [SECONDS] [TARGET...]

@@ -34,9 +34,8 @@ __all__ = ["load_mission", "parametric_tensors", "sun_direction", "sweep", "tabl
 __all__ += _native.__all__
 __all__ += _results.__all__
 
-# Mission files (solarsail._mission_file): defined in Python, attached to the native class.
+# Mission files (solarsail._mission_file): the file read in Python, the document in Rust.
 _native.Mission.from_toml = staticmethod(_mission_file.mission_from_toml)
-_native.Mission.from_dict = staticmethod(_mission_file.mission_from_dict)
 # Tensor files (solarsail._tensor_file): the pickle state as a JSON file.
 _native.SailTensors.save = _tensor_file.save
 _native.SailTensors.load = staticmethod(_tensor_file.load)

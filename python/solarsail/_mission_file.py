@@ -1,7 +1,9 @@
 """Mission files: a LEO mission (:meth:`Mission.leo_inclination`'s arguments) as a TOML
 document or a dict of the same shape, and the result of a run written as CSV or Parquet.
 
-The schema (every key optional; the defaults are those of ``Mission.leo_inclination``)::
+The document is read by sail-core (``sail_core::mission::file``: one schema for the package,
+the command line and the Rust fuzz target); its keys (every one optional; the defaults are
+those of ``Mission.leo_inclination``)::
 
     schema_version = 1             # optional; 1 is the only version
 
@@ -32,17 +34,15 @@ The schema (every key optional; the defaults are those of ``Mission.leo_inclinat
     floor_altitude_m = 0.0         # the run ends as an impact at this altitude, m
     rtol = 1e-10
 
-A key that is not in the schema, or a value of the wrong type, raises
-:class:`InvalidInputError` naming it (`orbit.altitude_m`); a value out of its range raises
-the error of ``Mission.leo_inclination`` with the key's name.
+A key that is not in the schema, a value of the wrong kind or out of its range raises
+:class:`InvalidInputError` naming it by its dotted key (`orbit.altitude_m`).
 """
 
 from __future__ import annotations
 
 import csv
 import os
-import re
-from typing import Any, Dict, Mapping, Tuple
+from typing import Any, Dict, List, Tuple
 
 import numpy as np
 
@@ -51,108 +51,17 @@ from ._errors import InvalidInputError
 
 __all__ = ["load_mission"]
 
-_NUMBER, _TEXT, _BOOL = "a number", "a string", "a boolean"
-
-# section -> key -> (argument of Mission.leo_inclination, kind)
-SCHEMA: Dict[str, Dict[str, Tuple[str, str]]] = {
-    "orbit": {"altitude_m": ("altitude_m", _NUMBER)},
-    "sail": {"a0": ("a0", _NUMBER)},
-    "law": {"name": ("law", _TEXT), "attitude": ("attitude", _TEXT), "hold_s": ("hold_s", _NUMBER)},
-    "environment": {
-        "shadow": ("shadow", _TEXT),
-        "j2": ("j2", _BOOL),
-        "atmosphere": ("atmosphere", _TEXT),
-        "sun_longitude_deg": ("sun_longitude_deg", _NUMBER),
-        "f107": ("f107", _NUMBER),
-        "f107_average": ("f107_average", _NUMBER),
-        "ap": ("ap", _NUMBER),
-    },
-    "run": {
-        "days": ("days", _NUMBER),
-        "mode": ("mode", _TEXT),
-        "sample_days": ("sample_days", _NUMBER),
-        "floor_altitude_m": ("floor_altitude_m", _NUMBER),
-        "rtol": ("rtol", _NUMBER),
-    },
-}
-_KEY_OF = {arg: f"{section}.{key}" for section, keys in SCHEMA.items() for key, (arg, _) in keys.items()}
+#: The largest mission file read, bytes.
+MAX_FILE_BYTES = 1 << 24
 
 
 def _type_name(value: Any) -> str:
     return type(value).__name__
 
 
-def _checked(key: str, value: Any, kind: str) -> Any:
-    if kind == _NUMBER:
-        ok = isinstance(value, (int, float)) and not isinstance(value, bool)
-        if not ok:
-            _wrong(key, kind, value)
-        try:
-            return float(value)
-        except OverflowError:
-            raise InvalidInputError(f"invalid `{key}`: expected a number that fits a float, got {value!r}") from None
-    if kind == _TEXT:
-        return value if isinstance(value, str) else _wrong(key, kind, value)
-    return value if isinstance(value, bool) else _wrong(key, kind, value)
-
-
-def _wrong(key: str, kind: str, value: Any) -> Any:
-    raise InvalidInputError(f"invalid `{key}`: expected {kind}, got {value!r} ({_type_name(value)})")
-
-
-def _renamed(e: InvalidInputError) -> InvalidInputError:
-    """The error of Mission.leo_inclination with its argument named as the file's key."""
-    msg = re.sub(r"`([A-Za-z_0-9]+)`", lambda m: f"`{_KEY_OF.get(m.group(1), m.group(1))}`", str(e))
-    return InvalidInputError(msg)
-
-
-def arguments(d: Any) -> Dict[str, Any]:
-    """The keyword arguments of ``Mission.leo_inclination`` that the document ``d`` gives."""
-    if not isinstance(d, Mapping):
-        raise InvalidInputError(f"invalid `d`: expected a dict of sections {sorted(SCHEMA)}, got {_type_name(d)}")
-    out: Dict[str, Any] = {}
-    for section, body in d.items():
-        if section == "schema_version":
-            if isinstance(body, bool) or body != 1:
-                raise InvalidInputError(f"invalid `schema_version`: expected 1, got {body!r}")
-            continue
-        if section not in SCHEMA:
-            known = ", ".join(["schema_version", *SCHEMA])
-            raise InvalidInputError(f"invalid `{section}`: expected one of the sections {known}, got an unknown key")
-        if not isinstance(body, Mapping):
-            raise InvalidInputError(f"invalid `{section}`: expected a table of keys, got {_type_name(body)}")
-        keys = SCHEMA[section]
-        for key, value in body.items():
-            if key not in keys:
-                raise InvalidInputError(
-                    f"invalid `{section}.{key}`: expected one of the keys {', '.join(keys)}, got an unknown key"
-                )
-            arg, kind = keys[key]
-            out[arg] = _checked(f"{section}.{key}", value, kind)
-    return out
-
-
-def mission_from_dict(d: Any) -> Any:
-    """The mission of a document of the schema (module docs): ``Mission.from_dict``."""
-    kwargs = arguments(d)
-    try:
-        return _native.Mission.leo_inclination(**kwargs)
-    except InvalidInputError as e:
-        raise _renamed(e) from None
-
-
-def _toml_loads(text: str) -> Any:
-    try:
-        import tomllib  # Python >= 3.11
-    except ImportError:
-        try:
-            import tomli as tomllib  # type: ignore[no-redef]
-        except ImportError:
-            raise ImportError(
-                "reading a TOML mission file needs Python >= 3.11 (tomllib) or the package tomli "
-                "(pip install tomli)"
-            ) from None
-    return tomllib.loads(text)
+def schema() -> List[Tuple[str, str, str, str]]:
+    """The mission file's keys: (section, key, argument of ``Mission.leo_inclination``, kind)."""
+    return [tuple(k) for k in _native.Mission._file_schema()]  # type: ignore[misc]
 
 
 def mission_from_toml(path: Any) -> Any:
@@ -163,15 +72,20 @@ def mission_from_toml(path: Any) -> Any:
     if isinstance(raw, bytes) or "\0" in raw:
         raise InvalidInputError("invalid `path`: expected a path to a TOML file, got a path with a NUL byte or bytes")
     with open(raw, "rb") as f:  # OSError (FileNotFoundError, IsADirectoryError, ...) as it is
-        data = f.read((1 << 24) + 1)
-    if len(data) > 1 << 24:
+        data = f.read(MAX_FILE_BYTES + 1)
+    if len(data) > MAX_FILE_BYTES:
         raise InvalidInputError(f"invalid `path`: expected a TOML mission file of at most 16 MiB, got {raw!r}")
     try:
         text = data.decode("utf-8")
-        doc = _toml_loads(text)
-    except (UnicodeDecodeError, ValueError) as e:  # tomllib.TOMLDecodeError is a ValueError
-        raise InvalidInputError(f"invalid `path`: expected a TOML document, got {raw!r} ({e})") from None
-    return mission_from_dict(doc)
+    except UnicodeDecodeError as e:
+        raise InvalidInputError(f"invalid `path`: expected a TOML document (UTF-8), got {raw!r} ({e})") from None
+    try:
+        return _native.Mission._from_toml_text(text)
+    except InvalidInputError as e:
+        msg = str(e)
+        if msg.startswith("invalid `path`"):  # not TOML: say which file
+            msg = f"{msg} (in {raw!r})"
+        raise InvalidInputError(msg) from None
 
 
 def load_mission(path: Any) -> Any:

@@ -65,8 +65,10 @@ def test_the_schema_has_every_argument_of_leo_inclination():
 
     from solarsail import _mission_file
 
-    args = {a for keys in _mission_file.SCHEMA.values() for a, _ in keys.values()}
-    assert args == set(inspect.signature(ss.Mission.leo_inclination).parameters)
+    schema = _mission_file.schema()
+    args = [argument for _, _, argument, _ in schema]
+    assert sorted(args) == sorted(inspect.signature(ss.Mission.leo_inclination).parameters)
+    assert {kind for *_, kind in schema} == {"number", "string", "boolean"}
 
 
 def test_an_empty_document_is_the_default_mission(tmp_path):
@@ -124,13 +126,31 @@ def test_bad_toml_files_are_refused(tmp_path):
         ss.Mission.from_toml(3)
 
 
-def test_without_tomllib_or_tomli_the_error_says_what_to_install(tmp_path, monkeypatch):
+def test_files_are_read_without_tomllib_or_tomli(tmp_path, monkeypatch):
+    # the document is parsed by sail-core, on every Python version
     p = tmp_path / "m.toml"
     p.write_text(FULL)
     monkeypatch.setitem(sys.modules, "tomllib", None)
     monkeypatch.setitem(sys.modules, "tomli", None)
-    with pytest.raises(ImportError, match="tomli"):
+    assert state(ss.Mission.from_toml(p)) == state(ss.Mission.leo_inclination(**FULL_KWARGS))
+
+
+def test_a_syntax_error_names_the_file_line_and_column(tmp_path):
+    p = tmp_path / "bad.toml"
+    p.write_text("[run]\ndays = 3\n\n[orbit\n")
+    with pytest.raises(ss.InvalidInputError) as e:
         ss.Mission.from_toml(p)
+    msg = str(e.value)
+    assert "line 4" in msg and str(p) in msg and "\n" not in msg
+
+
+def test_integers_are_numbers_and_a_dict_needs_str_keys():
+    a = ss.Mission.from_dict({"orbit": {"altitude_m": 650_000}, "run": {"days": 2}})
+    assert state(a) == state(ss.Mission.leo_inclination(altitude_m=650e3, days=2.0))
+    with pytest.raises(ss.InvalidInputError, match="`orbit`"):
+        ss.Mission.from_dict({"orbit": {1: 2.0}})
+    with pytest.raises(ss.InvalidInputError, match=re.escape("`run.days`")):
+        ss.Mission.from_dict({"run": {"days": [1.0]}})
 
 
 @pytest.fixture(scope="module")

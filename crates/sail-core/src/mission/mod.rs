@@ -3,10 +3,12 @@
 //! 001's plate in low Earth orbit, [`J2Gravity`]), the Sun ephemerides they see, and the
 //! heliocentric run of paper 000's Figs 2–3 ([`heliocentric_run`]), and the LEO missions of
 //! paper 001 §V ([`LeoMission`]: a full Cartesian run, [`run_full`], and an orbit-averaged
-//! one, [`run_averaged`]; many missions in parallel, [`run_missions`]).
+//! one, [`run_averaged`]; many missions in parallel, [`run_missions`]; from named arguments or a
+//! TOML mission file, [`file`](mod@file)).
 
 pub mod averaged;
 pub mod ephemeris;
+pub mod file;
 pub mod heliocentric;
 pub mod leo;
 pub mod leo_mission;
@@ -18,6 +20,7 @@ pub mod sail_force;
 pub mod table1;
 
 pub use averaged::{averaged_rates, run_averaged, AveragedRates, Quadrature};
+pub use file::{mission_from_toml, MissionArguments};
 pub use leo_mission::{
     AttitudeMode, FullCoordinates, InitialOrbit, LeoAtmosphere, LeoMission, Propagation, SunStart,
     Switches, PAPER_YEAR_S,

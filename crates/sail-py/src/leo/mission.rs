@@ -7,42 +7,19 @@ use numpy::ndarray::{Array1, Array2};
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use sail_core::mission::{
-    self as ms, AttitudeMode, LeoAtmosphere, Propagation, Shadow, SunStart, DAY_S,
-};
-use sail_core::steering::{InclinationGoal, InclinationOptimum, PlateSteering};
+use sail_core::mission::{self as ms, DAY_S};
 use sail_core::SailError;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::{mpsc, Arc};
+use std::sync::mpsc;
 use std::time::Duration;
-
-/// The longest mission, days (about 274 years).
-const MAX_DAYS: f64 = 1e5;
-
-/// The law names `leo_inclination` accepts.
-const LAWS: &str = "\"srp_only\", \"no_drag\", \"paper\" or \"paper_perigee\"";
-
-/// The law `name` for the study's plate of characteristic acceleration `a0` about the study's
-/// Earth (μ = 398600 km³/s²).
-fn law(name: &str, a0: f64) -> PyResult<Arc<dyn PlateSteering>> {
-    Ok(match name {
-        "srp_only" => Arc::new(InclinationOptimum::srp_only(InclinationGoal::Raise)),
-        "no_drag" => Arc::new(InclinationOptimum::no_drag(InclinationGoal::Raise)),
-        "paper" => ms::paper_law(a0).py()?,
-        "paper_perigee" => ms::paper_law_perigee(a0).py()?,
-        other => return Err(invalid("law", LAWS, format!("{other:?}"))),
-    })
-}
 
 /// A LEO mission (the paper's study conventions unless changed).
 #[pyclass(module = "solarsail._native", name = "Mission", frozen)]
 pub struct Mission {
     inner: ms::LeoMission,
-    /// The law's name and the a0 it was built for (each run gets a law of its own).
-    law_name: String,
-    a0: f64,
-    /// The arguments it was built from (its pickled state: rebuilt through the same checks).
-    arguments: Py<PyDict>,
+    /// The arguments it was built from (each run gets a law of its own from them; its pickled
+    /// state, rebuilt through the same checks).
+    arguments: ms::MissionArguments,
 }
 
 #[pymethods]
@@ -80,7 +57,6 @@ impl Mission {
     ))]
     #[allow(clippy::too_many_arguments)]
     fn leo_inclination(
-        py: Python<'_>,
         altitude_m: f64,
         a0: f64,
         days: f64,
@@ -99,106 +75,74 @@ impl Mission {
         f107_average: f64,
         ap: f64,
     ) -> PyResult<Self> {
-        let law_name = law;
-        let law = self::law(law_name, a0)?;
-        let duration = if days.is_finite() && days > 0.0 && days <= MAX_DAYS {
-            days * DAY_S
-        } else {
-            return Err(invalid("days", "a duration in (0, 1e5] days", days));
-        };
-        let mut m = ms::LeoMission::paper(altitude_m, a0, duration, law).py()?;
-        m.propagation = match mode {
-            "full" => Propagation::Full,
-            "averaged" => Propagation::Averaged,
-            o => {
-                return Err(invalid(
-                    "mode",
-                    "\"full\" or \"averaged\"",
-                    format!("{o:?}"),
-                ))
-            }
-        };
-        m.attitude = match attitude {
-            "recomputed" => AttitudeMode::Recomputed,
-            "held" => AttitudeMode::Held { interval_s: hold_s },
-            o => {
-                let want = "\"recomputed\" or \"held\"";
-                return Err(invalid("attitude", want, format!("{o:?}")));
-            }
-        };
-        m.shadow = match shadow {
-            "off" => Shadow::Off,
-            "cylindrical" => Shadow::Cylindrical,
-            "conical" => Shadow::Conical,
-            o => {
-                let want = "\"off\", \"cylindrical\" or \"conical\"";
-                return Err(invalid("shadow", want, format!("{o:?}")));
-            }
-        };
-        let lambda0 = if sun_longitude_deg.is_finite() && sun_longitude_deg.abs() <= 360.0 {
-            sun_longitude_deg.to_radians()
-        } else {
-            let want = "an ecliptic longitude in [-360, 360] deg";
-            return Err(invalid("sun_longitude_deg", want, sun_longitude_deg));
-        };
-        m.sun = SunStart::Circular {
-            lambda0_rad: lambda0,
-            period_s: ms::PAPER_YEAR_S,
-        };
-        m.atmosphere = match atmosphere {
-            "exponential" => LeoAtmosphere::Exponential,
-            "none" => LeoAtmosphere::None,
-            "nrlmsise00" => {
-                // the epoch at which the real Sun is at the study Sun's starting longitude
-                let epoch = ms::EQUINOX_2020_JD + lambda0 / std::f64::consts::TAU * 365.25;
-                let air = ms::MsisAlongOrbit::new(epoch, f107, f107_average, ap).py()?;
-                LeoAtmosphere::Model(Arc::new(air))
-            }
-            o => {
-                let want = "\"exponential\", \"nrlmsise00\" or \"none\"";
-                return Err(invalid("atmosphere", want, format!("{o:?}")));
-            }
-        };
-        m.j2 = j2;
-        m.floor_altitude_m = floor_altitude_m;
-        m.sample_step_s = sample_days * DAY_S;
-        m.rtol = rtol;
-        m.validate()
-            .map_err(|e| {
-                crate::errors::python_names(
-                    e,
-                    &[
-                        ("sample_step_s", "sample_days"),
-                        ("attitude.interval_s", "hold_s"),
-                        ("initial", "floor_altitude_m"),
-                    ],
-                )
-            })
-            .py()?;
-        let arguments = PyDict::new(py);
-        arguments.set_item("altitude_m", altitude_m)?;
-        arguments.set_item("a0", a0)?;
-        arguments.set_item("days", days)?;
-        arguments.set_item("law", law_name)?;
-        arguments.set_item("mode", mode)?;
-        arguments.set_item("attitude", attitude)?;
-        arguments.set_item("hold_s", hold_s)?;
-        arguments.set_item("shadow", shadow)?;
-        arguments.set_item("j2", j2)?;
-        arguments.set_item("atmosphere", atmosphere)?;
-        arguments.set_item("floor_altitude_m", floor_altitude_m)?;
-        arguments.set_item("sample_days", sample_days)?;
-        arguments.set_item("rtol", rtol)?;
-        arguments.set_item("sun_longitude_deg", sun_longitude_deg)?;
-        arguments.set_item("f107", f107)?;
-        arguments.set_item("f107_average", f107_average)?;
-        arguments.set_item("ap", ap)?;
-        Ok(Mission {
-            inner: m,
-            law_name: law_name.to_string(),
+        let arguments = ms::MissionArguments {
+            altitude_m,
             a0,
-            arguments: arguments.unbind(),
-        })
+            days,
+            law: law.to_string(),
+            mode: mode.to_string(),
+            attitude: attitude.to_string(),
+            hold_s,
+            shadow: shadow.to_string(),
+            j2,
+            atmosphere: atmosphere.to_string(),
+            floor_altitude_m,
+            sample_days,
+            rtol,
+            sun_longitude_deg,
+            f107,
+            f107_average,
+            ap,
+        };
+        let inner = arguments.build().py()?;
+        Ok(Mission { inner, arguments })
+    }
+
+    /// The mission of the text of a TOML mission file (`sail_core::mission::file`'s schema):
+    /// `Mission.from_toml` reads the file and calls this.
+    ///
+    /// # Errors
+    /// `InvalidInputError` naming `path` (not a TOML document: the line and column), or the
+    /// dotted key (`orbit.altitude_m`) of a key not in the schema, of the wrong kind or out of
+    /// its range.
+    #[staticmethod]
+    fn _from_toml_text(text: &str) -> PyResult<Self> {
+        let arguments = ms::MissionArguments::from_toml(text)
+            .map_err(|e| crate::errors::python_names(e, &[("document", "path")]))
+            .py()?;
+        let inner = arguments.build_by_key().py()?;
+        Ok(Mission { inner, arguments })
+    }
+
+    /// The mission file's keys: (section, key, argument of `leo_inclination`, kind), kind
+    /// "number", "string" or "boolean".
+    #[staticmethod]
+    fn _file_schema() -> Vec<(&'static str, &'static str, &'static str, &'static str)> {
+        ms::file::SCHEMA
+            .iter()
+            .map(|k| {
+                let kind = k.kind.describe().trim_start_matches("a ");
+                (k.section, k.key, k.argument, kind)
+            })
+            .collect()
+    }
+
+    /// The mission of a dict of the mission file's shape (sections of keys, as
+    /// `Mission.from_toml` reads them).
+    ///
+    /// # Errors
+    /// `InvalidInputError` naming `d` (not a dict), a section or dotted key (not in the schema,
+    /// a value of the wrong kind or out of its range, an integer too large for a float).
+    #[staticmethod]
+    fn from_dict(d: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let want = "a dict of sections";
+        let d = d
+            .cast::<PyDict>()
+            .map_err(|_| invalid("d", want, type_name(d)))?;
+        let table = table_of(d, "")?;
+        let arguments = ms::MissionArguments::from_table(&table).py()?;
+        let inner = arguments.build_by_key().py()?;
+        Ok(Mission { inner, arguments })
     }
 
     /// Pickling: `(Mission._from_state, (json,))`, the JSON document
@@ -209,7 +153,7 @@ impl Mission {
         let doc = PyDict::new(py);
         doc.set_item("schema_version", 1)?;
         doc.set_item("type", "mission")?;
-        doc.set_item("data", slf.get().arguments.bind(py))?;
+        doc.set_item("data", arguments_dict(py, &slf.get().arguments)?)?;
         let json: String = py
             .import("json")?
             .call_method1("dumps", (doc,))?
@@ -304,9 +248,86 @@ impl Mission {
     /// of one mission in parallel share nothing.
     fn fresh(&self) -> PyResult<ms::LeoMission> {
         let mut m = self.inner.clone();
-        m.law = law(&self.law_name, self.a0)?;
+        m.law = self.arguments.steering_law().py()?;
         Ok(m)
     }
+}
+
+fn type_name(v: &Bound<'_, PyAny>) -> String {
+    v.get_type()
+        .name()
+        .map(|n| n.to_string())
+        .unwrap_or_default()
+}
+
+/// The TOML table of a dict of str keys and bool, int, float, str or dict values; `prefix`
+/// is the dotted key of `d` ("" at the top) for the errors.
+fn table_of(d: &Bound<'_, PyDict>, prefix: &str) -> PyResult<toml::Table> {
+    let mut out = toml::Table::new();
+    for (k, v) in d.iter() {
+        let Ok(k) = k.extract::<String>() else {
+            let name = if prefix.is_empty() { "d" } else { prefix };
+            return Err(invalid(
+                name,
+                "str keys",
+                format!("a key {}", type_name(&k)),
+            ));
+        };
+        let path = if prefix.is_empty() {
+            k.clone()
+        } else {
+            format!("{prefix}.{k}")
+        };
+        let value = if v.is_instance_of::<pyo3::types::PyBool>() {
+            toml::Value::Boolean(v.extract()?)
+        } else if v.is_instance_of::<pyo3::types::PyInt>() {
+            match v.extract::<i64>() {
+                Ok(n) => toml::Value::Integer(n),
+                Err(_) => match v.extract::<f64>() {
+                    Ok(x) if x.is_finite() => toml::Value::Float(x),
+                    _ => return Err(invalid(&path, "a number that fits a float", v.repr()?)),
+                },
+            }
+        } else if v.is_instance_of::<pyo3::types::PyFloat>() {
+            toml::Value::Float(v.extract()?)
+        } else if let Ok(s) = v.cast::<pyo3::types::PyString>() {
+            toml::Value::String(s.to_cow()?.into_owned())
+        } else if let Ok(t) = v.cast::<PyDict>() {
+            toml::Value::Table(table_of(t, &path)?)
+        } else {
+            let want = "a number, a string, a boolean or a table";
+            return Err(invalid(
+                &path,
+                want,
+                format!("{} ({})", v.repr()?, type_name(&v)),
+            ));
+        };
+        out.insert(k, value);
+    }
+    Ok(out)
+}
+
+/// The keyword arguments of `leo_inclination` that build `a`.
+fn arguments_dict<'py>(py: Python<'py>, a: &ms::MissionArguments) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("altitude_m", a.altitude_m)?;
+    d.set_item("a0", a.a0)?;
+    d.set_item("days", a.days)?;
+    d.set_item("law", &a.law)?;
+    d.set_item("mode", &a.mode)?;
+    d.set_item("attitude", &a.attitude)?;
+    d.set_item("hold_s", a.hold_s)?;
+    d.set_item("shadow", &a.shadow)?;
+    d.set_item("j2", a.j2)?;
+    d.set_item("atmosphere", &a.atmosphere)?;
+    d.set_item("floor_altitude_m", a.floor_altitude_m)?;
+    d.set_item("sample_days", a.sample_days)?;
+    d.set_item("rtol", a.rtol)?;
+    d.set_item("sun_longitude_deg", a.sun_longitude_deg)?;
+    d.set_item("f107", a.f107)?;
+    d.set_item("f107_average", a.f107_average)?;
+    d.set_item("ap", a.ap)?;
+    Ok(d)
 }
 
 /// `_run_missions(missions, progress=None)`: the runs of a list of `Mission`s, in order,
