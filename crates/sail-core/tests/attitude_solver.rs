@@ -4,8 +4,8 @@
 //! constraint sets; bad input and infeasible constraint sets.
 
 use sail_core::guidance::attitude::{
-    solve_attitude, solve_paper_law, AttitudeProblem, Conditions, GaussRows, Objective, Rate,
-    RateBound, SolveStatus, Workspace,
+    solve_attitude, solve_attitude_warm, solve_paper_law, AttitudeProblem, Conditions, GaussRows,
+    Objective, Rate, RateBound, SolveStatus, Workspace,
 };
 use sail_core::leo::{ExponentialAtmosphere, FlatPlate, FreeMolecular, MU_EARTH, R_EARTH_M};
 use sail_core::orbit::frames::unit_from_angles;
@@ -184,6 +184,42 @@ fn solver_beats_the_polished_grid_on_random_conditions() {
     eprintln!(
         "{cases} cases: worst shortfall against the grid {worst:e} (units of the acceleration \
          scale), {worst_rel:e} relative where the optimum exceeds 1e-6"
+    );
+}
+
+#[test]
+fn a_warm_solve_from_the_seam_reaches_the_cold_optimum() {
+    // from an edge-on normal (the seam, solved as a one-dimensional problem) the warm solve
+    // must still find an optimum off the seam or in another region (its cold fallback)
+    let mut rng = Rng(21);
+    let mut ws = Workspace::new();
+    let (mut on_seam, mut off_seam) = (0, 0);
+    for k in 0..60 {
+        let p = problem(&random_case(&mut rng, k));
+        let s = p.conditions.sun_tnh;
+        let prev = Vec3::new(0.0, s.y, s.z).normalize();
+        let warm = solve_attitude_warm(&p, &prev, &mut ws).unwrap();
+        let cold = solve_attitude(&p, None, &mut ws).unwrap();
+        let scale = cold.objective.abs().max(p.objective.norm());
+        // 1e-14: an optimum just off the seam (t.N ~ 5e-4) is above the seam's best by ~3e-12
+        // of the scale here, and the warm solve must leave the seam for it
+        assert!(
+            warm.objective >= cold.objective - 1e-14 * scale,
+            "case {k}: warm {:e} < cold {:e}",
+            warm.objective,
+            cold.objective
+        );
+        assert!(evaluate(&p, &warm.normal_tnh).1 <= 1e-10, "case {k}");
+        if cold.normal_tnh.x == 0.0 {
+            on_seam += 1;
+        } else {
+            off_seam += 1;
+        }
+    }
+    // both kinds of optimum are exercised
+    assert!(
+        on_seam > 0 && off_seam > 0,
+        "{on_seam} on, {off_seam} off the seam"
     );
 }
 

@@ -8,7 +8,8 @@
 //! A trust-region SQP method on the sphere (retraction), whose subproblems Clarabel solves
 //! with the trust region as a second-order cone. The aerodynamic force contains |t̂·N̂|: each
 //! smooth side (t̂·N̂ ≥ 0, ≤ 0) is solved with its sign as a constraint, and the seam t̂·N̂ = 0
-//! (where the no-drag solution lies) as a branch of its own. Global by construction: every
+//! (where the no-drag solution lies) as a branch of its own, where the problem is
+//! one-dimensional and solved globally by a sampled search with Newton refinement. Global by construction: every
 //! branch is started from the analytic candidates (NDS, SRP-only and atmosphere-only optima),
 //! the previous solution and a fixed lattice; the best feasible point wins, and the NDS is
 //! returned, flagged, when nothing is feasible (as the paper does in §V).
@@ -34,6 +35,7 @@
 //! | `model` | the branch acceleration and any functional w·a(N̂) with gradient and Hessian |
 //! | `qp` | the Clarabel subproblem, built once per structure and updated in place |
 //! | `sqp` | the trust-region SQP method on one branch, and its [`Workspace`] |
+//! | `seam` | the seam t̂·N̂ = 0 as the one-dimensional problem it is, solved globally |
 //! | `solve` | the global driver, [`AttitudeSolution`], statuses and regions |
 //! | `tensor_model` | the tensor sail's problem: acceleration, validity, flow regimes, attitude parameters |
 //! | `tensor_sqp` | the tensor sail's local SQP method (finite differences, Clarabel subproblems) |
@@ -46,6 +48,7 @@ pub mod fast;
 mod model;
 pub mod problem;
 mod qp;
+mod seam;
 pub mod solve;
 pub mod sqp;
 pub mod tensor;

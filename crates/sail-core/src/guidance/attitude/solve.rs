@@ -3,6 +3,7 @@
 
 use super::model::Model;
 use super::problem::AttitudeProblem;
+use super::seam::solve_seam;
 use super::sqp::{solve_branch, Branch, Local, Workspace};
 use crate::error::Result;
 use crate::leo::optima::{self, Extremum};
@@ -26,8 +27,6 @@ pub const POLISH_ITERATIONS: usize = 400;
 pub const LATTICE_POINTS: usize = 256;
 /// Lattice starts per side of t̂·N̂ = 0 kept by the screening.
 pub const SCREENED_STARTS: usize = 4;
-/// Evenly spaced starts on the seam t̂·N̂ = 0 of a cold solve.
-pub const SEAM_STARTS: usize = 4;
 
 /// How a solve ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -203,8 +202,8 @@ pub(crate) fn ranks_above(a: (f64, f64), b: (f64, f64), tol: f64) -> bool {
 }
 
 /// Runs the SQP method on the front and back branches from every seed of `seeds` (each on
-/// the branch of its sign of t̂·N̂ once turned sun-facing), and on the seam from the NDS (both
-/// extrema) and [`SEAM_STARTS`] evenly spaced sun-facing edge-on normals; the best result.
+/// the branch of its sign of t̂·N̂ once turned sun-facing), and the seam's global search
+/// (the `seam` module); the best result.
 pub(crate) fn multistart(
     p: &AttitudeProblem,
     seeds: &[Vec3],
@@ -213,31 +212,15 @@ pub(crate) fn multistart(
 ) -> Result<Option<Local>> {
     let model = Model::of(p);
     let s = p.conditions.sun_tnh;
-    let mut best: Option<Local> = None;
-    let mut starts: Vec<(Branch, Vec3)> = Vec::with_capacity(seeds.len() + SEAM_STARTS + 4);
+    // the seam, solved globally as the one-dimensional problem it is
+    let mut best: Option<Local> = Some(solve_seam(&model, p));
+    let mut starts: Vec<(Branch, Vec3)> = Vec::with_capacity(seeds.len());
     for seed in seeds {
         let n = sun_side(*seed, &s);
         if n.x > 0.0 {
             starts.push((Branch::Front, n));
         } else if n.x < 0.0 {
             starts.push((Branch::Back, n));
-        }
-    }
-    for e in [Extremum::Max, Extremum::Min] {
-        starts.push((Branch::Seam, optima::no_drag_solution(&s, e)?));
-    }
-    {
-        // the sun-facing half of the circle t̂·N̂ = 0, centred on the Sun's projection
-        let proj = Vec3::new(0.0, s.y, s.z);
-        let centre = if proj.norm() > 1e-12 {
-            proj / proj.norm()
-        } else {
-            Vec3::y()
-        };
-        let side = Vec3::x().cross(&centre);
-        for k in 0..SEAM_STARTS {
-            let ang = std::f64::consts::PI * ((k as f64 + 0.5) / SEAM_STARTS as f64 - 0.5);
-            starts.push((Branch::Seam, ang.cos() * centre + ang.sin() * side));
         }
     }
     let mut done: Vec<(Branch, Vec3)> = Vec::with_capacity(starts.len());
@@ -288,11 +271,10 @@ pub(crate) fn screened_lattice(p: &AttitudeProblem, out: &mut Vec<Vec3>) {
 }
 
 /// The best feasible attitude for `p` (a cold, global solve): the SQP method on the front and
-/// back branches and on the seam, from the analytic candidates (NDS, SRP-only and
-/// atmosphere-only optima), `previous` (if any) and the screened lattice
-/// ([`SCREENED_STARTS`] per side of t̂·N̂ = 0), and on the seam from the NDS and
-/// [`SEAM_STARTS`] edge-on normals. When no
-/// start reaches a feasible point the NDS is returned with [`SolveStatus::Infeasible`].
+/// back branches from the analytic candidates (NDS, SRP-only and atmosphere-only optima),
+/// `previous` (if any) and the screened lattice ([`SCREENED_STARTS`] per side of t̂·N̂ = 0),
+/// and the seam's global search (the `seam` module). When no start reaches a feasible point the
+/// NDS is returned with [`SolveStatus::Infeasible`].
 ///
 /// # Errors
 /// None for a validated problem; [`crate::SailError::InvalidArgument`] naming `previous` if
@@ -321,8 +303,10 @@ pub fn solve_attitude(
     conclude(p, best, iterations)
 }
 
-/// A warm solve: the SQP method from `previous` on its branch (the seam if it is edge-on);
-/// a cold [`solve_attitude`] when that does not end [`SolveStatus::Optimal`] or when a
+/// A warm solve: the SQP method from `previous` on its branch, or, when `previous` is
+/// edge-on, the seam's global search (the `seam` module) checked for a rise of the objective off
+/// the seam to either side; a cold [`solve_attitude`] when that does not end
+/// [`SolveStatus::Optimal`], when the objective rises off the seam, or when a
 /// feasible point of the analytic candidates or the [`LATTICE_POINTS`] lattice (evaluated,
 /// not solved) beats it — the optimum has jumped to another region. Along a trajectory the
 /// previous optimum is one to three subproblems from the next.
@@ -344,11 +328,18 @@ pub fn solve_attitude_warm(
     } else {
         Branch::Back
     };
-    let r = solve_branch(&Model::of(p), p, branch, &prev, ws, MAX_LOCAL_ITERATIONS);
+    let model = Model::of(p);
+    let (r, stays) = if branch == Branch::Seam {
+        let r = solve_seam(&model, p);
+        let stays = r.violation <= FEASIBILITY_TOL && !leaves_seam(&model, p, &r.n);
+        (r, stays)
+    } else {
+        let r = solve_branch(&model, p, branch, &prev, ws, MAX_LOCAL_ITERATIONS);
+        (r, true)
+    };
     iterations += r.iterations;
-    let best = Some(r);
-    let sol = conclude(p, best, iterations)?;
-    if sol.status == SolveStatus::Optimal && !beaten(p, &sol.normal_tnh)? {
+    let sol = conclude(p, Some(r), iterations)?;
+    if stays && sol.status == SolveStatus::Optimal && !beaten(p, &sol.normal_tnh)? {
         return Ok(sol);
     }
     let mut cold = solve_attitude(p, Some(&prev), ws)?;
@@ -392,6 +383,45 @@ pub fn solve_attitude_tracking(
     let mut cold = solve_attitude(p, Some(&prev), ws)?;
     cold.iterations += iterations;
     Ok(cold)
+}
+
+/// Whether the objective rises off the seam point `n` to either side (t̂·N̂ ≷ 0) along a
+/// direction that keeps every active constraint (slack ≤ [`ACTIVE_TOL`]) to first order: the
+/// seam's optimum is then not the problem's. Each side's direction is t̂ projected on the
+/// sphere's tangent plane, bent along the active constraints' tangent gradients where it
+/// would cross them.
+fn leaves_seam(model: &Model, p: &AttitudeProblem, n: &Vec3) -> bool {
+    let tang = |g: Vec3| g - g.dot(n) * n;
+    let s = p.conditions.sun_tnh;
+    [1.0, -1.0].iter().any(|&sg| {
+        let mut d = tang(sg * Vec3::x());
+        let mut active: Vec<Vec3> = p
+            .inequalities
+            .iter()
+            .filter_map(|(c, b)| {
+                let j = model.functional(c, *b, sg, n);
+                (j.v.abs() <= ACTIVE_TOL).then(|| tang(j.g))
+            })
+            .collect();
+        if s.dot(n).abs() <= ACTIVE_TOL {
+            active.push(tang(s));
+        }
+        for g in &active {
+            let gd = g.dot(&d);
+            if gd < 0.0 {
+                // slide along this constraint's level set, keeping the move off the seam
+                let gg = g.norm_squared();
+                if gg > 0.0 {
+                    d -= gd / gg * g;
+                }
+            }
+        }
+        if d.x * sg <= 1e-9 || active.iter().any(|g| g.dot(&d) < -1e-12) {
+            return false;
+        }
+        let f = model.functional(&p.objective, 0.0, sg, n);
+        f.g.dot(&d) > 1e-12 * d.norm()
+    })
 }
 
 /// Whether a feasible analytic candidate or lattice point has a larger objective than `n`.
