@@ -223,6 +223,69 @@ fn a_warm_solve_from_the_seam_reaches_the_cold_optimum() {
     );
 }
 
+#[test]
+fn a_warm_solve_from_a_neighbouring_optimum_reaches_the_cold_optimum() {
+    // the Sun 0.5° further along and cos θ moved by 0.01: the warm solve (Newton on the KKT
+    // conditions with the previous active set, else the SQP method, else cold) must reach
+    // the cold solve's objective; with ATTITUDE_WARM_CASES for a longer run
+    let cases = std::env::var("ATTITUDE_WARM_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(80);
+    let mut rng = Rng(33);
+    let mut ws = Workspace::new();
+    let (mut newton_only, mut stalled) = (0, 0);
+    for k in 0..cases {
+        let case = random_case(&mut rng, k);
+        let p1 = problem(&case);
+        let s = case.cond.sun_tnh;
+        let axis = s.cross(&Vec3::z());
+        let axis = if axis.norm() > 1e-6 {
+            axis.normalize()
+        } else {
+            Vec3::x()
+        };
+        let turned = nalgebra::Rotation3::from_axis_angle(
+            &nalgebra::Unit::new_normalize(axis),
+            0.5f64.to_radians(),
+        ) * s;
+        let c2 = (case.cos_theta + 0.01).clamp(-1.0, 1.0);
+        let cond = Conditions {
+            sun_tnh: turned.normalize(),
+            ..case.cond
+        };
+        let p2 = AttitudeProblem::inclination(&case.plate, &cond, case.radius, c2, case.constraint)
+            .unwrap();
+        let prev = solve_attitude(&p1, None, &mut ws).unwrap().normal_tnh;
+        let warm = solve_attitude_warm(&p2, &prev, &mut ws).unwrap();
+        let cold = solve_attitude(&p2, None, &mut ws).unwrap();
+        let scale = cold.objective.abs().max(p2.objective.norm());
+        assert!(
+            warm.objective >= cold.objective - 1e-9 * scale,
+            "case {k}: warm {:e} < cold {:e}; {warm:?}",
+            warm.objective,
+            cold.objective
+        );
+        assert!(evaluate(&p2, &warm.normal_tnh).1 <= 1e-10, "case {k}");
+        // a warm solve is certified wherever the cold one is
+        if cold.status == SolveStatus::Optimal {
+            assert_eq!(warm.status, SolveStatus::Optimal, "case {k}: {warm:?}");
+        } else {
+            stalled += 1;
+        }
+        newton_only += usize::from(warm.iterations <= 12);
+    }
+    eprintln!(
+        "{newton_only} of {cases} warm solves by Newton's method alone; {stalled} cold solves \
+         not certified"
+    );
+    // most warm solves end in Newton's method alone (at most 12 iterations, no subproblem)
+    assert!(
+        2 * newton_only > cases,
+        "{newton_only} of {cases} by Newton alone"
+    );
+}
+
 fn name_of(e: &SailError) -> String {
     match e {
         SailError::InvalidArgument { name, .. } => name.clone(),

@@ -12,7 +12,14 @@
 //! one-dimensional and solved globally by a sampled search with Newton refinement. Global by construction: every
 //! branch is started from the analytic candidates (NDS, SRP-only and atmosphere-only optima),
 //! the previous solution and a fixed lattice; the best feasible point wins, and the NDS is
-//! returned, flagged, when nothing is feasible (as the paper does in §V).
+//! returned, flagged, when nothing is feasible (as the paper does in §V). A point on the seam
+//! is certified only where the objective does not rise off it to either side.
+//!
+//! Warm solves (along a trajectory) first try Newton's method on the KKT conditions with the
+//! active set of the previous optimum (no subproblem), accepted only as a certified local
+//! maximum that no analytic candidate or lattice point beats; otherwise the SQP method, and
+//! a cold solve when that fails too. A stalled SQP solve (its subproblem step at Clarabel's
+//! tolerance beside an active constraint) is polished by the same Newton iteration.
 //!
 //! ## Verification and known limits
 //! `tests/attitude_solver.rs`: against a polished 720 × 361 grid over (α_N, β_N), the fast path
@@ -35,6 +42,7 @@
 //! | `model` | the branch acceleration and any functional w·a(N̂) with gradient and Hessian |
 //! | `qp` | the Clarabel subproblem, built once per structure and updated in place |
 //! | `sqp` | the trust-region SQP method on one branch, and its [`Workspace`] |
+//! | `newton` | Newton's method on the KKT conditions with a guessed active set (warm starts, polish) |
 //! | `seam` | the seam t̂·N̂ = 0 as the one-dimensional problem it is, solved globally |
 //! | `solve` | the global driver, [`AttitudeSolution`], statuses and regions |
 //! | `tensor_model` | the tensor sail's problem: acceleration, validity, flow regimes, attitude parameters |
@@ -46,6 +54,7 @@
 pub mod batch;
 pub mod fast;
 mod model;
+mod newton;
 pub mod problem;
 mod qp;
 mod seam;

@@ -2,6 +2,7 @@
 //! deterministic seeds, keeping the best feasible point.
 
 use super::model::Model;
+use super::newton::newton_polish;
 use super::problem::AttitudeProblem;
 use super::seam::solve_seam;
 use super::sqp::{solve_branch, Branch, Local, Workspace};
@@ -91,6 +92,12 @@ pub(crate) fn lattice(k: usize) -> impl Iterator<Item = Vec3> {
         let phi = golden * i as f64;
         Vec3::new(r * phi.cos(), r * phi.sin(), z)
     })
+}
+
+/// The [`LATTICE_POINTS`] points of [`lattice`], computed once.
+fn lattice_points() -> &'static [Vec3] {
+    static POINTS: std::sync::OnceLock<Vec<Vec3>> = std::sync::OnceLock::new();
+    POINTS.get_or_init(|| lattice(LATTICE_POINTS).collect())
 }
 
 /// The analytic candidates of the paper: the NDS (both extrema, moved 1e-3 rad to either side
@@ -247,8 +254,9 @@ pub(crate) fn multistart(
 pub(crate) fn screened_lattice(p: &AttitudeProblem, out: &mut Vec<Vec3>) {
     let model = Model::of(p);
     let s = p.conditions.sun_tnh;
-    let mut scored: Vec<(f64, Vec3)> = lattice(LATTICE_POINTS)
-        .map(|n| {
+    let mut scored: Vec<(f64, Vec3)> = lattice_points()
+        .iter()
+        .map(|&n| {
             let n = sun_side(n, &s);
             let a = model.accel(&n);
             let viol = p
@@ -293,7 +301,17 @@ pub fn solve_attitude(
     let mut iterations = 0;
     let mut best = multistart(p, &seeds, ws, &mut iterations)?;
     if let Some(b) = best.filter(|b| !b.converged) {
-        // the best start stopped short: carry it on with a longer budget
+        // the best start stopped short: Newton's method on its KKT conditions certifies it
+        // (a stall next to an active constraint), else the SQP method with a longer budget
+        if let Some(q) = newton_polish(&Model::of(p), p, b.branch, &b.n) {
+            if q.objective >= b.objective - 1e-12 * b.objective.abs().max(1.0) {
+                let q = Local {
+                    iterations: iterations + q.iterations,
+                    ..q
+                };
+                return conclude(p, Some(q), q.iterations);
+            }
+        }
         let r = solve_branch(&Model::of(p), p, b.branch, &b.n, ws, POLISH_ITERATIONS);
         iterations += r.iterations;
         if better(&r, &b) || r.objective >= b.objective && r.violation <= FEASIBILITY_TOL {
@@ -334,7 +352,23 @@ pub fn solve_attitude_warm(
         let stays = r.violation <= FEASIBILITY_TOL && !leaves_seam(&model, p, &r.n);
         (r, stays)
     } else {
-        let r = solve_branch(&model, p, branch, &prev, ws, MAX_LOCAL_ITERATIONS);
+        // Newton on the KKT conditions with the active set of `previous` first; the SQP method
+        // on Clarabel when that is not a certified maximum, polished by Newton if it stalls
+        let r = newton_polish(&model, p, branch, &prev).unwrap_or_else(|| {
+            let r = solve_branch(&model, p, branch, &prev, ws, MAX_LOCAL_ITERATIONS);
+            match newton_polish(&model, p, branch, &r.n) {
+                Some(q)
+                    if !r.converged
+                        && q.objective >= r.objective - 1e-12 * r.objective.abs().max(1.0) =>
+                {
+                    Local {
+                        iterations: q.iterations + r.iterations,
+                        ..q
+                    }
+                }
+                _ => r,
+            }
+        });
         (r, true)
     };
     iterations += r.iterations;
@@ -428,19 +462,15 @@ fn leaves_seam(model: &Model, p: &AttitudeProblem, n: &Vec3) -> bool {
 fn beaten(p: &AttitudeProblem, n: &Vec3) -> Result<bool> {
     let model = Model::of(p);
     let s = p.conditions.sun_tnh;
-    let value = |m: &Vec3| {
-        let a = model.accel(m);
-        let feasible = p.inequalities.iter().all(|(row, b)| row.dot(&a) >= *b);
-        (feasible, p.objective.dot(&a))
+    let v0 = p.objective.dot(&model.accel(n));
+    // the objective first: most points are below it, and their constraints are not needed
+    let beats = |m: &Vec3| {
+        let a = model.accel(&sun_side(*m, &s));
+        p.objective.dot(&a) > v0 + 1e-12 && p.inequalities.iter().all(|(row, b)| row.dot(&a) >= *b)
     };
-    let (_, v0) = value(n);
     let mut seeds = Vec::with_capacity(8);
     analytic_seeds(p, &mut seeds)?;
-    Ok(seeds
-        .into_iter()
-        .chain(lattice(LATTICE_POINTS))
-        .map(|m| value(&sun_side(m, &s)))
-        .any(|(f, v)| f && v > v0 + 1e-12))
+    Ok(seeds.iter().chain(lattice_points()).any(beats))
 }
 
 fn conclude(
@@ -451,20 +481,25 @@ fn conclude(
     match best {
         Some(b) if b.violation <= FEASIBILITY_TOL => {
             let mut n = b.n;
-            if n.x.abs() <= SEAM_TOL {
-                // on the seam: exactly edge-on to the flow
-                n.x = 0.0;
-                n /= n.norm();
+            if n.x.abs() > SEAM_TOL {
+                let kkt = kkt_estimate(p, &n, b.branch).min(b.kkt);
+                let certified = b.converged || kkt <= OPTIMALITY_TOL;
+                return finish(p, &n, kkt, iterations, false, certified);
             }
-            let kkt = kkt_estimate(p, &n, b.branch).min(b.kkt);
-            finish(
-                p,
-                &n,
-                kkt,
-                iterations,
-                false,
-                b.converged || kkt <= OPTIMALITY_TOL,
-            )
+            // on the seam (reached on it, or from either side): exactly edge-on to the flow,
+            // a maximum where it is one along the seam and the objective does not rise off it
+            // to either side (a one-sided KKT estimate of the branch it came from says nothing
+            // of the other side)
+            n.x = 0.0;
+            n /= n.norm();
+            let mut kkt = kkt_estimate(p, &n, Branch::Seam);
+            if b.branch == Branch::Seam {
+                kkt = kkt.min(b.kkt);
+            }
+            let stays = !leaves_seam(&Model::of(p), p, &n);
+            let certified =
+                stays && (b.converged && b.branch == Branch::Seam || kkt <= OPTIMALITY_TOL);
+            finish(p, &n, kkt, iterations, false, certified)
         }
         _ => finish(p, &nds(p)?, f64::INFINITY, iterations, true, false),
     }

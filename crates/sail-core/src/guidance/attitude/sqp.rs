@@ -69,7 +69,7 @@ pub(crate) struct Local {
 
 /// The constraint jets of `branch` at `n`: the problem's inequalities, the sun-facing
 /// condition, and the branch sign (inequalities); the seam equality is returned apart.
-fn constraints(
+pub(crate) fn constraints(
     model: &Model,
     p: &AttitudeProblem,
     branch: Branch,

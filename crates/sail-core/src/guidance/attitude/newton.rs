@@ -1,0 +1,315 @@
+//! Newton's method on the KKT conditions of one smooth branch with a guessed active set: the
+//! first try of a warm solve, and the polish of a stalled SQP solve.
+//!
+//! Next to a previous optimum the active set rarely changes, and with it known the problem
+//! on the sphere is a smooth system of at most two equations in the two tangent coordinates:
+//! - no active constraint: the Riemannian Newton step H s = −∇f;
+//! - one, c = 0: the Newton step of the Lagrangian, [H_L ∇c; ∇cᵀ 0] (s, λ) = (−∇f, −c) with
+//!   H_L = H_f + λ H_c;
+//! - two: the vertex, [∇c₁ᵀ; ∇c₂ᵀ] s = −(c₁, c₂).
+//!
+//! (gradients and Hessians of f ∘ retraction, [`super::model::pull_back`]). The point it
+//! converges to is accepted only as a certified local maximum: every constraint holds to
+//! [`FEASIBILITY_TOL`], every multiplier of ∇f + Σ λᵢ∇cᵢ = 0 is ≥ 0, and the Hessian of the
+//! Lagrangian is negative definite on the tangent directions the active constraints leave
+//! free. A negative multiplier drops its constraint and a violated one joins the set, for a
+//! few rounds; otherwise the caller goes on with the SQP method on Clarabel.
+
+use super::model::{pull_back, retract, tangent_basis, Model};
+use super::problem::AttitudeProblem;
+use super::solve::FEASIBILITY_TOL;
+use super::sqp::{constraints, Branch, Local};
+use crate::Vec3;
+
+/// Slack (normalised units) below which a constraint at the start joins the active set.
+const START_ACTIVE: f64 = 1e-6;
+/// Newton iterations per active set.
+const MAX_NEWTON: usize = 12;
+/// Rounds of the active set.
+const MAX_ROUNDS: usize = 4;
+/// The largest tangent step (rad): a warm start farther away is left to the SQP method.
+const MAX_STEP: f64 = 0.05;
+
+/// The certified local maximum of `p` on `branch` (front or back) reached from `start` by
+/// the method of the module docs, or `None`.
+pub(crate) fn newton_polish(
+    model: &Model,
+    p: &AttitudeProblem,
+    branch: Branch,
+    start: &Vec3,
+) -> Option<Local> {
+    if branch == Branch::Seam {
+        return None;
+    }
+    let sg = branch.sigma();
+    let mut jets = Vec::with_capacity(p.inequalities.len() + 2);
+    constraints(model, p, branch, start, &mut jets);
+    let mut active: Vec<usize> = (0..jets.len())
+        .filter(|&i| jets[i].v <= START_ACTIVE)
+        .collect();
+    let mut iterations = 0;
+    for _ in 0..MAX_ROUNDS {
+        if active.len() > 2 {
+            return None;
+        }
+        let (n, its) = newton(model, p, branch, start, &active, &mut jets)?;
+        iterations += its;
+        constraints(model, p, branch, &n, &mut jets);
+        // a violated constraint joins the set
+        if let Some(worst) = (0..jets.len())
+            .filter(|i| !active.contains(i))
+            .filter(|&i| jets[i].v < -FEASIBILITY_TOL)
+            .min_by(|&a, &b| jets[a].v.total_cmp(&jets[b].v))
+        {
+            active.push(worst);
+            continue;
+        }
+        let f = model.functional(&p.objective, 0.0, sg, &n);
+        let b = tangent_basis(&n);
+        let (gf, hf) = pull_back(&f, &n, &b);
+        let cols: Vec<([f64; 2], [[f64; 2]; 2])> = active
+            .iter()
+            .map(|&i| pull_back(&jets[i], &n, &b))
+            .collect();
+        let (lambda, residual) = multipliers(&gf, &cols)?;
+        if let Some(k) = (0..lambda.len()).min_by(|&a, &c| lambda[a].total_cmp(&lambda[c])) {
+            if lambda[k] < 0.0 {
+                active.remove(k);
+                continue;
+            }
+        }
+        let mut hl = hf;
+        for ((_, h), l) in cols.iter().zip(&lambda) {
+            for r in 0..2 {
+                for c in 0..2 {
+                    hl[r][c] += l * h[r][c];
+                }
+            }
+        }
+        if !negative_on_free_directions(&hl, &cols) {
+            return None;
+        }
+        let violation = jets.iter().fold(0.0_f64, |v, j| v.max(-j.v));
+        return Some(Local {
+            branch,
+            n,
+            objective: f.v,
+            violation,
+            kkt: residual,
+            iterations,
+            converged: true,
+        });
+    }
+    None
+}
+
+/// Newton's method on the system of the active set `active` from `start`; the point and the
+/// iterations, or `None` if it does not converge within [`MAX_NEWTON`] steps of at most
+/// [`MAX_STEP`].
+fn newton(
+    model: &Model,
+    p: &AttitudeProblem,
+    branch: Branch,
+    start: &Vec3,
+    active: &[usize],
+    jets: &mut Vec<super::model::Jet>,
+) -> Option<(Vec3, usize)> {
+    let sg = branch.sigma();
+    let mut n = *start;
+    let mut lambda = 0.0;
+    for it in 1..=MAX_NEWTON {
+        constraints(model, p, branch, &n, jets);
+        let f = model.functional(&p.objective, 0.0, sg, &n);
+        let b = tangent_basis(&n);
+        let (g, h) = pull_back(&f, &n, &b);
+        let step = match *active {
+            [] => solve2(h, [-g[0], -g[1]])?,
+            [i] => {
+                let (gc, hc) = pull_back(&jets[i], &n, &b);
+                if it == 1 {
+                    let gg = gc[0] * gc[0] + gc[1] * gc[1];
+                    lambda = if gg > 0.0 {
+                        -(g[0] * gc[0] + g[1] * gc[1]) / gg
+                    } else {
+                        0.0
+                    };
+                }
+                let hl = [
+                    [h[0][0] + lambda * hc[0][0], h[0][1] + lambda * hc[0][1]],
+                    [h[1][0] + lambda * hc[1][0], h[1][1] + lambda * hc[1][1]],
+                ];
+                let m = [
+                    [hl[0][0], hl[0][1], gc[0]],
+                    [hl[1][0], hl[1][1], gc[1]],
+                    [gc[0], gc[1], 0.0],
+                ];
+                // ∇f + λ∇c + H_L s + ∇c Δλ = 0 and c + ∇c·s = 0, in the unknowns (s, λ_new)
+                let x = solve3(m, [-g[0], -g[1], -jets[i].v])?;
+                lambda = x[2];
+                [x[0], x[1]]
+            }
+            [i, j] => {
+                let (gi, _) = pull_back(&jets[i], &n, &b);
+                let (gj, _) = pull_back(&jets[j], &n, &b);
+                solve2([gi, gj], [-jets[i].v, -jets[j].v])?
+            }
+            _ => return None,
+        };
+        let len = step[0].hypot(step[1]);
+        if !len.is_finite() || len > MAX_STEP {
+            return None;
+        }
+        n = retract(&n, &b, &step);
+        if len <= 1e-14 {
+            return Some((n, it));
+        }
+    }
+    None
+}
+
+/// Least-squares multipliers of ∇f + Σ λᵢ∇cᵢ = 0 (tangent coordinates) and the residual.
+fn multipliers(gf: &[f64; 2], cols: &[([f64; 2], [[f64; 2]; 2])]) -> Option<(Vec<f64>, f64)> {
+    let lambda = match cols {
+        [] => vec![],
+        [(c, _)] => {
+            let cc = c[0] * c[0] + c[1] * c[1];
+            if cc == 0.0 {
+                return None;
+            }
+            vec![-(gf[0] * c[0] + gf[1] * c[1]) / cc]
+        }
+        [(a, _), (b, _)] => {
+            let x = solve2([[a[0], b[0]], [a[1], b[1]]], [-gf[0], -gf[1]])?;
+            vec![x[0], x[1]]
+        }
+        _ => return None,
+    };
+    let mut r = *gf;
+    for ((c, _), l) in cols.iter().zip(&lambda) {
+        r[0] += l * c[0];
+        r[1] += l * c[1];
+    }
+    Some((lambda, r[0].hypot(r[1])))
+}
+
+/// Whether the 2 × 2 Hessian of the Lagrangian is negative definite on the tangent
+/// directions orthogonal to every active gradient (all of the plane with none active, the
+/// line along the constraint with one, nothing to check at a vertex of two).
+fn negative_on_free_directions(hl: &[[f64; 2]; 2], cols: &[([f64; 2], [[f64; 2]; 2])]) -> bool {
+    match cols {
+        [] => hl[0][0] < 0.0 && hl[0][0] * hl[1][1] - hl[0][1] * hl[1][0] > 0.0,
+        [(c, _)] => {
+            let d = [-c[1], c[0]];
+            let q = d[0] * (hl[0][0] * d[0] + hl[0][1] * d[1])
+                + d[1] * (hl[1][0] * d[0] + hl[1][1] * d[1]);
+            q < 0.0
+        }
+        _ => true,
+    }
+}
+
+/// The solution of the 2 × 2 system m x = r (None if singular to rounding).
+fn solve2(m: [[f64; 2]; 2], r: [f64; 2]) -> Option<[f64; 2]> {
+    let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    let scale = m.iter().flatten().fold(0.0_f64, |a, x| a.max(x.abs()));
+    if det.abs() <= 1e-14 * scale * scale || !det.is_finite() {
+        return None;
+    }
+    Some([
+        (r[0] * m[1][1] - m[0][1] * r[1]) / det,
+        (m[0][0] * r[1] - m[1][0] * r[0]) / det,
+    ])
+}
+
+/// The solution of the 3 × 3 system m x = r by Cramer's rule (None if singular to rounding).
+fn solve3(m: [[f64; 3]; 3], r: [f64; 3]) -> Option<[f64; 3]> {
+    let det3 = |a: &[[f64; 3]; 3]| {
+        a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
+            - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+            + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
+    };
+    let det = det3(&m);
+    let scale = m.iter().flatten().fold(0.0_f64, |a, x| a.max(x.abs()));
+    if det.abs() <= 1e-14 * scale.powi(3) || !det.is_finite() {
+        return None;
+    }
+    let mut x = [0.0; 3];
+    for (k, xk) in x.iter_mut().enumerate() {
+        let mut a = m;
+        for (row, rv) in a.iter_mut().zip(&r) {
+            row[k] = *rv;
+        }
+        *xk = det3(&a) / det;
+    }
+    Some(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::guidance::attitude::problem::Conditions;
+    use crate::guidance::attitude::solve::{solve_attitude, SolveStatus};
+    use crate::guidance::attitude::sqp::Workspace;
+    use crate::leo::{FlatPlate, FreeMolecular};
+
+    #[test]
+    fn small_systems_solve_and_singular_ones_are_refused() {
+        let x = solve3([[2.0, 1.0, 0.0], [1.0, 3.0, 1.0], [0.0, 1.0, 4.0]], [3.0, 5.0, 5.0]);
+        let x = x.unwrap();
+        for (got, want) in x.iter().zip([1.0, 1.0, 1.0]) {
+            assert!((got - want).abs() < 1e-14, "{x:?}");
+        }
+        assert!(solve3([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 1.0, 1.0]], [1.0; 3]).is_none());
+        assert_eq!(solve2([[2.0, 0.0], [0.0, 4.0]], [2.0, 2.0]), Some([1.0, 0.5]));
+        assert!(solve2([[1.0, 2.0], [2.0, 4.0]], [1.0, 1.0]).is_none());
+    }
+
+    #[test]
+    fn from_a_perturbed_optimum_newton_returns_to_it() {
+        let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+        let mut ws = Workspace::new();
+        let mut checked = 0;
+        for (k, alpha) in [0.3_f64, 1.1, 2.0, 2.9, 3.6, 4.4, 5.2, 6.0].iter().enumerate() {
+            let (sa, ca) = alpha.sin_cos();
+            let cond = Conditions {
+                sun_tnh: Vec3::new(ca * 0.9, sa * 0.9, -0.4358898943540674),
+                density: 1e-13,
+                speed: 7500.0,
+            };
+            let set = ["sma_nondecreasing", "perigee_nondecreasing"][k % 2];
+            let p = AttitudeProblem::inclination(&plate, &cond, 7.078e6, 0.7, set).unwrap();
+            let sol = solve_attitude(&p, None, &mut ws).unwrap();
+            if sol.status != SolveStatus::Optimal || sol.normal_tnh.x.abs() < 1e-6 {
+                continue; // the seam is not Newton's
+            }
+            let branch = if sol.normal_tnh.x > 0.0 {
+                Branch::Front
+            } else {
+                Branch::Back
+            };
+            let start = (sol.normal_tnh + Vec3::new(0.0, 1e-4, -1e-4)).normalize();
+            let r = newton_polish(&Model::of(&p), &p, branch, &start).expect("certified");
+            // the same maximum: the cold solve's point is certified to a KKT residual of
+            // ~1e-8 (normals ~1e-8 apart), Newton's to rounding
+            assert!((r.n - sol.normal_tnh).norm() < 1e-7, "{alpha}: {:?} vs {:?}", r.n, sol);
+            let at = |n: &Vec3| p.objective.dot(&Model::of(&p).accel(n));
+            assert!(r.objective >= at(&sol.normal_tnh) - 1e-15, "{alpha}");
+            assert!(r.iterations <= 2 * MAX_NEWTON && r.converged && r.kkt < 1e-12);
+            checked += 1;
+        }
+        assert!(checked >= 4, "only {checked} off-seam optima");
+        let p = AttitudeProblem::inclination(
+            &plate,
+            &Conditions {
+                sun_tnh: Vec3::x(),
+                density: 1e-13,
+                speed: 7500.0,
+            },
+            7.078e6,
+            0.7,
+            "sma_nondecreasing",
+        )
+        .unwrap();
+        assert!(newton_polish(&Model::of(&p), &p, Branch::Seam, &Vec3::y()).is_none());
+    }
+}
