@@ -4,7 +4,8 @@
 
 use sail_core::guidance::attitude::batch::MAX_ROWS;
 use sail_core::guidance::attitude::{
-    solve_cold, AttitudeBatch, BatchMode, CircularRow, Objective, Rate, RateBound, Workspace,
+    solve_attitude_warm, solve_cold, AttitudeBatch, BatchMode, CircularRow, Objective, Rate,
+    RateBound, Workspace,
 };
 use sail_core::leo::{ExponentialAtmosphere, FlatPlate, FreeMolecular, MU_EARTH, R_EARTH_M};
 use sail_core::{SailError, Vec3};
@@ -102,6 +103,30 @@ fn a_trajectory_is_optimal_to_1e9_relative() {
             assert!(short <= 1e-9, "row {i}: {short:e}");
             if !s.fallback {
                 assert!(s.max_violation <= 1e-9, "row {i}");
+            }
+        }
+    }
+}
+
+#[test]
+fn warm_solves_along_a_revolution_reach_the_cold_optimum() {
+    // each row warm-started from the previous row's optimum, 15° of θ apart (360 rows: 1°)
+    for n in [24, 360] {
+        for b in [paper(), perigee()] {
+            let mut ws = Workspace::new();
+            let mut prev = solve_cold(&b.problem(&revolution(0, n)).unwrap(), &mut ws)
+                .unwrap()
+                .normal_tnh;
+            for i in 1..n {
+                let p = b.problem(&revolution(i, n)).unwrap();
+                let warm = solve_attitude_warm(&p, &prev, &mut ws).unwrap();
+                let cold = solve_cold(&p, &mut ws).unwrap();
+                let short = (cold.objective - warm.objective) / cold.objective.abs().max(1e-300);
+                assert!(
+                    short <= 1e-9,
+                    "{n} rows, row {i}: {short:e}; {warm:?} {cold:?}"
+                );
+                prev = warm.normal_tnh;
             }
         }
     }

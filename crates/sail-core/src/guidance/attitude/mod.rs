@@ -16,9 +16,10 @@
 //! is certified only where the objective does not rise off it to either side.
 //!
 //! Warm solves (along a trajectory) first try Newton's method on the KKT conditions with the
-//! active set of the previous optimum (no subproblem), accepted only as a certified local
-//! maximum that no analytic candidate or lattice point beats; otherwise the SQP method, and
-//! a cold solve when that fails too. A stalled SQP solve (its subproblem step at Clarabel's
+//! active set of the previous optimum (no subproblem), and the same Newton iteration from the
+//! screened lattice starts (the optimum may have jumped to another local maximum); the best
+//! certified local maximum that no analytic candidate or lattice point beats is accepted,
+//! otherwise the SQP method, and a cold solve when that fails too. A stalled SQP solve (its subproblem step at Clarabel's
 //! tolerance beside an active constraint) is polished by the same Newton iteration.
 //!
 //! ## Verification and known limits

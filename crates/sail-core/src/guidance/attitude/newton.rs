@@ -38,6 +38,17 @@ pub(crate) fn newton_polish(
     branch: Branch,
     start: &Vec3,
 ) -> Option<Local> {
+    newton_polish_within(model, p, branch, start, MAX_STEP)
+}
+
+/// [`newton_polish`] with steps of at most `max_step` (rad).
+pub(crate) fn newton_polish_within(
+    model: &Model,
+    p: &AttitudeProblem,
+    branch: Branch,
+    start: &Vec3,
+    max_step: f64,
+) -> Option<Local> {
     if branch == Branch::Seam {
         return None;
     }
@@ -52,7 +63,7 @@ pub(crate) fn newton_polish(
         if active.len() > 2 {
             return None;
         }
-        let (n, its) = newton(model, p, branch, start, &active, &mut jets)?;
+        let (n, its) = newton(model, p, branch, start, &active, &mut jets, max_step)?;
         iterations += its;
         constraints(model, p, branch, &n, &mut jets);
         // a violated constraint joins the set
@@ -113,6 +124,7 @@ fn newton(
     start: &Vec3,
     active: &[usize],
     jets: &mut Vec<super::model::Jet>,
+    max_step: f64,
 ) -> Option<(Vec3, usize)> {
     let sg = branch.sigma();
     let mut n = *start;
@@ -156,7 +168,7 @@ fn newton(
             _ => return None,
         };
         let len = step[0].hypot(step[1]);
-        if !len.is_finite() || len > MAX_STEP {
+        if !len.is_finite() || len > max_step {
             return None;
         }
         n = retract(&n, &b, &step);
@@ -254,13 +266,23 @@ mod tests {
 
     #[test]
     fn small_systems_solve_and_singular_ones_are_refused() {
-        let x = solve3([[2.0, 1.0, 0.0], [1.0, 3.0, 1.0], [0.0, 1.0, 4.0]], [3.0, 5.0, 5.0]);
+        let x = solve3(
+            [[2.0, 1.0, 0.0], [1.0, 3.0, 1.0], [0.0, 1.0, 4.0]],
+            [3.0, 5.0, 5.0],
+        );
         let x = x.unwrap();
         for (got, want) in x.iter().zip([1.0, 1.0, 1.0]) {
             assert!((got - want).abs() < 1e-14, "{x:?}");
         }
-        assert!(solve3([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 1.0, 1.0]], [1.0; 3]).is_none());
-        assert_eq!(solve2([[2.0, 0.0], [0.0, 4.0]], [2.0, 2.0]), Some([1.0, 0.5]));
+        assert!(solve3(
+            [[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 1.0, 1.0]],
+            [1.0; 3]
+        )
+        .is_none());
+        assert_eq!(
+            solve2([[2.0, 0.0], [0.0, 4.0]], [2.0, 2.0]),
+            Some([1.0, 0.5])
+        );
         assert!(solve2([[1.0, 2.0], [2.0, 4.0]], [1.0, 1.0]).is_none());
     }
 
@@ -269,7 +291,10 @@ mod tests {
         let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
         let mut ws = Workspace::new();
         let mut checked = 0;
-        for (k, alpha) in [0.3_f64, 1.1, 2.0, 2.9, 3.6, 4.4, 5.2, 6.0].iter().enumerate() {
+        for (k, alpha) in [0.3_f64, 1.1, 2.0, 2.9, 3.6, 4.4, 5.2, 6.0]
+            .iter()
+            .enumerate()
+        {
             let (sa, ca) = alpha.sin_cos();
             let cond = Conditions {
                 sun_tnh: Vec3::new(ca * 0.9, sa * 0.9, -0.4358898943540674),
@@ -291,7 +316,12 @@ mod tests {
             let r = newton_polish(&Model::of(&p), &p, branch, &start).expect("certified");
             // the same maximum: the cold solve's point is certified to a KKT residual of
             // ~1e-8 (normals ~1e-8 apart), Newton's to rounding
-            assert!((r.n - sol.normal_tnh).norm() < 1e-7, "{alpha}: {:?} vs {:?}", r.n, sol);
+            assert!(
+                (r.n - sol.normal_tnh).norm() < 1e-7,
+                "{alpha}: {:?} vs {:?}",
+                r.n,
+                sol
+            );
             let at = |n: &Vec3| p.objective.dot(&Model::of(&p).accel(n));
             assert!(r.objective >= at(&sol.normal_tnh) - 1e-15, "{alpha}");
             assert!(r.iterations <= 2 * MAX_NEWTON && r.converged && r.kkt < 1e-12);

@@ -2,7 +2,7 @@
 //! deterministic seeds, keeping the best feasible point.
 
 use super::model::Model;
-use super::newton::newton_polish;
+use super::newton::{newton_polish, newton_polish_within};
 use super::problem::AttitudeProblem;
 use super::seam::solve_seam;
 use super::sqp::{solve_branch, Branch, Local, Workspace};
@@ -321,13 +321,14 @@ pub fn solve_attitude(
     conclude(p, best, iterations)
 }
 
-/// A warm solve: the SQP method from `previous` on its branch, or, when `previous` is
+/// A warm solve: Newton's method on the KKT conditions from `previous` and from the screened
+/// lattice starts, else the SQP method from `previous` on its branch, or, when `previous` is
 /// edge-on, the seam's global search (the `seam` module) checked for a rise of the objective off
 /// the seam to either side; a cold [`solve_attitude`] when that does not end
 /// [`SolveStatus::Optimal`], when the objective rises off the seam, or when a
 /// feasible point of the analytic candidates or the [`LATTICE_POINTS`] lattice (evaluated,
-/// not solved) beats it — the optimum has jumped to another region. Along a trajectory the
-/// previous optimum is one to three subproblems from the next.
+/// not solved) beats it — the optimum has jumped to another region. Along a trajectory most
+/// warm solves need no subproblem at all (Newton's method alone).
 ///
 /// # Errors
 /// As [`solve_attitude`].
@@ -369,6 +370,25 @@ pub fn solve_attitude_warm(
                 _ => r,
             }
         });
+        // the optimum may have jumped to another local maximum between two calls (along a
+        // revolution in 24 rows the second row's optimum lies across the seam, 16 % above
+        // the one beside `previous`; in 360 rows one row's lies 1.2 % above): Newton from
+        // the screened lattice starts too, the best certified point winning
+        let mut r = r;
+        let mut seeds = Vec::with_capacity(2 * SCREENED_STARTS);
+        screened_lattice(p, &mut seeds);
+        for m in &seeds {
+            let b = if m.x > 0.0 {
+                Branch::Front
+            } else {
+                Branch::Back
+            };
+            if let Some(q) = newton_polish_within(&model, p, b, m, 0.3) {
+                if better(&q, &r) {
+                    r = q;
+                }
+            }
+        }
         (r, true)
     };
     iterations += r.iterations;
