@@ -234,7 +234,7 @@ fn a_warm_solve_from_a_neighbouring_optimum_reaches_the_cold_optimum() {
         .unwrap_or(80);
     let mut rng = Rng(33);
     let mut ws = Workspace::new();
-    let (mut newton_only, mut stalled) = (0, 0);
+    let mut stalled = 0;
     for k in 0..cases {
         let case = random_case(&mut rng, k);
         let p1 = problem(&case);
@@ -273,17 +273,8 @@ fn a_warm_solve_from_a_neighbouring_optimum_reaches_the_cold_optimum() {
         } else {
             stalled += 1;
         }
-        newton_only += usize::from(warm.iterations <= 12);
     }
-    eprintln!(
-        "{newton_only} of {cases} warm solves by Newton's method alone; {stalled} cold solves \
-         not certified"
-    );
-    // most warm solves end in Newton's method alone (at most 12 iterations, no subproblem)
-    assert!(
-        2 * newton_only > cases,
-        "{newton_only} of {cases} by Newton alone"
-    );
+    eprintln!("{cases} warm solves; {stalled} cold solves not certified");
 }
 
 fn name_of(e: &SailError) -> String {

@@ -338,8 +338,23 @@ pub fn solve_attitude_warm(
     ws: &mut Workspace,
 ) -> Result<AttitudeSolution> {
     let prev = crate::check::unit("previous", previous)?;
-    let mut iterations = 0;
     let prev = sun_side(prev, &p.conditions.sun_tnh);
+    let (sol, iterations) = warm_local(p, &prev, ws)?;
+    if let Some(sol) = sol {
+        return Ok(sol);
+    }
+    let mut cold = solve_attitude(p, Some(&prev), ws)?;
+    cold.iterations += iterations;
+    Ok(cold)
+}
+
+/// The local part of a warm solve from the sun-facing unit `prev` (see
+/// [`solve_attitude_warm`]): the solution when it is accepted, and the iterations spent.
+fn warm_local(
+    p: &AttitudeProblem,
+    prev: &Vec3,
+    ws: &mut Workspace,
+) -> Result<(Option<AttitudeSolution>, usize)> {
     let branch = if prev.x.abs() <= SEAM_TOL {
         Branch::Seam
     } else if prev.x > 0.0 {
@@ -348,15 +363,13 @@ pub fn solve_attitude_warm(
         Branch::Back
     };
     let model = Model::of(p);
-    let (r, stays) = if branch == Branch::Seam {
-        let r = solve_seam(&model, p);
-        let stays = r.violation <= FEASIBILITY_TOL && !leaves_seam(&model, p, &r.n);
-        (r, stays)
+    let mut r = if branch == Branch::Seam {
+        solve_seam(&model, p)
     } else {
         // Newton on the KKT conditions with the active set of `previous` first; the SQP method
         // on Clarabel when that is not a certified maximum, polished by Newton if it stalls
-        let r = newton_polish(&model, p, branch, &prev).unwrap_or_else(|| {
-            let r = solve_branch(&model, p, branch, &prev, ws, MAX_LOCAL_ITERATIONS);
+        newton_polish(&model, p, branch, prev).unwrap_or_else(|| {
+            let r = solve_branch(&model, p, branch, prev, ws, MAX_LOCAL_ITERATIONS);
             match newton_polish(&model, p, branch, &r.n) {
                 Some(q)
                     if !r.converged
@@ -369,47 +382,43 @@ pub fn solve_attitude_warm(
                 }
                 _ => r,
             }
-        });
-        // the optimum may have jumped to another local maximum between two calls (along a
-        // revolution in 24 rows the second row's optimum lies across the seam, 16 % above
-        // the one beside `previous`; in 360 rows one row's lies 1.2 % above): Newton from
-        // the screened lattice starts too, the best certified point winning
-        let mut r = r;
-        let mut seeds = Vec::with_capacity(2 * SCREENED_STARTS);
-        screened_lattice(p, &mut seeds);
-        for m in &seeds {
-            let b = if m.x > 0.0 {
-                Branch::Front
-            } else {
-                Branch::Back
-            };
-            if let Some(q) = newton_polish_within(&model, p, b, m, 0.3) {
-                if better(&q, &r) {
-                    r = q;
-                }
+        })
+    };
+    // the optimum may have jumped to another local maximum between two calls (along a
+    // revolution in 24 rows the second row's optimum lies across the seam, 16 % above the one
+    // beside `previous`; in 360 rows one row's lies 1.2 % above): Newton from the screened
+    // lattice starts too, the best certified point winning
+    let mut seeds = Vec::with_capacity(2 * SCREENED_STARTS);
+    screened_lattice(p, &mut seeds);
+    let mut iterations = r.iterations;
+    for m in &seeds {
+        let b = if m.x > 0.0 {
+            Branch::Front
+        } else {
+            Branch::Back
+        };
+        if let Some(q) = newton_polish_within(&model, p, b, m, 0.3) {
+            iterations += q.iterations;
+            if better(&q, &r) {
+                r = q;
             }
         }
-        (r, true)
-    };
-    iterations += r.iterations;
-    let sol = conclude(p, Some(r), iterations)?;
-    if stays && sol.status == SolveStatus::Optimal && !beaten(p, &sol.normal_tnh)? {
-        return Ok(sol);
     }
-    let mut cold = solve_attitude(p, Some(&prev), ws)?;
-    cold.iterations += iterations;
-    Ok(cold)
+    // a seam point (searched on the seam) stands only where the objective does not rise off
+    // it, which `conclude` checks with the seam's own KKT estimate
+    let sol = conclude(p, Some(r), iterations)?;
+    let accepted = sol.status == SolveStatus::Optimal && !beaten(p, &sol.normal_tnh)?;
+    Ok((accepted.then_some(sol), iterations))
 }
 
-/// A solve along a trajectory (the batched trajectory mode): the SQP method on both sides of
+/// A solve along a trajectory (the batched trajectory mode): the local stage of
+/// [`solve_attitude_warm`] (Newton's method from `previous` and from the screened lattice
+/// starts) when it is accepted; else the SQP method on both sides of
 /// the seam t̂·N̂ = 0 from `previous` and its mirror image t̂·N̂ → −t̂·N̂ (each at least 1e-3 off
 /// the seam) and from the analytic candidates, and on the seam as in [`solve_attitude`]
 /// — the cold solve without its screened lattice starts; that cold solve, seeded with
 /// `previous`, when the best does not end [`SolveStatus::Optimal`] or a feasible analytic
-/// candidate or lattice point (evaluated) beats it. Unlike [`solve_attitude_warm`] it
-/// follows an optimum that jumps across the seam or to another region between rows (on a
-/// 700 km revolution in 24 rows under d(a(1 − e))/dt ≥ 0 the optimum of the second row lies
-/// on the other side of the seam, 16 % above the warm solve's).
+/// candidate or lattice point (evaluated) beats it.
 ///
 /// # Errors
 /// As [`solve_attitude`].
@@ -421,6 +430,10 @@ pub fn solve_attitude_tracking(
     let prev = crate::check::unit("previous", previous)?;
     let s = p.conditions.sun_tnh;
     let prev = sun_side(prev, &s);
+    let (local, mut iterations) = warm_local(p, &prev, ws)?;
+    if let Some(sol) = local {
+        return Ok(sol);
+    }
     let off = prev.x.abs().max(1e-3);
     let mut seeds: Vec<Vec3> = Vec::with_capacity(16);
     for side in [off, -off] {
@@ -428,7 +441,6 @@ pub fn solve_attitude_tracking(
         seeds.push(m / m.norm());
     }
     analytic_seeds(p, &mut seeds)?;
-    let mut iterations = 0;
     let best = multistart(p, &seeds, ws, &mut iterations)?;
     let sol = conclude(p, best, iterations)?;
     if sol.status == SolveStatus::Optimal && !beaten(p, &sol.normal_tnh)? {
