@@ -59,6 +59,11 @@ a0 0.1696 mm/s^2, cos theta -4.53e-6), has the same normal and a_tnh from both: 
 objective is 1.7e-11 off (r cos theta / h) a_h, its rate rounded at a tiny cos theta. The
 branches agree case by case (seam/nds 735, boundary/full 13, interior/srp_dominated 252).
 Dense check: -2.2e-15 to +1.4e-14.
+Run again at 20:30 UTC (attitude --cases 1000 --seed 1, the wheel of the commit that made
+the binding read the plate in place and fill the result's slots directly, a scipy run
+starting beside it): numba per call 4.24 us median (max 13.8), one kernel 3.04 us a row;
+ss.optimal_attitude 4.18 us (mean 4.35, max 6.94); ratio median 0.93 (0.37 to 2.84); batch
+ss 1.86 us a row (2 threads), numba 3.02 (1 thread), 1.55 (prange); objectives as above.
 
 mission (700 km, 0.2 mm/s^2, 10 days, step 60 s; 15:26): switches located, 60 s: 0.1026 s a
 simulated day (37.5 s a year), di 0.1993639 deg, da 27.7967 km; 30 s: 0.1303 s/day,

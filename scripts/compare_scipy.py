@@ -37,6 +37,12 @@ relative: median 9.9e-16, largest 2.0e-11 (case 163, where SLSQP's end violates 
 1.5e-13 of the scale and ours by 0), none above 1e-9, with either feasibility count; ours is
 never worse. An earlier run (200 cases, a loaded machine, an older build) had SLSQP at 1.5-2.4 s
 a case and ratios of 1.3e5-1.7e5.
+Run again 2026-12-21 20:33-20:40 UTC (1000 cases, seed 1, --workers 2, a cargo build beside it
+part of the time), with the binding that reads the plate in place and fills the result's
+slots directly: ours 0.004 ms a call (median; mean 0.005, max 0.075), 0.003 ms a row batched;
+SLSQP 0.626 s a case (median; mean 0.744); ratio per call median 1.46e5 (5883 to 9.3e5).
+Objectives as before: largest SLSQP edge 2.03e-11 (case 163, with a 1.5e-13 violation), none
+above 1e-9 either way.
 """
 
 from __future__ import annotations

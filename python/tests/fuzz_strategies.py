@@ -522,7 +522,7 @@ entry("pickle:Nrlmsise00", custom=crafted_state(
     st.sampled_from([[("set", D + ("switches",), [1] * 24)], [("set", D + ("f107",), 150.0)], [("set", D, [])]])),
     must_succeed=False)
 MISSION_FIELDS = ["altitude_m", "a0", "days", "law", "mode", "attitude", "hold_s", "shadow", "j2", "atmosphere",
-                  "floor_altitude_m", "sample_days", "rtol", "sun_longitude_deg", "f107", "f107_average", "ap"]
+                  "floor_altitude_m", "sample_days", "rtol", "averaged_rtol", "sun_longitude_deg", "f107", "f107_average", "ap"]
 entry("pickle:Mission", custom=crafted_state(
     "pickle:Mission", st.just(call("Mission.leo_inclination", 7e5, 2e-4, 0.05)),
     st.one_of(st.builds(lambda f, x: [("set", D + (f,), x)], st.sampled_from(MISSION_FIELDS),
@@ -710,6 +710,7 @@ MISSION_P = [R("altitude_m", 3e5, 9e5, optional=True), R("a0", 5e-5, 5e-4, optio
              P("floor_altitude_m", good_real(0, 1e5), bad_real, optional=True, keyword=True),
              P("sample_days", good_real(0.005, 0.05), bad_real, optional=True, keyword=True),
              P("rtol", good_real(1e-11, 1e-7), bad_real, optional=True, keyword=True),
+             P("averaged_rtol", good_real(1e-10, 1e-4), bad_real, optional=True, keyword=True),
              P("sun_longitude_deg", good_real(-360, 360), bad_real, optional=True, keyword=True),
              P("f107", good_real(70, 250), bad_real, optional=True, keyword=True),
              P("f107_average", good_real(70, 250), bad_real, optional=True, keyword=True),
@@ -740,7 +741,7 @@ MISSION_DOCS = st.builds(_mission_doc, _floats(3e5, 9e5), _floats(5e-5, 5e-4), _
                          st.sampled_from(["paper", "srp_only", "no_drag"]), st.sampled_from(["full", "averaged"]),
                          st.sampled_from(["off", "cylindrical", "conical"]), st.booleans(), _floats(0.005, 0.05))
 BAD_DOCS = st.one_of(
-    st.builds(lambda k, x: {"orbit": {"altitude_m": 7e5}, "run": {k: x}}, st.sampled_from(["days", "sample_days", "rtol", "floor_altitude_m"]),
+    st.builds(lambda k, x: {"orbit": {"altitude_m": 7e5}, "run": {k: x}}, st.sampled_from(["days", "sample_days", "rtol", "averaged_rtol", "floor_altitude_m"]),
               st.one_of(bad_real, st.sampled_from(WRONG))),
     st.builds(lambda x: {"orbit": {"altitude_m": x}}, st.one_of(bad_real, st.sampled_from([10**400, -(10**400)]))),
     st.builds(lambda x: {"sail": {"a0": x}}, bad_real),

@@ -1,7 +1,7 @@
 //! One Table 1 cell of paper 001 under the paper's law, timed (a target for a profiler).
 //!
-//! `cargo run --release -p sail-core --example table1_cell -- [ALTITUDE_KM] [A0_MM_S2] [DAYS] [averaged]`
-//! (default 700 0.2 30).
+//! `cargo run --release -p sail-core --example table1_cell -- [ALTITUDE_KM] [A0_MM_S2] [DAYS] [averaged|full] [RTOL]`
+//! (default 700 0.2 30 full, the mode's default rtol).
 
 use sail_core::mission::{paper_law, LeoMission, Propagation, DAY_S};
 use std::time::Instant;
@@ -13,6 +13,12 @@ fn main() {
     let mut m = LeoMission::paper(h_km * 1e3, a0, days * DAY_S, paper_law(a0).unwrap()).unwrap();
     if args.get(3).map(String::as_str) == Some("averaged") {
         m.propagation = Propagation::Averaged;
+    }
+    if let Some(rtol) = args.get(4).and_then(|a| a.parse().ok()) {
+        match m.propagation {
+            Propagation::Averaged => m.averaged_rtol = rtol,
+            Propagation::Full => m.rtol = rtol,
+        }
     }
     let start = Instant::now();
     let r = m.run(None).unwrap();

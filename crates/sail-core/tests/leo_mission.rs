@@ -98,6 +98,7 @@ fn bad_input_is_refused_by_name_before_anything_runs() {
         (Box::new(|m| m.sample_step_s = 1e-3), "sample_step_s"),
         (Box::new(|m| m.floor_altitude_m = -1.0), "floor_altitude_m"),
         (Box::new(|m| m.rtol = 0.5), "rtol"),
+        (Box::new(|m| m.averaged_rtol = f64::NAN), "averaged_rtol"),
         (Box::new(|m| m.plate.a0 = -1e-4), "a0"),
         (Box::new(|m| m.duration_s = -1.0), "duration_s"),
         (

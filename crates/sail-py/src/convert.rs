@@ -61,6 +61,14 @@ pub fn vectors(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(Vec<Vec3>, bool)
 
 /// A single 3-vector.
 pub fn vector(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec3> {
+    // fast path: a float64 array of shape (3,), read in place
+    if let Ok(arr) = obj.cast::<numpy::PyArray1<f64>>() {
+        if let Ok(ro) = arr.try_readonly() {
+            if let Ok(&[x, y, z]) = ro.as_slice() {
+                return Ok(Vec3::new(x, y, z));
+            }
+        }
+    }
     match vectors(obj, name)? {
         (v, true) => Ok(v[0]),
         _ => Err(invalid(name, "an array of shape (3,)", "an (N, 3) array")),

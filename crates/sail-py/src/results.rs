@@ -3,7 +3,50 @@
 
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
-use pyo3::types::{PyDict, PyModule};
+use pyo3::types::{PyDict, PyModule, PyString};
+
+/// `solarsail._results` and `object.__new__`, `object.__setattr__`.
+fn classes(py: Python<'_>) -> PyResult<&(Py<PyModule>, Py<PyAny>, Py<PyAny>)> {
+    static CACHE: PyOnceLock<(Py<PyModule>, Py<PyAny>, Py<PyAny>)> = PyOnceLock::new();
+    CACHE.get_or_try_init(py, || -> PyResult<_> {
+        let object = py.import("builtins")?.getattr("object")?;
+        Ok((
+            py.import("solarsail._results")?.unbind(),
+            object.getattr("__new__")?.unbind(),
+            object.getattr("__setattr__")?.unbind(),
+        ))
+    })
+}
+
+/// An instance of `solarsail._results.<class>` with the `N` (name, value) pairs `fields`,
+/// which must be every field of the class, each once (as for [`record`], without the dict:
+/// the cheaper route for the small records a single call returns).
+pub fn record_of<'py, const N: usize>(
+    py: Python<'py>,
+    class: &Bound<'py, PyString>,
+    fields: [(&Bound<'py, PyString>, Bound<'py, PyAny>); N],
+) -> PyResult<Bound<'py, PyAny>> {
+    let (m, new, _) = classes(py)?;
+    let cls = m.bind(py).getattr(class)?;
+    if cls.getattr(pyo3::intern!(py, "_fields"))?.len()? != N {
+        return Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
+            "solarsail._results.{class}: the native module gives {N} fields, the class has others"
+        )));
+    }
+    let obj = new.bind(py).call1((&cls,))?;
+    for (k, v) in fields {
+        // what `object.__setattr__(obj, k, v)` does, without the call: the slot's descriptor
+        // stores the value (the class's own `__setattr__` refuses, the records being
+        // read-only)
+        // SAFETY: the three pointers are live objects held by the GIL-bound references.
+        let rc =
+            unsafe { pyo3::ffi::PyObject_GenericSetAttr(obj.as_ptr(), k.as_ptr(), v.as_ptr()) };
+        if rc != 0 {
+            return Err(PyErr::fetch(py));
+        }
+    }
+    Ok(obj)
+}
 
 /// An instance of `solarsail._results.<class>` with the entries of `fields` as its fields.
 pub fn record<'py>(

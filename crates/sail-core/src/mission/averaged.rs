@@ -314,8 +314,9 @@ pub fn run_averaged(mission: &LeoMission, mut progress: Option<Progress<'_>>) ->
     };
     let eq0 = Equinoctial::from_state(&s0, m.mu_m3_s2)?;
     let mut y = vec![eq0.p_m, eq0.f, eq0.g, eq0.h, eq0.k];
-    let atol = vec![eq0.p_m * m.rtol, m.rtol, m.rtol, m.rtol, m.rtol];
-    let mut options = IntegratorOptions::new(m.rtol, 0.0).with_atol(atol);
+    let tol = m.averaged_rtol;
+    let atol = vec![eq0.p_m * tol, tol, tol, tol, tol];
+    let mut options = IntegratorOptions::new(tol, 0.0).with_atol(atol);
     let floor_r = m.earth_radius_m + m.floor_altitude_m.max(AVERAGED_MIN_PERIGEE_ALTITUDE_M);
     let impact = Event::new("impact", move |_, y| match y {
         [p, f, g, ..] => p / (1.0 + f.hypot(*g)) - floor_r,

@@ -32,6 +32,7 @@
 //! sample_days = 1.0              # output cadence, days
 //! floor_altitude_m = 0.0         # the run ends as an impact at this altitude, m
 //! rtol = 1e-10
+//! averaged_rtol = 1e-7
 //! ```
 //!
 //! A number may be written as a TOML integer or float. [`MissionArguments::from_toml`] names
@@ -54,7 +55,7 @@
 use super::heliocentric::DAY_S;
 use super::leo::Shadow;
 use super::leo_mission::{
-    AttitudeMode, LeoAtmosphere, LeoMission, Propagation, SunStart, PAPER_YEAR_S,
+    AttitudeMode, LeoAtmosphere, LeoMission, Propagation, SunStart, AVERAGED_RTOL, PAPER_YEAR_S,
 };
 use super::msis_air::{MsisAlongOrbit, EQUINOX_2020_JD};
 use super::table1::{paper_law, paper_law_perigee};
@@ -144,6 +145,7 @@ pub const SCHEMA: &[SchemaKey] = &[
     key("run", "sample_days", "sample_days", Number),
     key("run", "floor_altitude_m", "floor_altitude_m", Number),
     key("run", "rtol", "rtol", Number),
+    key("run", "averaged_rtol", "averaged_rtol", Number),
 ];
 
 /// The sections of [`SCHEMA`], in order.
@@ -191,8 +193,10 @@ pub struct MissionArguments {
     pub floor_altitude_m: f64,
     /// Output cadence, days.
     pub sample_days: f64,
-    /// The integrator's relative tolerance.
+    /// The integrator's relative tolerance in the full mode.
     pub rtol: f64,
+    /// The integrator's relative tolerance in the averaged mode.
+    pub averaged_rtol: f64,
     /// The study Sun's ecliptic longitude at t = 0, deg, in [−360, 360] (the paper: 0).
     pub sun_longitude_deg: f64,
     /// NRLMSISE-00's F10.7, held constant.
@@ -220,6 +224,7 @@ impl Default for MissionArguments {
             floor_altitude_m: 0.0,
             sample_days: 1.0,
             rtol: 1e-10,
+            averaged_rtol: AVERAGED_RTOL,
             sun_longitude_deg: 0.0,
             f107: 150.0,
             f107_average: 150.0,
@@ -325,6 +330,7 @@ impl MissionArguments {
         m.floor_altitude_m = self.floor_altitude_m;
         m.sample_step_s = self.sample_days * DAY_S;
         m.rtol = self.rtol;
+        m.averaged_rtol = self.averaged_rtol;
         m.validate().map_err(|e| {
             e.renamed(|name| {
                 match name.as_str() {
@@ -441,6 +447,7 @@ impl MissionArguments {
             ("floor_altitude_m", Value::Number(x)) => self.floor_altitude_m = x,
             ("sample_days", Value::Number(x)) => self.sample_days = x,
             ("rtol", Value::Number(x)) => self.rtol = x,
+            ("averaged_rtol", Value::Number(x)) => self.averaged_rtol = x,
             ("sun_longitude_deg", Value::Number(x)) => self.sun_longitude_deg = x,
             ("f107", Value::Number(x)) => self.f107 = x,
             ("f107_average", Value::Number(x)) => self.f107_average = x,
@@ -465,6 +472,7 @@ impl MissionArguments {
             "floor_altitude_m" => Value::Number(self.floor_altitude_m),
             "sample_days" => Value::Number(self.sample_days),
             "rtol" => Value::Number(self.rtol),
+            "averaged_rtol" => Value::Number(self.averaged_rtol),
             "sun_longitude_deg" => Value::Number(self.sun_longitude_deg),
             "f107" => Value::Number(self.f107),
             "f107_average" => Value::Number(self.f107_average),
@@ -479,6 +487,24 @@ impl MissionArguments {
         }
     }
 
+    /// The value of `argument` (a [`SchemaKey::argument`], e.g. `"altitude_m"`) as TOML: a
+    /// float, a string or a boolean, as the argument's [`ValueKind`]; `None` for a name that
+    /// is not an argument.
+    pub fn value(&self, argument: &str) -> Option<toml::Value> {
+        SCHEMA
+            .iter()
+            .any(|k| k.argument == argument)
+            .then(|| self.toml_value_of(argument))
+    }
+
+    fn toml_value_of(&self, argument: &str) -> toml::Value {
+        match self.get(argument) {
+            Value::Number(x) => toml::Value::Float(x),
+            Value::Text(s) => toml::Value::String(s.to_string()),
+            Value::Bool(b) => toml::Value::Boolean(b),
+        }
+    }
+
     /// The arguments as a TOML mission document of every key, which
     /// [`MissionArguments::from_toml`] reads back to equal arguments (numbers to the bit;
     /// NaN to a NaN).
@@ -488,12 +514,7 @@ impl MissionArguments {
         for section in SECTIONS {
             let mut body = toml::Table::new();
             for k in SCHEMA.iter().filter(|k| k.section == *section) {
-                let v = match self.get(k.argument) {
-                    Value::Number(x) => toml::Value::Float(x),
-                    Value::Text(s) => toml::Value::String(s.to_string()),
-                    Value::Bool(b) => toml::Value::Boolean(b),
-                };
-                body.insert(k.key.into(), v);
+                body.insert(k.key.into(), self.toml_value_of(k.argument));
             }
             table.insert(section.to_string(), toml::Value::Table(body));
         }
@@ -572,6 +593,27 @@ mod tests {
         assert_eq!(m.duration_s, PAPER_YEAR_S);
         assert_eq!(m.propagation, Propagation::Full);
         assert_eq!(m.rtol, 1e-10);
+        assert_eq!(m.averaged_rtol, AVERAGED_RTOL);
+        let m = mission_from_toml("[run]\nmode = \"averaged\"\naveraged_rtol = 1e-9\n").unwrap();
+        assert_eq!((m.rtol, m.averaged_rtol), (1e-10, 1e-9));
+    }
+
+    #[test]
+    fn value_gives_every_argument_and_nothing_else() {
+        let a = MissionArguments::default();
+        for k in SCHEMA {
+            let v = a.value(k.argument).unwrap();
+            let kind = match v {
+                toml::Value::Float(_) => ValueKind::Number,
+                toml::Value::String(_) => ValueKind::Text,
+                toml::Value::Boolean(_) => ValueKind::Bool,
+                other => panic!("{}: {other:?}", k.argument),
+            };
+            assert_eq!(kind, k.kind, "{}", k.argument);
+        }
+        assert_eq!(a.value("averaged_rtol"), Some(toml::Value::Float(1e-7)));
+        assert_eq!(a.value("orbit.altitude_m"), None);
+        assert_eq!(a.value("period"), None);
     }
 
     #[test]
@@ -591,6 +633,7 @@ mod tests {
             ("[law]\nattitude = \"held\"\nhold_s = 0\n", "`law.hold_s`"),
             ("[orbit]\naltitude_m = -5.0\n", "`orbit.altitude_m`"),
             ("[run]\nrtol = 1.0\n", "`run.rtol`"),
+            ("[run]\naveraged_rtol = 0.0\n", "`run.averaged_rtol`"),
         ];
         for (text, name) in cases {
             let e = mission_from_toml(text).unwrap_err().to_string();

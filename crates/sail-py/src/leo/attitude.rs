@@ -31,27 +31,55 @@ fn branch_name(b: att::SolutionBranch) -> &'static str {
 
 /// The core plate of a Python `FlatPlate`.
 fn core_plate(plate: &Bound<'_, PyAny>) -> PyResult<l::FlatPlate> {
-    if plate.cast::<FlatPlate>().is_err() {
-        return Err(invalid("plate", "a FlatPlate", "another type"));
+    match plate.cast::<FlatPlate>() {
+        Ok(p) => Ok(*p.get().core()),
+        Err(_) => Err(invalid("plate", "a FlatPlate", "another type")),
     }
-    let get = |name: &str| -> PyResult<f64> { plate.getattr(name)?.extract::<f64>() };
-    let gas = l::FreeMolecular::new(get("sigma_n")?, get("sigma_t")?, get("vb_over_v")?).py()?;
-    l::FlatPlate::new(get("a0")?, get("area_to_mass")?, gas).py()
 }
 
 /// The record `AttitudeResult` (`solarsail._results`) of a solution.
 fn result<'py>(py: Python<'py>, sol: &att::AttitudeSolution) -> PyResult<Bound<'py, PyAny>> {
-    let d = PyDict::new(py);
-    d.set_item("normal_tnh", vec_out(py, &sol.normal_tnh))?;
-    d.set_item("a_tnh", vec_out(py, &sol.a_tnh))?;
-    d.set_item("objective", sol.objective)?;
-    d.set_item("status", status_name(sol.status))?;
-    d.set_item("fallback", sol.fallback)?;
-    d.set_item("branch", branch_name(sol.branch))?;
-    d.set_item("iterations", sol.iterations)?;
-    d.set_item("kkt_residual", sol.kkt_residual)?;
-    d.set_item("max_violation", sol.max_violation)?;
-    crate::results::record(py, "AttitudeResult", &d)
+    crate::results::record_of(
+        py,
+        pyo3::intern!(py, "AttitudeResult"),
+        [
+            (
+                pyo3::intern!(py, "normal_tnh"),
+                vec_out(py, &sol.normal_tnh),
+            ),
+            (pyo3::intern!(py, "a_tnh"), vec_out(py, &sol.a_tnh)),
+            (
+                pyo3::intern!(py, "objective"),
+                sol.objective.into_pyobject(py)?.into_any(),
+            ),
+            (
+                pyo3::intern!(py, "status"),
+                pyo3::types::PyString::intern(py, status_name(sol.status)).into_any(),
+            ),
+            (
+                pyo3::intern!(py, "fallback"),
+                pyo3::types::PyBool::new(py, sol.fallback)
+                    .to_owned()
+                    .into_any(),
+            ),
+            (
+                pyo3::intern!(py, "branch"),
+                pyo3::types::PyString::intern(py, branch_name(sol.branch)).into_any(),
+            ),
+            (
+                pyo3::intern!(py, "iterations"),
+                sol.iterations.into_pyobject(py)?.into_any(),
+            ),
+            (
+                pyo3::intern!(py, "kkt_residual"),
+                sol.kkt_residual.into_pyobject(py)?.into_any(),
+            ),
+            (
+                pyo3::intern!(py, "max_violation"),
+                sol.max_violation.into_pyobject(py)?.into_any(),
+            ),
+        ],
+    )
 }
 
 /// The plate normal maximizing `objective` (a rate name: a, e, i / inclination, raan, argp,

@@ -32,7 +32,8 @@ impl Mission {
     /// "recomputed" or "held" (for `hold_s`); `shadow` "off", "cylindrical" or "conical"; `j2`;
     /// `atmosphere` "exponential" (the study's table), "nrlmsise00" (with constant `f107`,
     /// `f107_average` and `ap`, at the epoch where the real Sun is at the study Sun's start)
-    /// or "none"; `floor_altitude_m`; `sample_days`; `rtol`; `sun_longitude_deg`, the study
+    /// or "none"; `floor_altitude_m`; `sample_days`; `rtol` (the full mode's) and `averaged_rtol`
+    /// (the averaged mode's); `sun_longitude_deg`, the study
     /// Sun's ecliptic longitude at t = 0 (the paper: 0).
     #[staticmethod]
     #[pyo3(signature = (
@@ -50,6 +51,7 @@ impl Mission {
         floor_altitude_m = 0.0,
         sample_days = 1.0,
         rtol = 1e-10,
+        averaged_rtol = 1e-7,
         sun_longitude_deg = 0.0,
         f107 = 150.0,
         f107_average = 150.0,
@@ -70,6 +72,7 @@ impl Mission {
         floor_altitude_m: f64,
         sample_days: f64,
         rtol: f64,
+        averaged_rtol: f64,
         sun_longitude_deg: f64,
         f107: f64,
         f107_average: f64,
@@ -89,6 +92,7 @@ impl Mission {
             floor_altitude_m,
             sample_days,
             rtol,
+            averaged_rtol,
             sun_longitude_deg,
             f107,
             f107_average,
@@ -310,23 +314,17 @@ fn table_of(d: &Bound<'_, PyDict>, prefix: &str) -> PyResult<toml::Table> {
 /// The keyword arguments of `leo_inclination` that build `a`.
 fn arguments_dict<'py>(py: Python<'py>, a: &ms::MissionArguments) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    d.set_item("altitude_m", a.altitude_m)?;
-    d.set_item("a0", a.a0)?;
-    d.set_item("days", a.days)?;
-    d.set_item("law", &a.law)?;
-    d.set_item("mode", &a.mode)?;
-    d.set_item("attitude", &a.attitude)?;
-    d.set_item("hold_s", a.hold_s)?;
-    d.set_item("shadow", &a.shadow)?;
-    d.set_item("j2", a.j2)?;
-    d.set_item("atmosphere", &a.atmosphere)?;
-    d.set_item("floor_altitude_m", a.floor_altitude_m)?;
-    d.set_item("sample_days", a.sample_days)?;
-    d.set_item("rtol", a.rtol)?;
-    d.set_item("sun_longitude_deg", a.sun_longitude_deg)?;
-    d.set_item("f107", a.f107)?;
-    d.set_item("f107_average", a.f107_average)?;
-    d.set_item("ap", a.ap)?;
+    for k in ms::file::SCHEMA {
+        match a.value(k.argument) {
+            Some(toml::Value::Float(x)) => d.set_item(k.argument, x)?,
+            Some(toml::Value::String(s)) => d.set_item(k.argument, s)?,
+            Some(toml::Value::Boolean(b)) => d.set_item(k.argument, b)?,
+            other => {
+                let msg = format!("mission argument {} has the value {other:?}", k.argument);
+                return Err(pyo3::exceptions::PyRuntimeError::new_err(msg));
+            }
+        }
+    }
     Ok(d)
 }
 

@@ -20,6 +20,13 @@ pub struct FlatPlate {
     inner: l::FlatPlate,
 }
 
+impl FlatPlate {
+    /// The core plate.
+    pub(crate) fn core(&self) -> &l::FlatPlate {
+        &self.inner
+    }
+}
+
 #[pymethods]
 impl FlatPlate {
     #[new]
