@@ -41,6 +41,9 @@ const BACKTRACKS: usize = 8;
 /// Width in c at which the search of the boundary's maximum stops.
 const BRACKET: f64 = 1e-13;
 
+/// The point c = −SEAM_PROBE where the boundary's slope at the seam is probed.
+const SEAM_PROBE: f64 = 1e-12;
+
 /// Iterations of the safeguarded Newton search of the boundary's maximum.
 const REFINE: usize = 40;
 
@@ -119,6 +122,10 @@ impl Boundary {
             return None;
         }
         let r = m.kq / m.k0;
+        // u_req ≥ √(rσ_t) ≥ 1 where u = s·N ≤ 1: no point (D ≤ 0 everywhere)
+        if r * m.sigma_t >= 1.0 {
+            return None;
+        }
         Some(Boundary {
             sg,
             sun: s,
@@ -137,6 +144,11 @@ impl Boundary {
     /// The value −S·N_h at c, −∞ where the boundary has no point.
     fn value(&self, c: f64) -> f64 {
         let (d, disc) = self.d_and_disc(c);
+        self.value_from(d, disc)
+    }
+
+    /// The value from (d, D) at a point ([`Boundary::d_and_disc`]).
+    fn value_from(&self, d: f64, disc: f64) -> f64 {
         if disc < 0.0 {
             return f64::NEG_INFINITY;
         }
@@ -187,28 +199,43 @@ impl Boundary {
 /// The best point of the boundary a_t = 0, c < 0: a scan of its value, then a safeguarded
 /// Newton search for the zero of its derivative between the best sample's neighbours (a
 /// bisection step on the derivative's sign where Newton leaves the bracket or does not rise;
-/// a point off the boundary counts as lying beyond the maximum). Returns (normal,
-/// evaluations).
+/// a point off the boundary counts as lying beyond the maximum). Where no sample lies on the
+/// boundary, its points, if any, form an interval narrower than the samples' spacing about
+/// the sample of largest D (where the boundary is born as the conditions change, its best
+/// point can beat the NDS at once): D is maximized there ([`widest_point`]) and the search
+/// starts from that maximum if D > 0 there. Returns (normal, evaluations).
 fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
     let Some(bd) = Boundary::of(m, sg) else {
         return (None, 0);
     };
     let x = |i: usize| -1.0 + i as f64 / SCAN as f64;
     let mut best = (f64::NEG_INFINITY, 0);
+    let mut widest = (f64::NEG_INFINITY, 0);
     for i in 1..SCAN {
-        let v = bd.value(x(i));
+        let (d, disc) = bd.d_and_disc(x(i));
+        if disc > widest.0 {
+            widest = (disc, i);
+        }
+        let v = bd.value_from(d, disc);
         if v > best.0 {
             best = (v, i);
         }
     }
-    if best.0 == f64::NEG_INFINITY {
-        return (None, SCAN);
-    }
     let mut evals = SCAN;
-    let c0 = x(best.1);
-    let seam = x(best.1 + 1).min(-1e-300);
-    let (mut lo, mut hi) = (x(best.1 - 1), seam);
-    let (mut c, mut top) = (c0, (best.0, c0));
+    let (at, c0) = if best.0 > f64::NEG_INFINITY {
+        (best.1, x(best.1))
+    } else {
+        let (a, b) = (x(widest.1 - 1), x(widest.1 + 1).min(-1e-300));
+        let (c, n) = widest_point(&bd, a, b);
+        evals += n;
+        match c {
+            Some(c) => (widest.1, c),
+            None => return (None, evals),
+        }
+    };
+    let seam = x(at + 1).min(-1e-300);
+    let (mut lo, mut hi) = (x(at - 1), seam);
+    let (mut c, mut top) = (c0, (bd.value(c0), c0));
     for _ in 0..REFINE {
         evals += 1;
         let next = match bd.jet(c) {
@@ -222,10 +249,15 @@ fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
                     hi = c;
                 }
                 let newton = c - dv / ddv;
-                // rising towards c = 0 with nothing to stop it: the supremum is the seam's
-                // point, which the NDS beats (module docs)
-                if hi == seam && best.1 + 1 == SCAN && dv > 0.0 && (ddv >= 0.0 || newton >= hi) {
-                    break;
+                // rising towards c = 0 with nothing to stop it: if it still rises at the seam,
+                // the supremum is the seam's point, which the NDS beats (module docs); if it
+                // falls there, a maximum lies between, bracketed by [c, 0⁻]
+                if hi == seam && at + 1 == SCAN && dv > 0.0 && (ddv >= 0.0 || newton >= hi) {
+                    evals += 1;
+                    match bd.jet(-SEAM_PROBE) {
+                        Some((_, d0, _)) if d0 > 0.0 => break,
+                        _ => hi = -SEAM_PROBE,
+                    }
                 }
                 if ddv < 0.0 && newton > lo && newton < hi {
                     newton
@@ -251,8 +283,43 @@ fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
         }
     }
     let c = if bd.value(c) >= top.0 { c } else { top.1 };
-    let n = bd.point(c).or_else(|| bd.point(x(best.1)));
+    let n = bd.point(c).or_else(|| bd.point(c0));
     (n, evals)
+}
+
+/// Golden-section steps of [`widest_point`] (the bracket shrinks by 0.618 a step: from the
+/// scan's spacing to ~1e-15).
+const WIDEST_STEPS: usize = 70;
+
+/// A point of [a, b] where D(c) > 0 (a point of the boundary), found by a golden-section
+/// search for the maximum of D that stops at the first such point; `None` if D's maximum
+/// over [a, b] is not positive. Returns the point and the evaluations of D.
+fn widest_point(bd: &Boundary, a: f64, b: f64) -> (Option<f64>, usize) {
+    let disc = |c: f64| bd.d_and_disc(c).1;
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut a, mut b) = (a, b);
+    let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
+    let (mut f1, mut f2) = (disc(x1), disc(x2));
+    let mut evals = 2;
+    for _ in 0..WIDEST_STEPS {
+        if f1 > 0.0 {
+            return (Some(x1), evals);
+        }
+        if f2 > 0.0 {
+            return (Some(x2), evals);
+        }
+        if f1 >= f2 {
+            (b, x2, f2) = (x2, x1, f1);
+            x1 = b - g * (b - a);
+            f1 = disc(x1);
+        } else {
+            (a, x1, f1) = (x1, x2, f2);
+            x2 = a + g * (b - a);
+            f2 = disc(x2);
+        }
+        evals += 1;
+    }
+    ((f1 > 0.0).then_some(x1).or((f2 > 0.0).then_some(x2)), evals)
 }
 
 /// a_t·(1/scale) of the model (true |c|).
@@ -425,6 +492,168 @@ mod tests {
             e2: 0.4,
             sun: sun.normalize(),
         }
+    }
+
+    /// The largest D over (−1, 0) and where, by a dense scan polished by golden sections.
+    fn max_disc(bd: &Boundary) -> (f64, f64) {
+        let n = 20_000;
+        let (mut best, mut at) = (f64::NEG_INFINITY, 0.0);
+        for i in 1..n {
+            let c = -1.0 + i as f64 / n as f64;
+            let d = bd.d_and_disc(c).1;
+            if d > best {
+                (best, at) = (d, c);
+            }
+        }
+        let h = 1.0 / n as f64;
+        let (mut a, mut b) = (at - h, (at + h).min(-1e-300));
+        for _ in 0..200 {
+            let (x1, x2) = (a + 0.382 * (b - a), a + 0.618 * (b - a));
+            if bd.d_and_disc(x1).1 >= bd.d_and_disc(x2).1 {
+                b = x2;
+            } else {
+                a = x1;
+            }
+        }
+        let c = 0.5 * (a + b);
+        (bd.d_and_disc(c).1, c)
+    }
+
+    #[test]
+    fn a_boundary_maximum_between_the_last_sample_and_the_seam_is_found() {
+        // the boundary's best point can lie between the scan's last sample (c = −1/SCAN) and
+        // the seam, reached rising from that sample: against a brute force on (−1/SCAN, 0)
+        let mut seed = 0x5EED_u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut near_seam, mut tried) = (0, 0);
+        while near_seam < 6 && tried < 100_000 {
+            tried += 1;
+            // (the case needs a Sun nearly in the x–z plane: |s_y| small)
+            let sun = Vec3::new(next() - 0.5, 0.2 * next() - 0.1, 2.0 * next() - 1.0);
+            let mut m = model(sun);
+            m.kq = m.k0 * next() / m.sigma_t;
+            let sg = if next() < 0.5 { 1.0 } else { -1.0 };
+            let Some(bd) = Boundary::of(&m, sg) else {
+                continue;
+            };
+            // the scan's best sample its last, rising convexly there (a Newton step from it
+            // points past the seam)
+            let last = bd.value(-1.0 / SCAN as f64);
+            let best = (1..SCAN)
+                .map(|i| bd.value(-1.0 + i as f64 / SCAN as f64))
+                .fold(f64::NEG_INFINITY, f64::max);
+            let convex = bd.jet(-1.0 / SCAN as f64).is_some_and(|(_, dv, ddv)| {
+                dv > 0.0 && (ddv >= 0.0 || dv / ddv < -1.0 / SCAN as f64)
+            });
+            if best > last || !convex {
+                continue;
+            }
+            // and a maximum strictly inside (−1/SCAN, 0), above the value at the seam
+            let n = 4000;
+            let (mut brute, mut at) = (f64::NEG_INFINITY, 0.0);
+            for i in 0..n {
+                let c = -(i as f64 + 0.5) / (n as f64 * SCAN as f64);
+                let v = bd.value(c);
+                if v > brute {
+                    (brute, at) = (v, c);
+                }
+            }
+            let at_seam = bd.value(-0.5 / (n as f64 * SCAN as f64));
+            if !(brute > at_seam + 1e-9 && at < -2.0 / (n as f64 * SCAN as f64)) {
+                continue;
+            }
+            near_seam += 1;
+            let (p, _) = best_boundary(&m, sg);
+            let v = -sg * p.expect("a boundary point").z;
+            assert!(
+                v >= brute - 1e-12,
+                "{sun:?} kq {}: {v} against {brute} at c = {at}",
+                m.kq
+            );
+        }
+        assert!(
+            near_seam >= 5,
+            "{near_seam} cases with the maximum by the seam in {tried}"
+        );
+    }
+
+    #[test]
+    fn a_boundary_narrower_than_the_scan_is_found() {
+        // where the boundary a_t = 0 is born (the drag rising until only a sliver of attitudes
+        // keeps a_t ≥ 0), its points span less than the scan's spacing: the search must still
+        // find them, and their best value (a brute force over the sliver)
+        let mut found = 0;
+        for (k, sun) in [
+            Vec3::new(-0.3, -0.5, 0.8),
+            Vec3::new(-0.6, 0.4, -0.3),
+            Vec3::new(-0.2, 0.9, 0.1),
+            Vec3::new(-0.8, -0.3, 0.2),
+            Vec3::new(-0.5, 0.5, 0.6),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let sg = if k % 2 == 0 { 1.0 } else { -1.0 };
+            let mut m = model(sun);
+            // the drag at which the boundary is born: bisection on the sign of D's maximum
+            let (mut lo, mut hi) = (0.0, m.k0 / m.sigma_t);
+            for _ in 0..200 {
+                m.kq = 0.5 * (lo + hi);
+                let Some(bd) = Boundary::of(&m, sg) else {
+                    hi = m.kq;
+                    continue;
+                };
+                if max_disc(&bd).0 > 0.0 {
+                    lo = m.kq;
+                } else {
+                    hi = m.kq;
+                }
+            }
+            if lo <= 0.0 {
+                continue;
+            }
+            // just inside: a sliver of width ≪ 1/SCAN
+            m.kq = lo * (1.0 - 1e-7);
+            let bd = Boundary::of(&m, sg).unwrap();
+            let (dmax, cm) = max_disc(&bd);
+            assert!(dmax > 0.0, "case {k}");
+            // the sliver's ends, by bisection on D from its maximum
+            let root = |mut inside: f64, mut outside: f64| {
+                for _ in 0..200 {
+                    let mid = 0.5 * (inside + outside);
+                    if bd.d_and_disc(mid).1 > 0.0 {
+                        inside = mid;
+                    } else {
+                        outside = mid;
+                    }
+                }
+                inside
+            };
+            let (a, b) = (root(cm, -1.0), root(cm, -1e-300));
+            assert!(b - a < 0.1 / SCAN as f64, "case {k}: width {}", b - a);
+            let x = |i: usize| -1.0 + i as f64 / SCAN as f64;
+            if (1..SCAN).any(|i| x(i) >= a && x(i) <= b) {
+                continue;
+            }
+            let brute = (0..=100_000)
+                .map(|i| bd.value(a + (b - a) * i as f64 / 100_000.0))
+                .fold(f64::NEG_INFINITY, f64::max);
+            let (n, _) = best_boundary(&m, sg);
+            let n = n.unwrap_or_else(|| panic!("case {k}: the sliver [{a}, {b}] was missed"));
+            assert!(m.accel(&n).x.abs() < 1e-12, "case {k}: on the boundary");
+            let v = -sg * n.z;
+            assert!(
+                v >= brute - 1e-12,
+                "case {k}: {v} against the brute force {brute}"
+            );
+            found += 1;
+        }
+        assert!(found >= 3, "{found} slivers between the samples");
     }
 
     #[test]
