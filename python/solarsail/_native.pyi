@@ -51,6 +51,7 @@ from ._results import (
     AttitudeResult,
     AttitudeBatchResult,
     TensorAttitudeResult,
+    TensorAttitudeBatchResult,
     MissionResult,
     EquinoctialElements,
     EquinoctialRates,
@@ -82,7 +83,7 @@ __all__ = [
     "julian_date", "shadow_cylindrical", "shadow_conical", "j2_acceleration", "MU_EARTH",
     "MU_EARTH_PAPER", "R_EARTH_M", "R_EARTH_PAPER_M", "OMEGA_EARTH_RAD_S", "ETA_PAPER", "J2_EARTH",
     "OBLIQUITY_PAPER_RAD", "TROPICAL_YEAR_S", "optimal_attitude", "optimal_attitudes",
-    "optimal_attitude_tensor", "Mission", "SolarsailError",
+    "optimal_attitude_tensor", "optimal_attitudes_tensor", "Mission", "SolarsailError",
     "InvalidInputError",
     "ModelValidityError", "MeshFileError", "NumericalError", "AU_M", "R_SUN_M", "P_1AU_N_M2",
     "__version__",
@@ -454,6 +455,9 @@ def optimal_attitudes(plate: FlatPlate, sun_tnh: _ArrayLike, *, density: _ArrayL
 # optics at 1 AU, free-molecular aerodynamics from the same tensors, every facet lit; dof "axis"
 # (body +z, roll fixed: an axially symmetric sail) or "full". The GIL is released.
 def optimal_attitude_tensor(sail: Sail, mass_kg: float, sun_tnh: _ArrayLike, *, density: float, speed: float, radius: float, cos_theta: float, objective: str = "inclination", constraint: str = "sma_nondecreasing", dof: Literal["axis", "full"] = "axis", sigma_n: float = 0.8, sigma_t: float = 0.8, vb_over_v: float = 0.05) -> TensorAttitudeResult: ...
+# optimal_attitude_tensor over N rows (sun_tnh (N, 3), the others numbers or length N), in
+# parallel with the GIL released; trajectory=True also starts each row from the previous optimum
+def optimal_attitudes_tensor(sail: Sail, mass_kg: float, sun_tnh: _ArrayLike, *, density: _ArrayLike, speed: _ArrayLike, radius: _ArrayLike, cos_theta: _ArrayLike, objective: str = "inclination", constraint: str = "sma_nondecreasing", dof: Literal["axis", "full"] = "axis", sigma_n: float = 0.8, sigma_t: float = 0.8, vb_over_v: float = 0.05, trajectory: bool = False) -> TensorAttitudeBatchResult: ...
 
 # LEO missions (paper 001 §V); SI units (s, m, rad) in the results.
 @final

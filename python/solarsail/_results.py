@@ -21,6 +21,7 @@ __all__ = [
     "AttitudeResult",
     "AttitudeBatchResult",
     "TensorAttitudeResult",
+    "TensorAttitudeBatchResult",
     "MissionResult",
     "MaxDotAttitude",
     "StationaryPoint",
@@ -193,6 +194,27 @@ class TensorAttitudeResult(_Result):
     iterations: int
     kkt_residual: float
     max_violation: float
+
+
+class TensorAttitudeBatchResult(_Result):
+    """The constrained attitudes of a tensor sail over N rows (:func:`optimal_attitudes_tensor`):
+    the fields of :class:`TensorAttitudeResult` as numpy arrays, one entry per row —
+    ``rotation`` (N, 3, 3), ``axis_tnh`` and ``a_tnh`` (N, 3) [m/s²], ``objective``,
+    ``kkt_residual`` and ``max_violation`` (N,) floats, ``status`` and ``regime`` (N,) str,
+    ``fallback`` (N,) bool, ``iterations`` (N,) int."""
+
+    __slots__ = ("rotation", "axis_tnh", "a_tnh", "objective", "status", "fallback", "regime",
+                 "iterations", "kkt_residual", "max_violation")
+    rotation: _F
+    axis_tnh: _F
+    a_tnh: _F
+    objective: _F
+    status: _F
+    fallback: _F
+    regime: _F
+    iterations: _F
+    kkt_residual: _F
+    max_violation: _F
 
 
 class MissionResult(_Result):

@@ -700,6 +700,19 @@ entry("optimal_attitude_tensor", P("sail", CONE_SAILS, bad_object), R("mass_kg",
       P("sigma_t", good_real(0, 1), bad_real, optional=True, keyword=True),
       P("vb_over_v", good_real(0, 0.5), bad_real, optional=True, keyword=True),
       weight=0.15)
+# at most two rows of the axis problem: a tensor solve takes tens of milliseconds
+SUNS2 = _forms(st.lists(any_dir, min_size=1, max_size=2).map(np.array))
+entry("optimal_attitudes_tensor", P("sail", CONE_SAILS, bad_object), R("mass_kg", 0.1, 100),
+      P("sun_tnh", SUNS2, bad_array((2, 3))),
+      P("density", good_real(0, 1e-10), bad_scalar_or_array(), keyword=True),
+      P("speed", good_real(6e3, 8e3), bad_scalar_or_array(), keyword=True),
+      P("radius", good_real(6.7e6, 7.4e6), bad_scalar_or_array(), keyword=True),
+      P("cos_theta", good_real(-1, 1), bad_scalar_or_array(), keyword=True),
+      C("objective", ["inclination", "-inclination", "a", "e", "perigee_radius", "raan"], optional=True, keyword=True),
+      C("constraint", ["sma_nondecreasing", "perigee_nondecreasing", "none"], optional=True, keyword=True),
+      C("dof", ["axis"], optional=True, keyword=True),
+      P("trajectory", st.booleans(), bad_bool, optional=True, keyword=True),
+      weight=0.05)
 MISSION_P = [R("altitude_m", 3e5, 9e5, optional=True), R("a0", 5e-5, 5e-4, optional=True), R("days", 0.01, 0.1, optional=True),
              C("law", ["paper", "paper_perigee", "srp_only", "no_drag"], optional=True),
              C("mode", ["full", "averaged"], optional=True, keyword=True),

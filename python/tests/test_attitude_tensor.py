@@ -3,6 +3,8 @@ Python: ``optimal_attitude_tensor`` against the flat-plate solver for a flat ten
 acceleration against the public SRP and aerodynamic routes, local optimality against
 perturbed attitudes, three against two degrees of freedom, infeasibility and bad input."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -173,3 +175,69 @@ def test_bad_input_names_the_argument(change, name):
     pos = [args.pop("sail"), args.pop("mass_kg"), args.pop("sun_tnh")]
     with pytest.raises(ss.InvalidInputError, match=f"`{name}`"):
         ss.optimal_attitude_tensor(*pos, **args)
+
+
+def coarse_sail():
+    # a coarse quadrature: the batch tests solve several rows
+    return ss.Sail(ss.SailTensors.circular_billowed_quadrature(6.0, -0.1, 4, 16),
+                   ss.Optics(0.88, 0.94, 0.79, 0.67, 0.05, 0.55))
+
+
+def test_the_batch_gives_each_row_the_single_call_result():
+    sail = coarse_sail()
+    suns = np.array([c[0] for c in CASES])
+    alts = np.array([c[1] for c in CASES])
+    cts = np.array([c[2] for c in CASES])
+    r = ss.R_EARTH_M + alts
+    v = np.sqrt(ss.MU_EARTH / r)
+    rho = ss.ExponentialAtmosphere().density(alts)
+    batch = ss.optimal_attitudes_tensor(sail, 1.5, suns, density=rho, speed=v, radius=r,
+                                        cos_theta=cts)
+    assert isinstance(batch, ss.TensorAttitudeBatchResult)
+    assert batch.rotation.shape == (4, 3, 3) and batch.axis_tnh.shape == (4, 3)
+    assert batch.objective.shape == (4,) and batch.status.shape == (4,)
+    for i in range(4):
+        one = ss.optimal_attitude_tensor(sail, 1.5, suns[i], density=rho[i], speed=v[i],
+                                         radius=r[i], cos_theta=cts[i])
+        assert np.array_equal(batch.rotation[i], one.rotation)
+        assert np.array_equal(batch.a_tnh[i], one.a_tnh)
+        assert batch.objective[i] == one.objective
+        assert batch.status[i] == one.status and batch.regime[i] == one.regime
+        assert bool(batch.fallback[i]) == one.fallback and batch.iterations[i] == one.iterations
+
+
+def test_a_trajectory_is_never_worse_than_the_independent_rows():
+    # six rows of one 700 km revolution, the Sun fixed inertially
+    n = 6
+    th = 2 * np.pi * np.arange(n) / n
+    a, b = 2.0 - th, 0.4
+    suns = np.stack([np.cos(a) * np.cos(b), np.sin(a) * np.cos(b), np.full(n, np.sin(b))], axis=1)
+    r, v, rho = orbit(700e3)
+    kw = dict(density=rho, speed=v, radius=r, cos_theta=np.cos(th))
+    sail = coarse_sail()
+    cold = ss.optimal_attitudes_tensor(sail, 1.5, suns, **kw)
+    traj = ss.optimal_attitudes_tensor(sail, 1.5, suns, trajectory=True, **kw)
+    scale = (2 * ss.P_1AU_N_M2 + rho * v * v * 1.8) * np.pi * 36.0 / 1.5 * r / np.sqrt(ss.MU_EARTH * r)
+    assert np.all(traj.objective >= cold.objective - 1e-9 * scale)
+    ok = ~traj.fallback
+    assert np.all(traj.max_violation[ok] <= 1e-10)
+
+
+@pytest.mark.parametrize("change,name", [
+    (dict(sun_tnh=[0.0, 0.0, 1.0]), "sun_tnh"),
+    (dict(sun_tnh=[[0.0, 0.0, 1.0], [0.0, float("nan"), 1.0]]), "sun_tnh[1]"),
+    (dict(density=[1e-13, -1.0]), "density[1]"),
+    (dict(density=-1.0), "density"),
+    (dict(cos_theta=[0.5, 0.5, 0.5]), "cos_theta"),
+    (dict(mass_kg=0.0), "mass_kg"),
+    (dict(dof="three"), "dof"),
+    (dict(sail=ss.FlatPlate(2e-4, 25.0)), "sail"),
+])
+def test_batch_bad_input_names_the_argument(change, name):
+    r, v, rho = orbit(700e3)
+    args = dict(sail=coarse_sail(), mass_kg=1.5, sun_tnh=[[0.0, 0.0, 1.0], [0.0, 1.0, 0.0]],
+                density=rho, speed=v, radius=r, cos_theta=0.7)
+    args.update(change)
+    pos = [args.pop("sail"), args.pop("mass_kg"), args.pop("sun_tnh")]
+    with pytest.raises(ss.InvalidInputError, match=re.escape(f"`{name}`")):
+        ss.optimal_attitudes_tensor(*pos, **args)

@@ -48,6 +48,9 @@ def make_results(optics):
         (ss.TensorAttitudeResult, ss.optimal_attitude_tensor(ss.Sail(ss.SailTensors.flat_plate(100.0), ss.Optics.ideal()), 2.0,
                                                              [-0.6, 0.5, 0.62449979983984], density=1e-13, speed=7.5e3,
                                                              radius=7.07e6, cos_theta=0.5)),
+        (ss.TensorAttitudeBatchResult, ss.optimal_attitudes_tensor(
+            ss.Sail(ss.SailTensors.flat_plate(100.0), ss.Optics.ideal()), 2.0, [[-0.6, 0.5, 0.62449979983984]] * 2,
+            density=1e-13, speed=7.5e3, radius=7.07e6, cos_theta=[0.5, -0.5])),
     ]
 
 

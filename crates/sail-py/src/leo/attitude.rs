@@ -1,7 +1,7 @@
 //! The constrained flat-plate attitude of paper 001 §III-C: `optimal_attitude`,
 //! `optimal_attitudes` (batched) and their results; the tensor sail's (paper 000's sail under
-//! the same law): `optimal_attitude_tensor`. Conversions only; the solver is
-//! `sail_core::guidance::attitude`.
+//! the same law): `optimal_attitude_tensor` and `optimal_attitudes_tensor` (batched).
+//! Conversions only; the solver is `sail_core::guidance::attitude`.
 
 use super::plate::FlatPlate;
 use crate::batch::{self, Broadcast};
@@ -335,4 +335,148 @@ pub(super) fn optimal_attitude_tensor<'py>(
         .detach(|| att::solve_tensor_attitude(&problem, dof))
         .py()?;
     tensor_result(py, &sol)
+}
+
+/// The record `TensorAttitudeBatchResult` (`solarsail._results`) of the rows `sols`.
+fn tensor_batch_result<'py>(
+    py: Python<'py>,
+    sols: &[att::TensorAttitudeSolution],
+) -> PyResult<Bound<'py, PyAny>> {
+    let n = sols.len();
+    let vecs = |f: fn(&att::TensorAttitudeSolution) -> sail_core::Vec3| {
+        let data = sols.iter().flat_map(|s| {
+            let v = f(s);
+            [v.x, v.y, v.z]
+        });
+        array_out(py, &[n, 3], data.collect())
+    };
+    let nums = |f: fn(&att::TensorAttitudeSolution) -> f64| {
+        sols.iter().map(f).collect::<Vec<f64>>().into_pyarray(py)
+    };
+    let rotations = sols
+        .iter()
+        .flat_map(|s| (0..9).map(move |k| s.rotation[(k / 3, k % 3)]))
+        .collect();
+    let d = PyDict::new(py);
+    d.set_item("rotation", array_out(py, &[n, 3, 3], rotations)?)?;
+    d.set_item("axis_tnh", vecs(|s| s.axis_tnh)?)?;
+    d.set_item("a_tnh", vecs(|s| s.a_tnh)?)?;
+    d.set_item("objective", nums(|s| s.objective))?;
+    d.set_item(
+        "status",
+        strings(py, sols.iter().map(|s| status_name(s.status)).collect())?,
+    )?;
+    d.set_item(
+        "fallback",
+        sols.iter()
+            .map(|s| s.fallback)
+            .collect::<Vec<bool>>()
+            .into_pyarray(py),
+    )?;
+    d.set_item(
+        "regime",
+        strings(py, sols.iter().map(|s| regime_name(s.regime)).collect())?,
+    )?;
+    d.set_item(
+        "iterations",
+        sols.iter()
+            .map(|s| s.iterations as i64)
+            .collect::<Vec<i64>>()
+            .into_pyarray(py),
+    )?;
+    d.set_item("kkt_residual", nums(|s| s.kkt_residual))?;
+    d.set_item("max_violation", nums(|s| s.max_violation))?;
+    crate::results::record(py, "TensorAttitudeBatchResult", &d)
+}
+
+/// `optimal_attitude_tensor` for N rows at once: `sun_tnh` of shape (N, 3), `density`,
+/// `speed`, `radius` and `cos_theta` numbers or arrays of length N. Solved on rayon's pool
+/// with the GIL released; rows independent (each as `optimal_attitude_tensor` solves it), or
+/// with `trajectory=True` consecutive instants, each row also started from the previous
+/// row's optimum (never worse than the independent solve; as costly). At most 2^22 rows.
+#[pyfunction]
+#[pyo3(signature = (sail, mass_kg, sun_tnh, *, density, speed, radius, cos_theta, objective = "inclination", constraint = "sma_nondecreasing", dof = "axis", sigma_n = 0.8, sigma_t = 0.8, vb_over_v = 0.05, trajectory = false))]
+#[allow(clippy::too_many_arguments)]
+pub(super) fn optimal_attitudes_tensor<'py>(
+    py: Python<'py>,
+    sail: &Bound<'py, PyAny>,
+    mass_kg: f64,
+    sun_tnh: &Bound<'py, PyAny>,
+    density: &Bound<'py, PyAny>,
+    speed: &Bound<'py, PyAny>,
+    radius: &Bound<'py, PyAny>,
+    cos_theta: &Bound<'py, PyAny>,
+    objective: &str,
+    constraint: &str,
+    dof: &str,
+    sigma_n: f64,
+    sigma_t: f64,
+    vb_over_v: f64,
+    trajectory: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    let sail = match sail.cast::<crate::sail::Sail>() {
+        Ok(s) => s.get().inner.clone(),
+        Err(_) => return Err(invalid("sail", "a Sail", "another type")),
+    };
+    let s = batch::vectors(sun_tnh, "sun_tnh")?;
+    if Broadcast::len(&s).is_none() {
+        return Err(invalid("sun_tnh", "an array of shape (N, 3)", "shape (3,)"));
+    }
+    let rho = batch::scalars(density, "density")?;
+    let v = batch::scalars(speed, "speed")?;
+    let r = batch::scalars(radius, "radius")?;
+    let c = batch::scalars(cos_theta, "cos_theta")?;
+    batch::rows(&[&s, &rho, &v, &r, &c])?;
+    let n = Broadcast::len(&s).unwrap_or(1);
+    if n > att::batch::MAX_ROWS {
+        return Err(invalid(
+            "sun_tnh",
+            &format!("at most {} rows", att::batch::MAX_ROWS),
+            format!("{n} rows"),
+        ));
+    }
+    // what every row shares is checked once, under its own name
+    use sail_core::check;
+    check::mass("mass_kg", mass_kg).py()?;
+    if rho.len().is_none() {
+        check::density("density", rho.at(0)).py()?;
+    }
+    if v.len().is_none() {
+        check::speed("speed", v.at(0)).py()?;
+    }
+    if r.len().is_none() {
+        check::distance("radius", r.at(0)).py()?;
+    }
+    if c.len().is_none() {
+        check::in_range("cos_theta", c.at(0), -1.0, 1.0).py()?;
+    }
+    let dof = match dof {
+        "axis" => att::Dof::Axis,
+        "full" => att::Dof::Full,
+        other => return Err(invalid("dof", "\"axis\" or \"full\"", format!("{other:?}"))),
+    };
+    let b = att::TensorAttitudeBatch {
+        sail,
+        gas: super::plate::gas(sigma_n, sigma_t, vb_over_v)?,
+        mass_kg,
+        sun_distance_m: sail_core::AU_M,
+        objective: att::Objective::from_name(objective).py()?,
+        bounds: att::RateBound::set_from_name(constraint).py()?,
+        mu: l::MU_EARTH,
+        dof,
+    };
+    let mode = if trajectory {
+        att::BatchMode::Trajectory
+    } else {
+        att::BatchMode::Independent
+    };
+    let row = |i: usize| att::CircularRow {
+        sun_tnh: s.at(i),
+        density: rho.at(i),
+        speed: v.at(i),
+        radius_m: r.at(i),
+        cos_theta: c.at(i),
+    };
+    let sols = py.detach(|| b.solve(n, row, mode)).py()?;
+    tensor_batch_result(py, &sols)
 }

@@ -90,6 +90,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(attitude::optimal_attitude, m)?)?;
     m.add_function(wrap_pyfunction!(attitude::optimal_attitudes, m)?)?;
     m.add_function(wrap_pyfunction!(attitude::optimal_attitude_tensor, m)?)?;
+    m.add_function(wrap_pyfunction!(attitude::optimal_attitudes_tensor, m)?)?;
     mission::register(m)?;
     Ok(())
 }

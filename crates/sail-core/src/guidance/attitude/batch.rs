@@ -85,7 +85,7 @@ pub fn solve_cold(p: &AttitudeProblem, ws: &mut Workspace) -> Result<AttitudeSol
 
 /// The error of row `i`: an invalid argument named `name[i]`, any other error said to be in
 /// row `i`.
-fn in_row(e: SailError, i: usize) -> SailError {
+pub(crate) fn in_row(e: SailError, i: usize) -> SailError {
     match e {
         SailError::InvalidArgument { .. } => e.renamed(|name| format!("{name}[{i}]")),
         other => SailError::During {

@@ -62,6 +62,7 @@ mod seam;
 pub mod solve;
 pub mod sqp;
 pub mod tensor;
+pub mod tensor_batch;
 pub mod tensor_model;
 mod tensor_sqp;
 
@@ -73,5 +74,9 @@ pub use solve::{
     SolveStatus,
 };
 pub use sqp::Workspace;
-pub use tensor::{polish_tensor_attitude, solve_tensor_attitude, TensorAttitudeSolution};
+pub use tensor::{
+    polish_tensor_attitude, solve_tensor_attitude, solve_tensor_attitude_tracking,
+    TensorAttitudeSolution,
+};
+pub use tensor_batch::TensorAttitudeBatch;
 pub use tensor_model::{axis_rotation, Dof, FlowRegime, TensorAttitudeProblem};

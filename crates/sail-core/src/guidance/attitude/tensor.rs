@@ -141,23 +141,14 @@ fn edge_axes(s: &Vec3) -> Vec<Vec3> {
 
 /// The screened lattice starts (module docs), as (regime, attitude).
 fn screened(pb: &TensorAttitudeProblem, dof: Dof, out: &mut Vec<(FlowRegime, Mat3)>) {
-    let rolls = match dof {
-        Dof::Axis => 1,
-        Dof::Full => ROLL_STARTS,
-    };
     let mut g = Vec::new();
     let mut scored: Vec<(f64, FlowRegime, Mat3)> = Vec::new();
-    for n in lattice(TENSOR_LATTICE_POINTS) {
-        let base = attitude(&n);
-        for k in 0..rolls {
-            let psi = std::f64::consts::TAU * k as f64 / rolls as f64;
-            let r = base * nalgebra::Rotation3::from_axis_angle(&Vec3::z_axis(), psi).matrix();
-            let regime = pb.regime(&r);
-            let v = pb.values(&r, regime);
-            pb.constraints(&v, regime, &mut g);
-            let viol = g.iter().fold(0.0_f64, |a, x| a.max(-x));
-            scored.push((pb.objective_value(&v) - 10.0 * viol, regime, r));
-        }
+    for r in lattice_attitudes(dof) {
+        let regime = pb.regime(&r);
+        let v = pb.values(&r, regime);
+        pb.constraints(&v, regime, &mut g);
+        let viol = g.iter().fold(0.0_f64, |a, x| a.max(-x));
+        scored.push((pb.objective_value(&v) - 10.0 * viol, regime, r));
     }
     scored.sort_by(|a, b| b.0.total_cmp(&a.0));
     for regime in [FlowRegime::Front, FlowRegime::Back, FlowRegime::Band] {
@@ -180,7 +171,19 @@ pub fn solve_tensor_attitude(
     pb: &TensorAttitudeProblem,
     dof: Dof,
 ) -> Result<TensorAttitudeSolution> {
+    solve_from(pb, dof, None)
+}
+
+/// The global solve from the cold starts, after `first` if given.
+fn solve_from(
+    pb: &TensorAttitudeProblem,
+    dof: Dof,
+    first: Option<Mat3>,
+) -> Result<TensorAttitudeSolution> {
     let mut starts: Vec<(FlowRegime, Mat3)> = Vec::new();
+    if let Some(r) = first {
+        starts.push((pb.regime(&r), r));
+    }
     let s = pb.conditions.sun_tnh;
     if let Some(pp) = plate_problem(pb) {
         let mut seeds = Vec::new();
@@ -230,6 +233,47 @@ pub fn solve_tensor_attitude(
         }
     }
     conclude(pb, best, iterations)
+}
+
+/// A solve along a trajectory: the cold solve's starts ([`solve_tensor_attitude`]) and,
+/// first, `previous` (the optimum of a nearby instant, body → t,n,h), so that the optimum
+/// tracked from one instant to the next is never lost where the lattice does not resolve it;
+/// the result is the best of all, never worse than the cold solve's. (A local solve from
+/// `previous` alone, kept where no screening point beats it, misses jumps: along a 700 km
+/// revolution in 12 rows it stopped at 0.9591e-8 rad/s against the cold 0.9932e-8 on the
+/// first row.)
+///
+/// # Errors
+/// [`crate::SailError::InvalidArgument`] naming `previous` when it is not a rotation; as
+/// [`solve_tensor_attitude`].
+pub fn solve_tensor_attitude_tracking(
+    pb: &TensorAttitudeProblem,
+    dof: Dof,
+    previous: &Mat3,
+) -> Result<TensorAttitudeSolution> {
+    let mut r = check::rotation("previous", previous)?;
+    if dof == Dof::Axis {
+        r = attitude(&(r * Vec3::z()));
+    }
+    solve_from(pb, dof, Some(r))
+}
+
+/// The attitudes of the screening lattice: [`TENSOR_LATTICE_POINTS`] axes, each with
+/// [`ROLL_STARTS`] rolls for [`Dof::Full`].
+fn lattice_attitudes(dof: Dof) -> Vec<Mat3> {
+    let rolls = match dof {
+        Dof::Axis => 1,
+        Dof::Full => ROLL_STARTS,
+    };
+    let mut out = Vec::with_capacity(TENSOR_LATTICE_POINTS * rolls);
+    for n in lattice(TENSOR_LATTICE_POINTS) {
+        let base = attitude(&n);
+        for k in 0..rolls {
+            let psi = std::f64::consts::TAU * k as f64 / rolls as f64;
+            out.push(base * nalgebra::Rotation3::from_axis_angle(&Vec3::z_axis(), psi).matrix());
+        }
+    }
+    out
 }
 
 /// The local SQP method of `dof` from the attitude `start` (body → t,n,h) on the flow regime
