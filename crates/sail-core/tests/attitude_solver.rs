@@ -644,6 +644,56 @@ fn the_steering_law_follows_the_solver_along_an_orbit() {
 }
 
 #[test]
+fn the_paper_law_without_gauss_rows_is_the_law_with_them() {
+    // the steering law builds the paper's problem from sign(cos θ) alone (the di/dt row is
+    // (r cos θ / h) ĥ, the da/dt row ∝ t̂ on any orbit): the same normal, switching value and
+    // branches as the fast path on the problem of the osculating elements, on eccentric
+    // inclined orbits
+    use sail_core::guidance::attitude::fast::paper_law_seam_switch;
+    use sail_core::orbit::Tnh;
+    use sail_core::steering::{ConstrainedAttitude, LeoContext, PlateSteering};
+    let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+    let law = ConstrainedAttitude::paper(plate).unwrap();
+    let mut rng = Rng(41);
+    for k in 0..400 {
+        let a = R_EARTH_M + rng.range(500e3, 900e3);
+        let el = Keplerian::new(
+            a,
+            rng.range(0.0, 0.05),
+            rng.range(0.01, 3.0),
+            rng.range(0.0, TAU),
+            rng.range(0.0, TAU),
+            rng.range(0.0, TAU),
+        )
+        .unwrap();
+        let st = el.to_state(MU_EARTH).unwrap();
+        let f = Tnh::from_state(&st).unwrap();
+        let r = st.r_m.norm();
+        let ctx = LeoContext {
+            t_s: 0.0,
+            r_m: st.r_m,
+            v_m_s: st.v_m_s,
+            sun_tnh: f.vector_from_inertial(&rng.sphere()),
+            density_kg_m3: ExponentialAtmosphere.density(r - R_EARTH_M).unwrap(),
+            relative_speed_m_s: st.v_m_s.norm(),
+            sunlit_fraction: rng.range(0.0, 1.0),
+            mu_m3_s2: MU_EARTH,
+        };
+        let p = law.problem_at(&ctx).unwrap();
+        let fast = solve_paper_law(&p).unwrap().expect("the paper's law");
+        assert_eq!(law.normal_tnh(&ctx).unwrap(), fast.normal_tnh, "case {k}");
+        let switch = paper_law_seam_switch(&p).unwrap().unwrap();
+        assert_eq!(law.switching_value(1, &ctx).unwrap(), switch, "case {k}");
+        let b = law.branches(&ctx).unwrap();
+        assert_eq!(
+            law.normal_tnh_on(&ctx, &b).unwrap(),
+            fast.normal_tnh,
+            "case {k}: {b:?}"
+        );
+    }
+}
+
+#[test]
 fn with_the_sun_ahead_the_optimum_is_the_nds() {
     // §IV: where the spacecraft travels towards the Sun (−π/2 < α⊙ < π/2) the optimum of the
     // paper's law is the NDS at any altitude — checked on the fast path (and so, by the

@@ -125,6 +125,40 @@ impl ConstrainedAttitude {
         AttitudeProblem::new(&plate, &cond, &rows, &self.objective, &self.bounds)
     }
 
+    /// The paper's law's problem at `ctx`: S = sign(cos θ) ([`LeoContext::cos_latitude_sign`],
+    /// the sign of the di/dt row's ĥ component that [`ConstrainedAttitude::problem_at`] would
+    /// build from the osculating elements, with the same node convention) and
+    /// [`ConstrainedAttitude::paper_problem_signed`]: the paper's law needs no other Gauss row.
+    ///
+    /// # Errors
+    /// As [`LeoContext::cos_latitude_sign`] and [`ConstrainedAttitude::paper_problem_signed`].
+    fn paper_problem(&self, ctx: &LeoContext) -> Result<AttitudeProblem> {
+        check::mu(ctx.mu_m3_s2)?;
+        let sign = ctx.cos_latitude_sign()?;
+        self.paper_problem_signed(ctx, sign)
+    }
+
+    /// The paper's law's problem at `ctx` with the sign S of di/dt per unit a_h given
+    /// ([`AttitudeProblem::paper_law_signed`]), the SRP scaled by the visible fraction of the
+    /// Sun.
+    ///
+    /// # Errors
+    /// [`crate::SailError::InvalidArgument`] naming `sunlit_fraction` (outside [0, 1]),
+    /// `sun_tnh`, `density` or `speed`.
+    fn paper_problem_signed(&self, ctx: &LeoContext, sign: f64) -> Result<AttitudeProblem> {
+        let lit = check::in_range("sunlit_fraction", ctx.sunlit_fraction, 0.0, 1.0)?;
+        let plate = FlatPlate {
+            a0: self.plate.a0 * lit,
+            ..self.plate
+        };
+        let cond = Conditions {
+            sun_tnh: ctx.sun_tnh,
+            density: ctx.density_kg_m3,
+            speed: ctx.relative_speed_m_s,
+        };
+        AttitudeProblem::paper_law_signed(&plate, &cond, sign)
+    }
+
     /// The solution at `ctx` (and remembers its normal for the next warm start).
     ///
     /// # Errors
@@ -153,7 +187,7 @@ impl PlateSteering for ConstrainedAttitude {
     /// As [`ConstrainedAttitude::problem_at`].
     fn normal_tnh(&self, ctx: &LeoContext) -> Result<Vec3> {
         if self.paper_form {
-            let p = self.problem_at(ctx)?;
+            let p = self.paper_problem(ctx)?;
             if let Some(n) = paper_law_normal(&p)? {
                 return Ok(n);
             }
@@ -182,7 +216,7 @@ impl PlateSteering for ConstrainedAttitude {
         match index {
             0 => Ok(ctx.cos_latitude_switch()),
             1 if self.paper_form => {
-                Ok(paper_law_seam_switch(&self.problem_at(ctx)?)?.unwrap_or(-1.0))
+                Ok(paper_law_seam_switch(&self.paper_problem(ctx)?)?.unwrap_or(-1.0))
             }
             _ => Ok(0.0),
         }
@@ -200,7 +234,7 @@ impl PlateSteering for ConstrainedAttitude {
         if !self.paper_form {
             return Ok(Branches::NONE);
         }
-        let p = self.problem_at(ctx)?;
+        let p = self.paper_problem(ctx)?;
         let Some(sign) = paper_law_sign(&p) else {
             return Ok(Branches::NONE);
         };
@@ -219,7 +253,8 @@ impl PlateSteering for ConstrainedAttitude {
     fn normal_tnh_on(&self, ctx: &LeoContext, branches: &Branches) -> Result<Vec3> {
         let [s, b, ..] = branches.0;
         if self.paper_form && s != 0 {
-            let p = self.problem_at(ctx)?;
+            // the sign is held: the problem needs no Gauss rows of the osculating orbit
+            let p = self.paper_problem_signed(ctx, f64::from(s))?;
             if let Some(n) = paper_law_normal_on(&p, f64::from(s), b < 0)? {
                 return Ok(n);
             }

@@ -319,6 +319,44 @@ impl AttitudeProblem {
         })
     }
 
+    /// The paper's law with the sign S (±1) of di/dt per unit a_h given: maximize S·a_h
+    /// subject to a_t ≥ 0 (da/dt ∝ a_t on any orbit, eq 17 with a_t along the velocity) and
+    /// sun-facing, with unit rows S ĥ and t̂ and `objective_norm` 1 (the objective is S·a_h, not
+    /// di/dt: for the normal and the region, without the orbit's Gauss rows).
+    ///
+    /// # Errors
+    /// As [`AttitudeProblem::new`] for the plate and the conditions.
+    pub fn paper_law_signed(plate: &FlatPlate, conditions: &Conditions, sign: f64) -> Result<Self> {
+        let plate = FlatPlate::new(plate.a0, plate.area_to_mass, plate.gas)?;
+        let s = check::finite_vec("sun_tnh", &conditions.sun_tnh)?;
+        if (s.norm() - 1.0).abs() > UNIT_TOLERANCE {
+            return Err(SailError::invalid(
+                "sun_tnh",
+                "a unit vector (|s| = 1 to 1e-9)",
+                [s.x, s.y, s.z],
+            ));
+        }
+        let density = check::density("density", conditions.density)?;
+        let speed = check::speed("speed", conditions.speed)?;
+        let q = 0.5 * density * speed * speed * plate.area_to_mass;
+        let g = plate.gas;
+        let scale = plate.a0 + 2.0 * q * (g.sigma_t + g.eps1() + g.eps2());
+        let sg = if sign < 0.0 { -1.0 } else { 1.0 };
+        Ok(AttitudeProblem {
+            plate,
+            conditions: Conditions {
+                sun_tnh: s / s.norm(),
+                density,
+                speed,
+            },
+            q,
+            scale,
+            objective: Vec3::new(0.0, 0.0, sg),
+            objective_norm: 1.0,
+            inequalities: vec![(Vec3::x(), 0.0)],
+        })
+    }
+
     /// The paper's law (§III): maximize di/dt on a circular orbit of radius `radius_m` at
     /// cos θ = `cos_theta` (μ = [`crate::leo::MU_EARTH`]), with the constraint set `constraint`
     /// ([`RateBound::set_from_name`]).
