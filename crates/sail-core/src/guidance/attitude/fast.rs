@@ -208,17 +208,25 @@ fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
     let Some(bd) = Boundary::of(m, sg) else {
         return (None, 0);
     };
-    let x = |i: usize| -1.0 + i as f64 / SCAN as f64;
+    let x = |i: usize| -1.0 + i as f64 * (1.0 / SCAN as f64);
+    // the scan: D and the value's numerator (the value times |s⊥|² > 0, which orders the
+    // samples alike) at every sample first, in a loop without branches, then their maxima
+    let (a, b) = (-sg * bd.sun.z, bd.sun.y.abs());
+    let mut disc = [0.0; SCAN];
+    let mut num = [0.0; SCAN];
+    for i in 1..SCAN {
+        let (d, dd) = bd.d_and_disc(x(i));
+        disc[i] = dd;
+        num[i] = a * d + b * dd.max(0.0).sqrt();
+    }
     let mut best = (f64::NEG_INFINITY, 0);
     let mut widest = (f64::NEG_INFINITY, 0);
     for i in 1..SCAN {
-        let (d, disc) = bd.d_and_disc(x(i));
-        if disc > widest.0 {
-            widest = (disc, i);
+        if disc[i] > widest.0 {
+            widest = (disc[i], i);
         }
-        let v = bd.value_from(d, disc);
-        if v > best.0 {
-            best = (v, i);
+        if disc[i] >= 0.0 && num[i] > best.0 {
+            best = (num[i], i);
         }
     }
     let mut evals = SCAN;
