@@ -254,27 +254,37 @@ pub(crate) fn multistart(
 pub(crate) fn screened_lattice(p: &AttitudeProblem, out: &mut Vec<Vec3>) {
     let model = Model::of(p);
     let s = p.conditions.sun_tnh;
-    let mut scored: Vec<(f64, Vec3)> = lattice_points()
-        .iter()
-        .map(|&n| {
-            let n = sun_side(n, &s);
-            let a = model.accel(&n);
-            let viol = p
-                .inequalities
-                .iter()
-                .fold(0.0_f64, |v, (row, b)| v.max(b - row.dot(&a)));
-            (p.objective.dot(&a) - 10.0 * viol, n)
-        })
-        .collect();
-    scored.sort_by(|a, b| b.0.total_cmp(&a.0));
-    for side in [1.0, -1.0] {
-        out.extend(
-            scored
-                .iter()
-                .filter(|(_, n)| side * n.x > 0.0)
-                .take(SCREENED_STARTS)
-                .map(|(_, n)| *n),
-        );
+    // the SCREENED_STARTS best of each side, best first, ties in lattice order (as a stable
+    // sort of all the scores would give them), kept in one pass
+    let mut best: [Vec<(f64, Vec3)>; 2] = [
+        Vec::with_capacity(SCREENED_STARTS + 1),
+        Vec::with_capacity(SCREENED_STARTS + 1),
+    ];
+    for &n in lattice_points() {
+        let n = sun_side(n, &s);
+        let side = if n.x > 0.0 {
+            0
+        } else if n.x < 0.0 {
+            1
+        } else {
+            continue;
+        };
+        let a = model.accel(&n);
+        let viol = p
+            .inequalities
+            .iter()
+            .fold(0.0_f64, |v, (row, b)| v.max(b - row.dot(&a)));
+        let score = p.objective.dot(&a) - 10.0 * viol;
+        let kept = &mut best[side];
+        // after every kept score not below this one (total order, NaN last as in the sort)
+        let at = kept.partition_point(|(k, _)| k.total_cmp(&score).is_ge());
+        if at < SCREENED_STARTS {
+            kept.insert(at, (score, n));
+            kept.truncate(SCREENED_STARTS);
+        }
+    }
+    for kept in &best {
+        out.extend(kept.iter().map(|(_, n)| *n));
     }
 }
 
@@ -588,4 +598,63 @@ pub(crate) fn kkt_estimate(p: &AttitudeProblem, n: &Vec3, branch: Branch) -> f64
         .map(|(_, l)| -l)
         .sum();
     res + neg + viol
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::problem::Conditions;
+    use super::*;
+    use crate::leo::{FlatPlate, FreeMolecular};
+
+    /// The screened starts as a stable sort of every score gives them.
+    fn screened_by_sorting(p: &AttitudeProblem) -> Vec<Vec3> {
+        let model = Model::of(p);
+        let s = p.conditions.sun_tnh;
+        let mut scored: Vec<(f64, Vec3)> = lattice_points()
+            .iter()
+            .map(|&n| {
+                let n = sun_side(n, &s);
+                let a = model.accel(&n);
+                let viol = p
+                    .inequalities
+                    .iter()
+                    .fold(0.0_f64, |v, (row, b)| v.max(b - row.dot(&a)));
+                (p.objective.dot(&a) - 10.0 * viol, n)
+            })
+            .collect();
+        scored.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let mut out = Vec::new();
+        for side in [1.0, -1.0] {
+            out.extend(
+                scored
+                    .iter()
+                    .filter(|(_, n)| side * n.x > 0.0)
+                    .take(SCREENED_STARTS)
+                    .map(|(_, n)| *n),
+            );
+        }
+        out
+    }
+
+    #[test]
+    fn the_screened_starts_are_those_of_a_sort() {
+        let plate = FlatPlate::new(2e-4, 25.8, FreeMolecular::default()).unwrap();
+        for k in 0..60 {
+            let x = k as f64;
+            let sun =
+                Vec3::new((1.3 * x).sin(), (0.7 * x).cos(), (0.4 * x + 0.3).sin()).normalize();
+            let cond = Conditions {
+                sun_tnh: sun,
+                density: 1e-14 * (1.0 + (k % 7) as f64 * 100.0),
+                speed: 7.5e3,
+            };
+            let constraint = ["sma_nondecreasing", "perigee_nondecreasing", "none"][k % 3];
+            let ct = if k % 2 == 0 { 0.6 } else { -0.4 };
+            let p = AttitudeProblem::inclination(&plate, &cond, 7.07e6, ct, constraint).unwrap();
+            let mut got = Vec::new();
+            screened_lattice(&p, &mut got);
+            assert_eq!(got, screened_by_sorting(&p), "case {k}");
+            assert_eq!(got.len(), 2 * SCREENED_STARTS);
+        }
+    }
 }
