@@ -58,6 +58,7 @@ mod model;
 mod newton;
 pub mod problem;
 mod qp;
+mod screening;
 mod seam;
 pub mod solve;
 pub mod sqp;

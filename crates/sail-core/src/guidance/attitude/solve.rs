@@ -4,6 +4,7 @@
 use super::model::Model;
 use super::newton::{newton_polish, newton_polish_within};
 use super::problem::AttitudeProblem;
+use super::screening::row_values;
 use super::seam::solve_seam;
 use super::sqp::{solve_branch, Branch, Local, Workspace};
 use crate::error::Result;
@@ -254,13 +255,23 @@ pub(crate) fn multistart(
 pub(crate) fn screened_lattice(p: &AttitudeProblem, out: &mut Vec<Vec3>) {
     let model = Model::of(p);
     let s = p.conditions.sun_tnh;
+    let mut score = [0.0; LATTICE_POINTS];
+    row_values(&model, &p.objective, &mut score);
+    let mut viol = [0.0_f64; LATTICE_POINTS];
+    let mut row = [0.0; LATTICE_POINTS];
+    for (r, b) in &p.inequalities {
+        row_values(&model, r, &mut row);
+        for (v, x) in viol.iter_mut().zip(&row) {
+            *v = v.max(b - x);
+        }
+    }
     // the SCREENED_STARTS best of each side, best first, ties in lattice order (as a stable
     // sort of all the scores would give them), kept in one pass
     let mut best: [Vec<(f64, Vec3)>; 2] = [
         Vec::with_capacity(SCREENED_STARTS + 1),
         Vec::with_capacity(SCREENED_STARTS + 1),
     ];
-    for &n in lattice_points() {
+    for (i, &n) in lattice_points().iter().enumerate() {
         let n = sun_side(n, &s);
         let side = if n.x > 0.0 {
             0
@@ -269,12 +280,7 @@ pub(crate) fn screened_lattice(p: &AttitudeProblem, out: &mut Vec<Vec3>) {
         } else {
             continue;
         };
-        let a = model.accel(&n);
-        let viol = p
-            .inequalities
-            .iter()
-            .fold(0.0_f64, |v, (row, b)| v.max(b - row.dot(&a)));
-        let score = p.objective.dot(&a) - 10.0 * viol;
+        let score = score[i] - 10.0 * viol[i];
         let kept = &mut best[side];
         // after every kept score not below this one (total order, NaN last as in the sort)
         let at = kept.partition_point(|(k, _)| k.total_cmp(&score).is_ge());
@@ -512,7 +518,16 @@ fn beaten(p: &AttitudeProblem, n: &Vec3) -> Result<bool> {
     };
     let mut seeds = Vec::with_capacity(8);
     analytic_seeds(p, &mut seeds)?;
-    Ok(seeds.iter().chain(lattice_points()).any(beats))
+    if seeds.iter().any(beats) {
+        return Ok(true);
+    }
+    // the lattice: the objective at every point at once, the constraints where it is above
+    let mut obj = [0.0; LATTICE_POINTS];
+    row_values(&model, &p.objective, &mut obj);
+    Ok(lattice_points()
+        .iter()
+        .zip(&obj)
+        .any(|(m, &v)| v > v0 + 1e-12 && beats(m)))
 }
 
 fn conclude(

@@ -1,0 +1,74 @@
+//! The lattice screening of the flat plate's solver: the value of one rate row at every point
+//! of the [`LATTICE_POINTS`] lattice at once, from the lattice held as columns, in a loop
+//! without branches (vectorizable).
+//!
+//! The model's acceleration is even in the normal: a(−N̂) = a(N̂) (the SRP term
+//! −k0 u|u| N̂ and the drag terms |c| t̂ and c N̂ are each even), so a point and its sun-facing
+//! side have the same values: the screening needs no flip.
+
+use super::model::Model;
+use super::solve::{lattice, LATTICE_POINTS};
+use crate::Vec3;
+use std::sync::OnceLock;
+
+/// The lattice as columns x, y, z.
+pub(crate) struct Columns {
+    pub x: [f64; LATTICE_POINTS],
+    pub y: [f64; LATTICE_POINTS],
+    pub z: [f64; LATTICE_POINTS],
+}
+
+/// The lattice of [`lattice`] as columns, computed once.
+pub(crate) fn columns() -> &'static Columns {
+    static COLUMNS: OnceLock<Columns> = OnceLock::new();
+    COLUMNS.get_or_init(|| {
+        let mut c = Columns {
+            x: [0.0; LATTICE_POINTS],
+            y: [0.0; LATTICE_POINTS],
+            z: [0.0; LATTICE_POINTS],
+        };
+        for (i, n) in lattice(LATTICE_POINTS).enumerate() {
+            (c.x[i], c.y[i], c.z[i]) = (n.x, n.y, n.z);
+        }
+        c
+    })
+}
+
+/// r·a(N̂ᵢ)/scale for every lattice point N̂ᵢ, into `out`: as `r.dot(&model.accel(&n))`
+/// computes it, the terms grouped by r·N̂.
+pub(crate) fn row_values(model: &Model, r: &Vec3, out: &mut [f64; LATTICE_POINTS]) {
+    let l = columns();
+    let (s, k0, kq) = (model.sun, model.k0, model.kq);
+    let (st, e1, e2) = (model.sigma_t, model.e1, model.e2);
+    for (((o, &x), &y), &z) in out.iter_mut().zip(&l.x).zip(&l.y).zip(&l.z) {
+        let u = s.x * x + s.y * y + s.z * z;
+        let rn = r.x * x + r.y * y + r.z * z;
+        let ac = x.abs();
+        *o = -k0 * u * u.abs() * rn - kq * (st * ac * r.x + (e1 + e2 * ac) * x * rn);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn row_values_are_the_rows_of_the_acceleration_and_even_in_the_normal() {
+        let m = Model {
+            k0: 0.6,
+            kq: 0.3,
+            sigma_t: 0.8,
+            e1: 0.04,
+            e2: 0.4,
+            sun: Vec3::new(0.3, -0.5, 0.8).normalize(),
+        };
+        let r = Vec3::new(0.2, -0.7, 0.5);
+        let mut out = [0.0; LATTICE_POINTS];
+        row_values(&m, &r, &mut out);
+        for (i, n) in lattice(LATTICE_POINTS).enumerate() {
+            let direct = r.dot(&m.accel(&n));
+            assert!((out[i] - direct).abs() <= 1e-15, "point {i}");
+            assert!((r.dot(&m.accel(&-n)) - direct).abs() <= 1e-15, "point {i}");
+        }
+    }
+}
