@@ -112,16 +112,7 @@ impl ConstrainedAttitude {
         let mu = check::mu(ctx.mu_m3_s2)?;
         let el = Keplerian::from_state(&OrbitState::new(ctx.r_m, ctx.v_m_s), mu)?;
         let rows = GaussRows::from_elements(&el, mu)?;
-        let lit = check::in_range("sunlit_fraction", ctx.sunlit_fraction, 0.0, 1.0)?;
-        let plate = FlatPlate {
-            a0: self.plate.a0 * lit,
-            ..self.plate
-        };
-        let cond = Conditions {
-            sun_tnh: ctx.sun_tnh,
-            density: ctx.density_kg_m3,
-            speed: ctx.relative_speed_m_s,
-        };
+        let (plate, cond) = self.plate_and_conditions(ctx)?;
         AttitudeProblem::new(&plate, &cond, &rows, &self.objective, &self.bounds)
     }
 
@@ -146,6 +137,16 @@ impl ConstrainedAttitude {
     /// [`crate::SailError::InvalidArgument`] naming `sunlit_fraction` (outside [0, 1]),
     /// `sun_tnh`, `density` or `speed`.
     fn paper_problem_signed(&self, ctx: &LeoContext, sign: f64) -> Result<AttitudeProblem> {
+        let (plate, cond) = self.plate_and_conditions(ctx)?;
+        AttitudeProblem::paper_law_signed(&plate, &cond, sign)
+    }
+
+    /// The plate with its SRP scaled by the visible fraction of the Sun, and the Sun and
+    /// flow of `ctx`.
+    ///
+    /// # Errors
+    /// [`crate::SailError::InvalidArgument`] naming `sunlit_fraction` (outside [0, 1]).
+    fn plate_and_conditions(&self, ctx: &LeoContext) -> Result<(FlatPlate, Conditions)> {
         let lit = check::in_range("sunlit_fraction", ctx.sunlit_fraction, 0.0, 1.0)?;
         let plate = FlatPlate {
             a0: self.plate.a0 * lit,
@@ -156,7 +157,7 @@ impl ConstrainedAttitude {
             density: ctx.density_kg_m3,
             speed: ctx.relative_speed_m_s,
         };
-        AttitudeProblem::paper_law_signed(&plate, &cond, sign)
+        Ok((plate, cond))
     }
 
     /// The solution at `ctx` (and remembers its normal for the next warm start).

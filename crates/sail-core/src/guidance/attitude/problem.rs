@@ -288,6 +288,15 @@ impl AttitudeProblem {
         objective: &Objective,
         bounds: &[RateBound],
     ) -> Result<Self> {
+        let mut p = AttitudeProblem::validated(plate, conditions)?;
+        (p.objective, p.objective_norm, p.inequalities) =
+            normalised_rows(rows, objective, bounds, p.scale)?;
+        Ok(p)
+    }
+
+    /// The plate and the conditions checked, with q and the scale; no objective and no rows
+    /// yet (the constructors fill them).
+    fn validated(plate: &FlatPlate, conditions: &Conditions) -> Result<Self> {
         let plate = FlatPlate::new(plate.a0, plate.area_to_mass, plate.gas)?;
         let s = check::finite_vec("sun_tnh", &conditions.sun_tnh)?;
         if (s.norm() - 1.0).abs() > UNIT_TOLERANCE {
@@ -302,8 +311,6 @@ impl AttitudeProblem {
         let q = 0.5 * density * speed * speed * plate.area_to_mass;
         let g = plate.gas;
         let scale = plate.a0 + 2.0 * q * (g.sigma_t + g.eps1() + g.eps2());
-        let (objective, objective_norm, inequalities) =
-            normalised_rows(rows, objective, bounds, scale)?;
         Ok(AttitudeProblem {
             plate,
             conditions: Conditions {
@@ -313,9 +320,9 @@ impl AttitudeProblem {
             },
             q,
             scale,
-            objective,
-            objective_norm,
-            inequalities,
+            objective: Vec3::zeros(),
+            objective_norm: 0.0,
+            inequalities: Vec::new(),
         })
     }
 
@@ -327,34 +334,11 @@ impl AttitudeProblem {
     /// # Errors
     /// As [`AttitudeProblem::new`] for the plate and the conditions.
     pub fn paper_law_signed(plate: &FlatPlate, conditions: &Conditions, sign: f64) -> Result<Self> {
-        let plate = FlatPlate::new(plate.a0, plate.area_to_mass, plate.gas)?;
-        let s = check::finite_vec("sun_tnh", &conditions.sun_tnh)?;
-        if (s.norm() - 1.0).abs() > UNIT_TOLERANCE {
-            return Err(SailError::invalid(
-                "sun_tnh",
-                "a unit vector (|s| = 1 to 1e-9)",
-                [s.x, s.y, s.z],
-            ));
-        }
-        let density = check::density("density", conditions.density)?;
-        let speed = check::speed("speed", conditions.speed)?;
-        let q = 0.5 * density * speed * speed * plate.area_to_mass;
-        let g = plate.gas;
-        let scale = plate.a0 + 2.0 * q * (g.sigma_t + g.eps1() + g.eps2());
-        let sg = if sign < 0.0 { -1.0 } else { 1.0 };
-        Ok(AttitudeProblem {
-            plate,
-            conditions: Conditions {
-                sun_tnh: s / s.norm(),
-                density,
-                speed,
-            },
-            q,
-            scale,
-            objective: Vec3::new(0.0, 0.0, sg),
-            objective_norm: 1.0,
-            inequalities: vec![(Vec3::x(), 0.0)],
-        })
+        let mut p = AttitudeProblem::validated(plate, conditions)?;
+        p.objective = Vec3::new(0.0, 0.0, if sign < 0.0 { -1.0 } else { 1.0 });
+        p.objective_norm = 1.0;
+        p.inequalities = vec![(Vec3::x(), 0.0)];
+        Ok(p)
     }
 
     /// The paper's law (§III): maximize di/dt on a circular orbit of radius `radius_m` at
