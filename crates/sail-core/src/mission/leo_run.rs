@@ -129,16 +129,33 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
         located.extend(switch_events(&model, m, coords));
     }
     // A switching function that stays at zero (cos θ on an exactly equatorial orbit, a
-    // circular orbit on a table row) would be located again and again a hair apart: after
-    // CHATTER_LIMIT switches each within CHATTER_FRACTION of an orbit of the one before, the
-    // rest of the progress segment steps through the switches (as `Switches::Ignore` does).
-    const CHATTER_LIMIT: usize = 3;
-    const CHATTER_FRACTION: f64 = 1e-3;
-    let stepped = vec![impact(coords)];
-    let stepped_cartesian = vec![impact(Coords::Cartesian)];
-    let mut chatter = 0usize;
-    let mut last_switch_t = f64::NEG_INFINITY;
-    let mut calm_until = f64::NEG_INFINITY;
+    // circular orbit on a table row) or keeps changing sign a hair apart (the seam's, where
+    // it jumps at its zero) would be located again and again: after CHATTER_LIMIT switches
+    // each within CHATTER_FRACTION of an orbit of the one before, that function is stepped
+    // through (as `Switches::Ignore` does, the law not held) for one initial period, the
+    // others still located ([`ChatterGuard`]; before, every switch was stepped through for
+    // the rest of the progress segment, a day).
+    // The events of a calm segment: those of `located` not muted, and their indices there.
+    let calm_events = |muted: &[bool]| {
+        let (mut ev, mut evc, mut at) = (
+            vec![impact(coords)],
+            vec![impact(Coords::Cartesian)],
+            vec![0],
+        );
+        let both = switch_events(&model, m, coords)
+            .into_iter()
+            .zip(switch_events(&model, m, Coords::Cartesian));
+        for (j, (e, ec)) in both.enumerate() {
+            if !muted.get(j + 1).copied().unwrap_or(false) {
+                ev.push(e);
+                evc.push(ec);
+                at.push(j + 1);
+            }
+        }
+        (ev, evc, at)
+    };
+    let mut guard = ChatterGuard::new(located.len(), period);
+    let (mut stepped, mut stepped_cartesian, mut stepped_at) = calm_events(guard.muted());
 
     let (mut t, mut y) = (0.0, s0.to_array());
     let mut samples = Vec::with_capacity(times.len());
@@ -151,14 +168,21 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
             // with the switches located, the segment holds the law's branches and the table's
             // row of its start: the right-hand side stays smooth up to (and past) the first
             // switch, which ends the segment, so no trial step straddles a jump
-            AttitudeMode::Recomputed if locate && t >= calm_until => {
+            AttitudeMode::Recomputed if locate && !guard.is_calm(t) => {
                 let held = model.held_at(t, &OrbitState::from_slice(&y)?)?;
                 (
                     Arc::new(model.holding(held)),
                     (t + m.progress_step_s).min(m.duration_s),
                 )
             }
-            AttitudeMode::Recomputed => (model.clone(), (t + m.progress_step_s).min(m.duration_s)),
+            AttitudeMode::Recomputed => (
+                model.clone(),
+                (t + m.progress_step_s).min(m.duration_s).min(if locate {
+                    guard.until
+                } else {
+                    f64::INFINITY
+                }),
+            ),
             AttitudeMode::Held { interval_s } => {
                 let n = model.evaluate(t, &OrbitState::from_slice(&y)?)?.normal_tnh;
                 let held = m.force_model(Arc::new(FixedNormal::new(n)?))?;
@@ -184,7 +208,8 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
             keep_steps: true,
             keep_dense: false,
         };
-        let (events, cartesian) = if t < calm_until {
+        let seg_calm = guard.is_calm(t);
+        let (events, cartesian) = if seg_calm {
             (&stepped, &stepped_cartesian)
         } else {
             (&located, &located_cartesian)
@@ -235,16 +260,7 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
             Hit::End => {}
             Hit::Switch(k, crossing) => {
                 counters.switches += 1;
-                chatter = if t - last_switch_t < CHATTER_FRACTION * period {
-                    chatter + 1
-                } else {
-                    0
-                };
-                last_switch_t = t;
-                if chatter >= CHATTER_LIMIT {
-                    calm_until = (t + m.progress_step_s).min(m.duration_s);
-                    chatter = 0;
-                }
+                let at = t;
                 (t, y) = nudge(
                     &dynamics,
                     [&cartesian[k], &events[k]],
@@ -253,6 +269,11 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
                     t,
                     &y,
                 )?;
+                // the chattering function (its index in `located`) muted for a period
+                let in_located = if seg_calm { stepped_at[k] } else { k };
+                if guard.record(at, in_located, seg_calm, m.duration_s) {
+                    (stepped, stepped_cartesian, stepped_at) = calm_events(guard.muted());
+                }
                 while next < times.len() && times[next] <= t {
                     samples.push(sample(&seg_model, m, times[next], &y)?);
                     next += 1;
@@ -289,6 +310,73 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
         samples,
         final_state,
     })
+}
+
+/// Switches located one after another within this fraction of an initial period count as
+/// chatter.
+const CHATTER_FRACTION: f64 = 1e-3;
+
+/// Chattering switches (beyond the first) that mute their function.
+const CHATTER_LIMIT: usize = 3;
+
+/// The guard of [`run_full`] against a switching function located again and again a hair
+/// apart: after [`CHATTER_LIMIT`] switches, each within [`CHATTER_FRACTION`] of a period of
+/// the one before, the last one's function is muted (stepped through) for one period.
+#[derive(Debug, Clone)]
+struct ChatterGuard {
+    count: usize,
+    last_t: f64,
+    /// The end of the calm (muted) interval, s.
+    until: f64,
+    muted: Vec<bool>,
+    window_s: f64,
+    calm_s: f64,
+}
+
+impl ChatterGuard {
+    /// The guard of `events` located events for an orbit of `period_s`.
+    fn new(events: usize, period_s: f64) -> Self {
+        ChatterGuard {
+            count: 0,
+            last_t: f64::NEG_INFINITY,
+            until: f64::NEG_INFINITY,
+            muted: vec![false; events],
+            window_s: CHATTER_FRACTION * period_s,
+            calm_s: period_s,
+        }
+    }
+
+    /// Whether a segment starting at `t` is calm (some function muted).
+    fn is_calm(&self, t: f64) -> bool {
+        t < self.until
+    }
+
+    /// Which located events are muted in a calm segment.
+    fn muted(&self) -> &[bool] {
+        &self.muted
+    }
+
+    /// Records a switch of located event `index` at `t` in a segment that was calm or not;
+    /// `true` when it mutes `index` from `t` for a period (to `end_s` at most), with the
+    /// functions muted before if the segment was calm, alone otherwise.
+    fn record(&mut self, t: f64, index: usize, was_calm: bool, end_s: f64) -> bool {
+        self.count = if t - self.last_t < self.window_s {
+            self.count + 1
+        } else {
+            0
+        };
+        self.last_t = t;
+        if self.count < CHATTER_LIMIT || index >= self.muted.len() {
+            return false;
+        }
+        if !was_calm {
+            self.muted.iter_mut().for_each(|x| *x = false);
+        }
+        self.muted[index] = true;
+        self.until = (t + self.calm_s).min(end_s);
+        self.count = 0;
+        true
+    }
 }
 
 /// The terminal events of the law's switching functions and, for the exponential table, of
@@ -461,4 +549,45 @@ fn sample(model: &FlatPlateLeo, m: &LeoMission, t: f64, y: &[f64]) -> Result<Leo
             region,
         }),
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_chattering_function_alone_is_muted_for_one_period() {
+        let period = 6000.0;
+        let mut g = ChatterGuard::new(4, period);
+        // event 2 located at 0, 1, 2, 3 s (each within 6 s of the one before): muted at the
+        // fourth, alone, for one period
+        for (i, t) in [0.0, 1.0, 2.0].into_iter().enumerate() {
+            assert!(!g.record(t, 2, false, 1e9), "switch {i}");
+        }
+        assert!(g.record(3.0, 2, false, 1e9));
+        assert_eq!(g.muted(), &[false, false, true, false]);
+        assert!(g.is_calm(3.0 + period - 1.0));
+        assert!(!g.is_calm(3.0 + period + 1.0));
+        // switches far apart do not mute
+        let mut h = ChatterGuard::new(4, period);
+        for k in 0..10 {
+            assert!(!h.record(100.0 * k as f64, 1, false, 1e9));
+        }
+        // another function chattering inside the calm interval is muted with it; after the
+        // interval a new chatter mutes its function alone
+        for t in [10.0, 11.0, 12.0] {
+            assert!(!g.record(t, 1, true, 1e9));
+        }
+        assert!(g.record(13.0, 1, true, 1e9));
+        assert_eq!(g.muted(), &[false, true, true, false]);
+        let later = 13.0 + 2.0 * period;
+        assert!(!g.is_calm(later));
+        for t in [later, later + 1.0, later + 2.0] {
+            assert!(!g.record(t, 3, false, 1e9));
+        }
+        assert!(g.record(later + 3.0, 3, false, later + 100.0));
+        assert_eq!(g.muted(), &[false, false, false, true]);
+        // the calm interval ends with the run
+        assert!(g.is_calm(later + 99.0) && !g.is_calm(later + 100.0));
+    }
 }
