@@ -129,50 +129,62 @@ fn strings<'py>(py: Python<'py>, names: Vec<&'static str>) -> PyResult<Bound<'py
     py.import("numpy")?.getattr("array")?.call1((list, "U13"))
 }
 
+/// The fields of the rows of a batch as numpy columns, one array a field.
+struct Columns<'a, 'py, T> {
+    py: Python<'py>,
+    rows: &'a [T],
+}
+
+impl<'py, T> Columns<'_, 'py, T> {
+    /// (N, 3) floats.
+    fn vec3(&self, f: impl Fn(&T) -> sail_core::Vec3) -> PyResult<Bound<'py, PyAny>> {
+        let data = self.rows.iter().flat_map(|s| {
+            let v = f(s);
+            [v.x, v.y, v.z]
+        });
+        array_out(self.py, &[self.rows.len(), 3], data.collect())
+    }
+
+    /// (N,) floats.
+    fn float(&self, f: impl Fn(&T) -> f64) -> Bound<'py, PyAny> {
+        let v: Vec<f64> = self.rows.iter().map(f).collect();
+        v.into_pyarray(self.py).into_any()
+    }
+
+    /// (N,) bools.
+    fn flag(&self, f: impl Fn(&T) -> bool) -> Bound<'py, PyAny> {
+        let v: Vec<bool> = self.rows.iter().map(f).collect();
+        v.into_pyarray(self.py).into_any()
+    }
+
+    /// (N,) ints.
+    fn count(&self, f: impl Fn(&T) -> usize) -> Bound<'py, PyAny> {
+        let v: Vec<i64> = self.rows.iter().map(|s| f(s) as i64).collect();
+        v.into_pyarray(self.py).into_any()
+    }
+
+    /// (N,) str.
+    fn name(&self, f: impl Fn(&T) -> &'static str) -> PyResult<Bound<'py, PyAny>> {
+        strings(self.py, self.rows.iter().map(f).collect())
+    }
+}
+
 /// The record `AttitudeBatchResult` (`solarsail._results`) of the rows `sols`.
 fn batch_result<'py>(
     py: Python<'py>,
     sols: &[att::AttitudeSolution],
 ) -> PyResult<Bound<'py, PyAny>> {
-    let n = sols.len();
-    let vecs = |f: fn(&att::AttitudeSolution) -> sail_core::Vec3| {
-        let data = sols.iter().flat_map(|s| {
-            let v = f(s);
-            [v.x, v.y, v.z]
-        });
-        array_out(py, &[n, 3], data.collect())
-    };
-    let nums = |f: fn(&att::AttitudeSolution) -> f64| {
-        sols.iter().map(f).collect::<Vec<f64>>().into_pyarray(py)
-    };
+    let c = Columns { py, rows: sols };
     let d = PyDict::new(py);
-    d.set_item("normal_tnh", vecs(|s| s.normal_tnh)?)?;
-    d.set_item("a_tnh", vecs(|s| s.a_tnh)?)?;
-    d.set_item("objective", nums(|s| s.objective))?;
-    d.set_item(
-        "status",
-        strings(py, sols.iter().map(|s| status_name(s.status)).collect())?,
-    )?;
-    d.set_item(
-        "fallback",
-        sols.iter()
-            .map(|s| s.fallback)
-            .collect::<Vec<bool>>()
-            .into_pyarray(py),
-    )?;
-    d.set_item(
-        "branch",
-        strings(py, sols.iter().map(|s| branch_name(s.branch)).collect())?,
-    )?;
-    d.set_item(
-        "iterations",
-        sols.iter()
-            .map(|s| s.iterations as i64)
-            .collect::<Vec<i64>>()
-            .into_pyarray(py),
-    )?;
-    d.set_item("kkt_residual", nums(|s| s.kkt_residual))?;
-    d.set_item("max_violation", nums(|s| s.max_violation))?;
+    d.set_item("normal_tnh", c.vec3(|s| s.normal_tnh)?)?;
+    d.set_item("a_tnh", c.vec3(|s| s.a_tnh)?)?;
+    d.set_item("objective", c.float(|s| s.objective))?;
+    d.set_item("status", c.name(|s| status_name(s.status))?)?;
+    d.set_item("fallback", c.flag(|s| s.fallback))?;
+    d.set_item("branch", c.name(|s| branch_name(s.branch))?)?;
+    d.set_item("iterations", c.count(|s| s.iterations))?;
+    d.set_item("kkt_residual", c.float(|s| s.kkt_residual))?;
+    d.set_item("max_violation", c.float(|s| s.max_violation))?;
     crate::results::record(py, "AttitudeBatchResult", &d)
 }
 
@@ -342,50 +354,22 @@ fn tensor_batch_result<'py>(
     py: Python<'py>,
     sols: &[att::TensorAttitudeSolution],
 ) -> PyResult<Bound<'py, PyAny>> {
-    let n = sols.len();
-    let vecs = |f: fn(&att::TensorAttitudeSolution) -> sail_core::Vec3| {
-        let data = sols.iter().flat_map(|s| {
-            let v = f(s);
-            [v.x, v.y, v.z]
-        });
-        array_out(py, &[n, 3], data.collect())
-    };
-    let nums = |f: fn(&att::TensorAttitudeSolution) -> f64| {
-        sols.iter().map(f).collect::<Vec<f64>>().into_pyarray(py)
-    };
+    let c = Columns { py, rows: sols };
     let rotations = sols
         .iter()
         .flat_map(|s| (0..9).map(move |k| s.rotation[(k / 3, k % 3)]))
         .collect();
     let d = PyDict::new(py);
-    d.set_item("rotation", array_out(py, &[n, 3, 3], rotations)?)?;
-    d.set_item("axis_tnh", vecs(|s| s.axis_tnh)?)?;
-    d.set_item("a_tnh", vecs(|s| s.a_tnh)?)?;
-    d.set_item("objective", nums(|s| s.objective))?;
-    d.set_item(
-        "status",
-        strings(py, sols.iter().map(|s| status_name(s.status)).collect())?,
-    )?;
-    d.set_item(
-        "fallback",
-        sols.iter()
-            .map(|s| s.fallback)
-            .collect::<Vec<bool>>()
-            .into_pyarray(py),
-    )?;
-    d.set_item(
-        "regime",
-        strings(py, sols.iter().map(|s| regime_name(s.regime)).collect())?,
-    )?;
-    d.set_item(
-        "iterations",
-        sols.iter()
-            .map(|s| s.iterations as i64)
-            .collect::<Vec<i64>>()
-            .into_pyarray(py),
-    )?;
-    d.set_item("kkt_residual", nums(|s| s.kkt_residual))?;
-    d.set_item("max_violation", nums(|s| s.max_violation))?;
+    d.set_item("rotation", array_out(py, &[sols.len(), 3, 3], rotations)?)?;
+    d.set_item("axis_tnh", c.vec3(|s| s.axis_tnh)?)?;
+    d.set_item("a_tnh", c.vec3(|s| s.a_tnh)?)?;
+    d.set_item("objective", c.float(|s| s.objective))?;
+    d.set_item("status", c.name(|s| status_name(s.status))?)?;
+    d.set_item("fallback", c.flag(|s| s.fallback))?;
+    d.set_item("regime", c.name(|s| regime_name(s.regime))?)?;
+    d.set_item("iterations", c.count(|s| s.iterations))?;
+    d.set_item("kkt_residual", c.float(|s| s.kkt_residual))?;
+    d.set_item("max_violation", c.float(|s| s.max_violation))?;
     crate::results::record(py, "TensorAttitudeBatchResult", &d)
 }
 
