@@ -768,6 +768,7 @@ enum StopState {
     Completed,
     StepBudget,
     Event(usize),
+    Observer,
 }
 
 /// A heliocentric run with its time series as columns (one entry per sample in each).
@@ -809,6 +810,7 @@ impl From<&HeliocentricRecord> for HeliocentricRecordState {
                 stop: match m.stop {
                     Stop::Completed => StopState::Completed,
                     Stop::StepBudget => StopState::StepBudget,
+                    Stop::Observer => StopState::Observer,
                     Stop::Event(i) => StopState::Event(i),
                 },
                 stats: StatsState {
@@ -876,6 +878,7 @@ impl SummaryState {
             stop: match self.stop {
                 StopState::Completed => Stop::Completed,
                 StopState::StepBudget => Stop::StepBudget,
+                StopState::Observer => Stop::Observer,
                 StopState::Event(i) => Stop::Event(i),
             },
             stats: Stats {

@@ -10,11 +10,46 @@ use common::kepler::{Kepler, MU_EARTH};
 use common::{energy, pos_err, state_of};
 use sail_core::orbit::{Keplerian, OrbitState};
 use sail_core::propagation::{
-    integrate, Dynamics, ForceModel, IntegratorOptions, Output, PointMassGravity, Stop,
+    integrate, integrate_observed, Dynamics, ForceModel, IntegratorOptions, Output,
+    PointMassGravity, Stop,
 };
 use sail_core::{SailError, Vec3};
 
 // ---------------------------------------------------------------- Kepler: invariants, position
+
+#[test]
+fn the_observer_sees_every_step_but_the_last_and_can_stop_the_run() {
+    let k = Kepler::new(MU_EARTH, 1.0e7, 0.3);
+    let y0 = k.state(0.0).to_array();
+    let out = Output {
+        keep_steps: true,
+        ..Output::default()
+    };
+    let t_end = 2.0 * k.period();
+    let (dynamics, options) = (k.dynamics(), k.options(1e-10));
+    let plain = integrate(&dynamics, 0.0, &y0, t_end, &options, &[], &out).unwrap();
+    let mut seen = Vec::new();
+    let mut all = |t: f64, y: &[f64]| {
+        seen.push((t, y.to_vec()));
+        true
+    };
+    let watched =
+        integrate_observed(&dynamics, 0.0, &y0, t_end, &options, &[], &out, &mut all).unwrap();
+    assert_eq!(watched, plain);
+    let ends: Vec<(f64, Vec<f64>)> = plain.steps[1..]
+        .iter()
+        .map(|p| (p.t, p.y.clone()))
+        .collect();
+    assert_eq!(seen.as_slice(), &ends[..ends.len() - 1]);
+    // stopped after the first step past one period
+    let mut until = |t: f64, _: &[f64]| t < k.period();
+    let stopped =
+        integrate_observed(&dynamics, 0.0, &y0, t_end, &options, &[], &out, &mut until).unwrap();
+    assert_eq!(stopped.stop, Stop::Observer);
+    let first_past = ends.iter().find(|(t, _)| *t >= k.period()).unwrap();
+    assert_eq!((stopped.t, stopped.y.clone()), first_past.clone());
+    assert_eq!(stopped.steps, plain.steps[..stopped.steps.len()]);
+}
 
 #[test]
 fn kepler_ten_orbits_conserve_energy_and_momentum_and_match_the_analytic_position() {

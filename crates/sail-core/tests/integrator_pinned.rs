@@ -52,6 +52,7 @@ impl Fingerprint {
             Stop::Completed => u64::MAX,
             Stop::Event(i) => i as u64,
             Stop::StepBudget => u64::MAX - 1,
+            Stop::Observer => u64::MAX - 2,
         });
         f.word(sol.events.len() as u64);
         for h in &sol.events {

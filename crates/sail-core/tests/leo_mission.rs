@@ -205,6 +205,45 @@ fn the_averaged_run_follows_the_full_run() {
 }
 
 #[test]
+fn the_averaged_run_reports_progress_without_restarting_and_can_be_interrupted() {
+    let mut m = paper(700e3, 30.0);
+    m.atmosphere = LeoAtmosphere::None;
+    m.propagation = sail_core::mission::Propagation::Averaged;
+    let run = |m: &LeoMission, stop_after: f64| {
+        let mut seen = Vec::new();
+        let mut cb = |t: f64| {
+            seen.push(t);
+            t < stop_after
+        };
+        let r = m.run(Some(&mut cb)).unwrap();
+        (r, seen)
+    };
+    // the callback's cadence does not change the integration: one run, the same steps
+    let (a, seen_a) = run(&m, f64::INFINITY);
+    m.progress_step_s = 15.0 * DAY;
+    let (b, seen_b) = run(&m, f64::INFINITY);
+    assert_eq!(a.summary.end, LeoEnd::Completed, "{seen_a:?}");
+    assert_eq!(a.final_state, b.final_state);
+    assert_eq!(a.summary.evaluations, b.summary.evaluations);
+    assert!(
+        seen_a.len() > seen_b.len() && seen_b.len() >= 2,
+        "{seen_a:?} {seen_b:?}"
+    );
+    assert!(seen_a.windows(2).all(|w| w[1] > w[0]));
+    assert_eq!(seen_a.last().copied(), Some(30.0 * DAY));
+    // interrupted after 5 days: it ends at the first step past the call that said stop
+    m.progress_step_s = DAY;
+    let (c, seen_c) = run(&m, 5.0 * DAY);
+    assert_eq!(c.summary.end, LeoEnd::Interrupted, "{seen_a:?} {seen_c:?}");
+    let t_end = c.summary.final_t_s;
+    assert!((5.0 * DAY..30.0 * DAY).contains(&t_end), "{t_end}");
+    assert!(
+        matches!(seen_c.as_slice(), [.., before, last] if *before < 5.0 * DAY && *last == t_end)
+    );
+    assert!(c.samples.last().is_some_and(|s| s.t_s <= t_end));
+}
+
+#[test]
 fn the_averaging_quadrature_is_converged_and_cut_at_the_switches() {
     // SRP only: between the cuts the integrand is smooth (with air, the drag's |t̂·N̂| has
     // kinks where the normal passes edge-on, which the rule does not cut)

@@ -139,6 +139,7 @@ impl HeliocentricRun {
             match s.stop {
                 sail_core::propagation::Stop::Completed => "completed",
                 sail_core::propagation::Stop::StepBudget => "step_budget",
+                sail_core::propagation::Stop::Observer => "observer",
                 sail_core::propagation::Stop::Event(_) => "event",
             },
         )?;

@@ -30,15 +30,16 @@ use crate::orbit::gauss::equinoctial_rates;
 use crate::orbit::{Equinoctial, OrbitState, Rth};
 use crate::propagation::events::brent;
 use crate::propagation::{
-    integrate, Crossing, Event, ForceModel, IntegratorOptions, OdeSystem, Output, Stop,
+    integrate_observed, Crossing, Event, ForceModel, IntegratorOptions, OdeSystem, Output, Stop,
 };
 use gauss_quad::legendre::GaussLegendre;
 use std::f64::consts::TAU;
 use std::num::NonZeroUsize;
 
-/// Shortest segment of the averaged run between two calls of the progress callback, s
-/// (a segment boundary bounds the step).
-pub const MIN_AVERAGED_SEGMENT_S: f64 = 10.0 * 86_400.0;
+/// Shortest simulated time between two calls of the averaged run's progress callback, s. The
+/// run is one integration: the callback is called after the first accepted step past each
+/// mark, and does not bound the step.
+pub const MIN_AVERAGED_SEGMENT_S: f64 = 86_400.0;
 
 /// The lowest mean perigee altitude of the averaged run, m: below 100 km a revolution loses
 /// much of its energy to drag near perigee and the averaging over a frozen revolution no longer
@@ -268,8 +269,8 @@ fn mean_elements(y: &[f64]) -> Equinoctial {
 
 /// Runs `mission` in the orbit-averaged mode (whatever its `propagation` field says; its
 /// `attitude` and `switches` are for the full run and are not used), with
-/// [`Quadrature::default`]. `progress` is called every max(`progress_step_s`,
-/// [`MIN_AVERAGED_SEGMENT_S`]) of simulated time.
+/// [`Quadrature::default`]. `progress` is called after the first step past every
+/// max(`progress_step_s`, [`MIN_AVERAGED_SEGMENT_S`]) of simulated time.
 ///
 /// # Errors
 /// As [`LeoMission::validate`] before anything runs; the error of the law or of a force model
@@ -326,47 +327,49 @@ pub fn run_averaged(mission: &LeoMission, mut progress: Option<Progress<'_>>) ->
     .terminal();
     let events = [impact];
     let times = m.sample_times();
-    let segment = m.progress_step_s.max(MIN_AVERAGED_SEGMENT_S);
-    let mut next = times.partition_point(|x| *x < t);
-    samples.truncate(next);
-    let mut attempts_left = m.max_steps;
-    let end = loop {
-        let seg_end = (t + segment).min(m.duration_s);
-        let first = next;
-        while next < times.len() && times[next] <= seg_end {
-            next += 1;
+    let first = times.partition_point(|x| *x < t);
+    samples.truncate(first);
+    options.max_steps = m.max_steps;
+    let output = Output {
+        sample_times: times[first..].to_vec(),
+        keep_steps: false,
+        keep_dense: false,
+    };
+    // one integration over the whole duration: the progress callback is called from the
+    // observer, every `every` of simulated time, so it never restarts the step-size control
+    let every = m.progress_step_s.max(MIN_AVERAGED_SEGMENT_S);
+    let mut report = t + every;
+    let mut observer = |ts: f64, _: &[f64]| {
+        if ts < report {
+            return true;
         }
-        options.max_steps = attempts_left;
-        let output = Output {
-            sample_times: times[first..next].to_vec(),
-            keep_steps: true,
-            keep_dense: false,
-        };
-        let sol = integrate(&system, t, &y, seg_end, &options, &events, &output)?;
-        counters.evaluations += sol.stats.evaluations;
-        counters.steps += sol.stats.accepted;
-        attempts_left = attempts_left.saturating_sub(sol.stats.accepted + sol.stats.rejected);
-        for p in &sol.samples {
-            let el = mean_elements(&p.y).to_keplerian()?;
-            samples.push(LeoSample::of(p.t, &el, m.earth_radius_m, None));
-        }
-        next = first + sol.samples.len();
-        if let [.., a, b] = sol.steps.as_slice() {
-            options.initial_step = Some(b.t - a.t);
-        }
-        t = sol.t;
-        y.copy_from_slice(&sol.y);
-        match sol.stop {
-            Stop::Event(_) => break LeoEnd::Impact,
-            Stop::StepBudget => break LeoEnd::StepBudget,
-            Stop::Completed if t >= m.duration_s => break LeoEnd::Completed,
-            Stop::Completed => {}
-        }
-        if let Some(cb) = progress.as_mut() {
-            if !cb(t) {
-                break LeoEnd::Interrupted;
-            }
-        }
+        report = ts + every;
+        progress.as_mut().is_none_or(|cb| cb(ts))
+    };
+    // (t < duration here: a warm-up as long as the mission returned above)
+    let sol = integrate_observed(
+        &system,
+        t,
+        &y,
+        m.duration_s,
+        &options,
+        &events,
+        &output,
+        &mut observer,
+    )?;
+    counters.evaluations += sol.stats.evaluations;
+    counters.steps += sol.stats.accepted;
+    for p in &sol.samples {
+        let el = mean_elements(&p.y).to_keplerian()?;
+        samples.push(LeoSample::of(p.t, &el, m.earth_radius_m, None));
+    }
+    t = sol.t;
+    y.copy_from_slice(&sol.y);
+    let end = match sol.stop {
+        Stop::Event(_) => LeoEnd::Impact,
+        Stop::StepBudget => LeoEnd::StepBudget,
+        Stop::Observer => LeoEnd::Interrupted,
+        Stop::Completed => LeoEnd::Completed,
     };
     if let Some(cb) = progress.as_mut() {
         if end != LeoEnd::Interrupted {

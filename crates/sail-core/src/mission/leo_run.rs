@@ -245,7 +245,8 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
         t = sol.t;
         y.copy_from_slice(&sol.y);
         let hit = match sol.stop {
-            Stop::Completed => Hit::End,
+            // (integrate has no observer)
+            Stop::Completed | Stop::Observer => Hit::End,
             Stop::StepBudget => Hit::Budget,
             Stop::Event(0) => Hit::Impact,
             Stop::Event(k) => {

@@ -171,6 +171,9 @@ pub enum Stop {
     /// The run used its `max_steps` step attempts before `t_end`: the solution ends at the last
     /// accepted step.
     StepBudget,
+    /// The observer of [`integrate_observed`] asked to stop after an accepted step: the
+    /// solution ends there.
+    Observer,
 }
 
 /// Counters of the run.
@@ -352,6 +355,36 @@ pub fn integrate<S: OdeSystem + ?Sized>(
     events: &[Event],
     output: &Output,
 ) -> Result<Solution> {
+    integrate_observed(
+        system,
+        t0,
+        y0,
+        t_end,
+        options,
+        events,
+        output,
+        &mut |_, _| true,
+    )
+}
+
+/// [`integrate`] with `observer` called after every accepted step but the one that reaches
+/// `t_end` (or an event), with the step's end (t, y); it returning `false` ends the run there
+/// with [`Stop::Observer`]. For progress reports and interruptions that do not split the
+/// integration (a restart resets the step-size control).
+///
+/// # Errors
+/// As [`integrate`].
+#[allow(clippy::too_many_arguments)]
+pub fn integrate_observed<S: OdeSystem + ?Sized>(
+    system: &S,
+    t0: f64,
+    y0: &[f64],
+    t_end: f64,
+    options: &IntegratorOptions,
+    events: &[Event],
+    output: &Output,
+    observer: &mut dyn FnMut(f64, &[f64]) -> bool,
+) -> Result<Solution> {
     check_arguments(system.dim(), t0, y0, t_end, options, &output.sample_times)?;
     let mut run = Run::start(system, t0, y0, t_end, options, events, output)?;
     loop {
@@ -390,6 +423,9 @@ pub fn integrate<S: OdeSystem + ?Sized>(
         run.accept(dense, t_new);
         if last {
             return Ok(run.finish());
+        }
+        if !observer(run.t, &run.y) {
+            return Ok(run.finish_with(Stop::Observer));
         }
         run.next_step_size(fac11);
     }

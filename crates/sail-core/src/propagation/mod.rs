@@ -30,6 +30,6 @@ pub mod integrator;
 pub use dynamics::{Dynamics, ForceModel, PointMassGravity};
 pub use events::{apoapsis, periapsis, radius_crossing, Crossing, Event, EventHit};
 pub use integrator::{
-    integrate, DenseOutput, DenseStep, IntegratorOptions, OdeSystem, Output, Point, Solution,
-    Stats, Stop,
+    integrate, integrate_observed, DenseOutput, DenseStep, IntegratorOptions, OdeSystem, Output,
+    Point, Solution, Stats, Stop,
 };
