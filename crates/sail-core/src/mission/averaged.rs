@@ -46,6 +46,12 @@ pub const MIN_AVERAGED_SEGMENT_S: f64 = 86_400.0;
 /// holds, so the averaged run ends there as an impact (or at the mission's floor if higher).
 pub const AVERAGED_MIN_PERIGEE_ALTITUDE_M: f64 = 100e3;
 
+/// Width of the bracket (rad of E) at which the search of a switching function's zero
+/// stops. A cut misplaced by δ changes the average of a jump J by at most δ·J/2π (1.6e-10 J);
+/// most of the law's switches are jumps of its seam function, on which Brent's method
+/// bisects, 13 bisections fewer than at 1e-13.
+const CUT_TOLERANCE_RAD: f64 = 1e-9;
+
 /// The quadrature over a revolution.
 #[derive(Debug, Clone)]
 pub struct Quadrature {
@@ -226,7 +232,7 @@ fn cuts(model: &FlatPlateLeo, t: f64, orbit: &Frozen, panels: usize) -> Result<V
             let (a, b) = (out[j], out[j + 1]);
             let g1 = g(b)?;
             if (g0 < 0.0 && g1 > 0.0) || (g0 > 0.0 && g1 < 0.0) {
-                out.push(brent(&g, a, b, g0, g1, 1e-13)?);
+                out.push(brent(&g, a, b, g0, g1, CUT_TOLERANCE_RAD)?);
             }
             g0 = g1;
         }
