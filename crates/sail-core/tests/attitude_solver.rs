@@ -747,6 +747,91 @@ fn the_paper_law_switches_where_its_normal_jumps() {
 }
 
 #[test]
+fn the_seam_switch_is_positive_exactly_off_the_seam_on_random_conditions() {
+    use sail_core::guidance::attitude::fast::paper_law_seam_switch;
+    use sail_core::guidance::attitude::SolutionBranch;
+    let mut rng = Rng(47);
+    let mut off_seam = 0;
+    let n = 4000;
+    for k in 0..n {
+        let mut c = random_case(&mut rng, k);
+        c.constraint = "sma_nondecreasing";
+        let p = problem(&c);
+        let g = paper_law_seam_switch(&p).unwrap().unwrap();
+        let sol = solve_paper_law(&p).unwrap().unwrap();
+        let off = sol.branch != SolutionBranch::NoDrag;
+        assert_eq!(g > 0.0, off, "case {k}: {g:e} {:?}", sol.branch);
+        off_seam += usize::from(off);
+    }
+    assert!(off_seam > n / 10, "{off_seam} of {n} off the seam");
+}
+
+#[test]
+fn the_seam_switch_is_continuous_where_the_optimum_leaves_the_seam_continuously() {
+    // The optimum leaves the NDS either with a jump (a point off the seam overtakes it) or
+    // continuously (the back branch's ascent from the NDS into t̂·N̂ < 0 turns positive, or the
+    // NDS reaches the boundary a_t = 0). The switching function changes sign at both; at a
+    // continuous departure it is itself continuous, so that a root finder converges on it
+    // (best-off-seam-minus-NDS alone jumps there, from ~0⁺ to the next local optimum).
+    use sail_core::guidance::attitude::fast::{paper_law_normal, paper_law_seam_switch};
+    let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+    // the Sun turning about ĥ at elevation β while the altitude swings between 550 and
+    // 850 km, as along an eccentric orbit
+    let at = |beta: f64, tau: f64| {
+        let alt = 700e3 + 150e3 * (tau + beta).cos();
+        let radius = R_EARTH_M + alt;
+        let cond = Conditions {
+            sun_tnh: Vec3::new(beta.cos() * tau.cos(), beta.cos() * tau.sin(), beta.sin()),
+            density: ExponentialAtmosphere.density(alt).unwrap(),
+            speed: (MU_EARTH / radius).sqrt(),
+        };
+        let p =
+            AttitudeProblem::inclination(&plate, &cond, radius, 0.7, "sma_nondecreasing").unwrap();
+        (
+            paper_law_seam_switch(&p).unwrap().unwrap(),
+            paper_law_normal(&p).unwrap().unwrap(),
+        )
+    };
+    let (mut smooth, mut jumps) = (0, 0);
+    for beta in [-1.2, -0.6, -0.2, 0.3, 0.8] {
+        let n = 720;
+        let tau = |i: usize| TAU * i as f64 / n as f64;
+        let mut g0 = at(beta, 0.0).0;
+        for i in 1..=n {
+            let g1 = at(beta, tau(i)).0;
+            if (g0 > 0.0) != (g1 > 0.0) {
+                let (mut lo, mut hi) = (tau(i - 1), tau(i));
+                for _ in 0..60 {
+                    let mid = 0.5 * (lo + hi);
+                    if (at(beta, mid).0 > 0.0) == (g0 > 0.0) {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                let (a, b) = (at(beta, lo - 1e-9), at(beta, hi + 1e-9));
+                if (a.1 - b.1).norm() < 1e-6 {
+                    smooth += 1;
+                    assert!(
+                        a.0.abs() < 1e-7 && b.0.abs() < 1e-7,
+                        "beta {beta}, tau {lo}: {} -> {}",
+                        a.0,
+                        b.0
+                    );
+                } else {
+                    jumps += 1;
+                }
+            }
+            g0 = g1;
+        }
+    }
+    assert!(
+        smooth >= 2 && jumps >= 2,
+        "{smooth} continuous, {jumps} jumps"
+    );
+}
+
+#[test]
 fn the_held_branches_continue_the_paper_law_past_its_switches() {
     use sail_core::guidance::attitude::fast::{
         paper_law_normal, paper_law_normal_on, paper_law_seam_switch, paper_law_sign,

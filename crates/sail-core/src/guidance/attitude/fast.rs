@@ -472,10 +472,22 @@ pub fn paper_law_normal(p: &AttitudeProblem) -> Result<Option<Vec3>> {
     }))
 }
 
-/// The switching function of the paper's law between the seam and the back branch: the best
-/// value S·a_h/scale off the seam minus the NDS's (positive where [`solve_paper_law`] leaves
-/// the seam, where its normal jumps from the NDS); −1 where nothing off the seam is feasible
-/// (no air, or no boundary point), `None` when `p` is not the paper's law.
+/// The switching function of the paper's law between the seam and the back branch, positive
+/// where [`solve_paper_law`] leaves the seam: max(v_off − v_NDS, min(λ, u_NDS − u_req(0))),
+/// with v_off − v_NDS the best value S·a_h/scale off the seam minus the NDS's (−1 where there
+/// is none), λ the ascent of S·a_h on the back branch from the NDS into t̂·N̂ < 0, and
+/// u_NDS − u_req(0) how far the NDS lies inside the region where that branch is feasible next
+/// to the seam (k0u² ≥ kqσ_t; `Boundary`).
+///
+/// The optimum leaves the NDS in two ways. With a jump, where a point off the seam overtakes
+/// it (v_off − v_NDS crosses zero). Continuously, where the NDS stops being a local optimum:
+/// λ or u_NDS − u_req(0) crosses zero with the other positive, and the optimum moves off the
+/// seam by a distance linear in the change of the conditions, its value above the NDS's
+/// quadratic in it. There v_off − v_NDS alone jumps (from ~0⁺ to the next local optimum
+/// off the seam, −1 or −0.1…−0.6 of the scale along the paper's orbits), on which a root
+/// finder can only bisect; the second term crosses zero linearly. `None` when `p` is not the
+/// paper's law; v_off − v_NDS alone where the back branch has no feasible point next to the
+/// seam anywhere (no air, or k0 ≤ kqσ_t).
 ///
 /// # Errors
 /// None for a validated problem.
@@ -483,8 +495,17 @@ pub fn paper_law_seam_switch(p: &AttitudeProblem) -> Result<Option<f64>> {
     let Some(sg) = paper_law_sign(p) else {
         return Ok(None);
     };
-    let c = candidates(&Model::of(p), sg)?;
-    Ok(Some(c.back.map_or(-1.0, |(v, _)| v - c.nds.0)))
+    let m = Model::of(p);
+    let c = candidates(&m, sg)?;
+    let off = c.back.map_or(-1.0, |(v, _)| v - c.nds.0);
+    let Some(bd) = Boundary::of(&m, sg) else {
+        return Ok(Some(off));
+    };
+    let nds = c.nds.1;
+    // t̂ is tangent to the sphere at the NDS (t̂·N̂ = 0 there), so −∂/∂c is the ascent off it
+    let ascent = -m.functional(&Vec3::new(0.0, 0.0, sg), 0.0, -1.0, &nds).g.x;
+    let inside = m.sun.dot(&nds) - bd.q[0].sqrt();
+    Ok(Some(off.max(ascent.min(inside))))
 }
 
 #[cfg(test)]
