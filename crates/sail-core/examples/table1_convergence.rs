@@ -7,7 +7,7 @@
 //! (default 700 0.2 365.25).
 
 use sail_core::mission::{
-    paper_law, AttitudeMode, FullCoordinates, LeoMission, LeoRun, Propagation, DAY_S,
+    paper_law, AttitudeMode, FullCoordinates, LeoMission, LeoRun, Propagation, Switches, DAY_S,
 };
 use std::time::Instant;
 
@@ -34,6 +34,7 @@ fn main() {
     let reference = with(&|m| {
         m.coordinates = FullCoordinates::Equinoctial;
         m.rtol = 1e-12;
+        m.switches = Switches::LocateWithRows;
     });
     let (r0, w0) = run(&reference);
     let (di0, da0) = (
@@ -41,7 +42,7 @@ fn main() {
         r0.summary.delta_a_m / 1e3,
     );
     println!(
-        "{h_km} km, {} mm/s², {days} days; reference: equinoctial, rtol 1e-12: \
+        "{h_km} km, {} mm/s², {days} days; reference: equinoctial, rtol 1e-12, rows located: \
          Δi {di0:.5} deg, Δa {da0:.3} km, {:.2} s, {} evaluations",
         a0 * 1e3,
         w0,
@@ -65,6 +66,17 @@ fn main() {
             }),
         ));
     }
+    settings.push((
+        "Cartesian, rtol 1e-10, the table's rows located".to_string(),
+        with(&|m| m.switches = Switches::LocateWithRows),
+    ));
+    settings.push((
+        "equinoctial, rtol 1e-12, the table's rows stepped through".to_string(),
+        with(&|m| {
+            m.coordinates = FullCoordinates::Equinoctial;
+            m.rtol = 1e-12;
+        }),
+    ));
     for hold in [10.0, 60.0] {
         settings.push((
             format!("Cartesian, held {hold} s"),

@@ -55,6 +55,24 @@ fn exponential_rows_and_range() {
 }
 
 #[test]
+fn the_exponential_table_is_continuous_across_its_rows_and_kinked() {
+    // each row's exponential reaches the next row's base density to the table's 4 digits
+    // (1.4e-3 at 25 km, ≤ 1e-4 above): the full run steps through the rows as kinks; the
+    // scale height, the density's slope, changes there by up to ~50 %
+    let atm = ExponentialAtmosphere::new();
+    let mut largest_slope_change: f64 = 0.0;
+    for w in VALLADO_TABLE.windows(2) {
+        let h = w[1].0 * 1e3;
+        let (below, above) = (atm.density(h - 1e-3).unwrap(), atm.density(h).unwrap());
+        let jump = (above / below - 1.0).abs();
+        let bound = if w[1].0 <= 25.0 { 1.4e-3 } else { 1.1e-4 };
+        assert!(jump < bound, "{} km: {jump:e}", w[1].0);
+        largest_slope_change = largest_slope_change.max((w[1].2 / w[0].2 - 1.0).abs());
+    }
+    assert!(largest_slope_change > 0.4, "{largest_slope_change}");
+}
+
+#[test]
 fn julian_dates_of_meeus_chapter_7() {
     assert_eq!(julian_date(2000, 1, 1.5).unwrap(), 2451545.0);
     assert!((julian_date(1957, 10, 4.81).unwrap() - 2436116.31).abs() < 1e-6);

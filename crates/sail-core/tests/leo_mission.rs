@@ -153,23 +153,36 @@ fn located_switches_agree_with_a_tight_run_stepping_through_them() {
     let mut tight = located.clone();
     tight.switches = Switches::Ignore;
     tight.rtol = 1e-13;
+    // the rows too: the orbit starts on the table's 700 km row and crosses it twice a
+    // revolution
+    let mut rows = located.clone();
+    rows.switches = Switches::LocateWithRows;
     let a = located.run(None).unwrap().summary;
     let b = tight.run(None).unwrap().summary;
+    let c = rows.run(None).unwrap().summary;
     // cos θ changes sign twice a revolution (≈ 7.6 revolutions in half a day)
     assert!(a.switches >= 14, "{} switches", a.switches);
+    assert!(
+        c.switches >= a.switches + 14,
+        "{} and {}",
+        c.switches,
+        a.switches
+    );
     assert_eq!(b.switches, 0);
-    assert!(
-        (a.delta_i_rad - b.delta_i_rad).abs() < 1e-9,
-        "Δi {} vs {}",
-        a.delta_i_rad,
-        b.delta_i_rad
-    );
-    assert!(
-        (a.delta_a_m - b.delta_a_m).abs() < 0.05,
-        "Δa {} vs {}",
-        a.delta_a_m,
-        b.delta_a_m
-    );
+    for x in [&a, &c] {
+        assert!(
+            (x.delta_i_rad - b.delta_i_rad).abs() < 1e-9,
+            "Δi {} vs {}",
+            x.delta_i_rad,
+            b.delta_i_rad
+        );
+        assert!(
+            (x.delta_a_m - b.delta_a_m).abs() < 0.05,
+            "Δa {} vs {}",
+            x.delta_a_m,
+            b.delta_a_m
+        );
+    }
     assert!(a.delta_i_rad > 1e-4 && a.delta_a_m.abs() > 100.0);
 }
 

@@ -81,7 +81,8 @@ impl Quadrature {
 
     /// The same rule also cut where the orbit crosses the radii `radii_m` (m): r = a(1 − e cos E)
     /// gives cos E = (1 − r/a)/e. [`run_averaged`] passes the row altitudes of the exponential
-    /// table, where its density jumps.
+    /// table, where the slope of its density changes (a kink, which a rule across it resolves
+    /// only to second order).
     pub fn with_radius_cuts(mut self, radii_m: Vec<f64>) -> Self {
         self.radii_m = radii_m;
         self

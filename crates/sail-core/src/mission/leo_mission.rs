@@ -71,8 +71,10 @@ pub enum SunStart {
 /// The air.
 #[derive(Clone)]
 pub enum LeoAtmosphere {
-    /// The exponential table ([`ExponentialAtmosphere`]); its row boundaries are density
-    /// jumps, located as events in the full run with [`Switches::Locate`].
+    /// The exponential table ([`ExponentialAtmosphere`]). Its density is continuous across
+    /// the row boundaries (to the 4 digits of the table, 1.4e-3 at 25 km, ≤ 1e-4 above);
+    /// its slope changes there. The full run locates them only with
+    /// [`Switches::LocateWithRows`].
     Exponential,
     /// No air (SRP only).
     None,
@@ -110,10 +112,16 @@ pub enum AttitudeMode {
 /// What the full run does at the law's switches (and the exponential table's rows).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Switches {
-    /// Locate each zero of the law's switching functions (and each crossing of a row altitude
-    /// of the exponential table) as an event and restart the integrator there.
+    /// Locate each zero of the law's switching functions as an event and restart the
+    /// integrator there; step through the exponential table's row boundaries, where the
+    /// density is continuous and only its slope changes (a kink of the right-hand side, which
+    /// the adaptive step crosses without grinding). One year at 700 km, 0.2 mm/s²: 20 291
+    /// switches located, against 57 696 with [`Switches::LocateWithRows`].
     Locate,
-    /// Let the adaptive integrator step through them (for convergence studies).
+    /// Locate the law's switches and each crossing of a row altitude of the exponential
+    /// table, the segment holding the row of its start (for convergence studies).
+    LocateWithRows,
+    /// Let the adaptive integrator step through them all (for convergence studies).
     Ignore,
 }
 

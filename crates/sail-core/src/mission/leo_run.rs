@@ -6,14 +6,14 @@
 //!
 //! The run is a sequence of integrations ("segments"), each with an adaptive step:
 //! - With [`AttitudeMode::Recomputed`] and [`Switches::Locate`], every zero of the law's
-//!   switching functions ([`crate::steering::PlateSteering::switching_value`]) and every crossing of a row
-//!   altitude of the exponential table is a terminal event, located on the dense output by
-//!   Brent's method; the run restarts there, so no step straddles a jump of the right-hand
+//!   switching functions ([`crate::steering::PlateSteering::switching_value`]) (and with
+//!   [`Switches::LocateWithRows`] every crossing of a row altitude of the exponential table)
+//!   is a terminal event, located on the dense output by Brent's method; the run restarts there, so no step straddles a jump of the right-hand
 //!   side. The restart state is moved past the zero by a first-order step of a few ulps of t
 //!   (at most ~1e-6 s) until the switching function has its new sign, so the first stage
 //!   of the new segment already sees the new branch. The step is at most a sixth of the
 //!   initial period so that no two switches fall in one step.
-//!   Each such segment holds the law's branches and the table's row of its start
+//!   Each such segment holds the law's branches (and the table's row) of its start
 //!   ([`FlatPlateLeo::held_at`], [`FlatPlateLeo::holding`]: for the paper's law the sign of
 //!   cos θ, and the seam where the law is on the NDS): its right-hand side is the smooth
 //!   continuation of the start's branch, so a trial step that reaches past the next switch
@@ -31,6 +31,15 @@
 //! as with [`Switches::Ignore`]. Measured over one year at 700 km, a0 = 0.2 mm/s², no-drag law:
 //! at rtol 1e-10 the located run's Δi is 3.7e-5° from a converged run (rtol 1e-13 stepping
 //! through), the unlocated one's 1.2e-4°.
+//!
+//! The table's rows are kinks, not jumps (its density is continuous across them to its 4
+//! digits; [`super::LeoAtmosphere::Exponential`]): stepped through by default. One year,
+//! against a reference in equinoctial elements at rtol 1e-12 with the rows located, at the
+//! default rtol 1e-10: at 700 km / 0.2 mm/s² the rows located put Δi 1.6e-4° and Δa 0.16 km
+//! from it, stepped through 2.0e-4° and 0.21 km, in 3.8 s instead of 4.9 s (57 696 switches
+//! against 20 291); at 500 km / 0.1 mm/s² 1.34e-3° and 0.36 km, against 1.42e-3° and
+//! 0.38 km. The reference itself, rows stepped through, moves by 3e-5° and 0.003 km at 700 km
+//! and by 1.0e-3° and 0.26 km at 500 km (that cell's sensitivity to the step sequence).
 //!
 //! The impact (|r| − R_E falling to the floor altitude) is a terminal event in every segment.
 
@@ -119,7 +128,7 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
             .direction(Crossing::Falling)
             .terminal()
     };
-    let locate = m.attitude == AttitudeMode::Recomputed && m.switches == Switches::Locate;
+    let locate = m.attitude == AttitudeMode::Recomputed && m.switches != Switches::Ignore;
     // the events in Cartesian coordinates (for the restart past a switch) and in the
     // integrated ones (the same list, index for index)
     let mut located_cartesian = vec![impact(Coords::Cartesian)];
@@ -169,7 +178,10 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
             // row of its start: the right-hand side stays smooth up to (and past) the first
             // switch, which ends the segment, so no trial step straddles a jump
             AttitudeMode::Recomputed if locate && !guard.is_calm(t) => {
-                let held = model.held_at(t, &OrbitState::from_slice(&y)?)?;
+                let mut held = model.held_at(t, &OrbitState::from_slice(&y)?)?;
+                if m.switches != Switches::LocateWithRows {
+                    held.piece = None;
+                }
                 (
                     Arc::new(model.holding(held)),
                     (t + m.progress_step_s).min(m.duration_s),
@@ -380,8 +392,8 @@ impl ChatterGuard {
     }
 }
 
-/// The terminal events of the law's switching functions and, for the exponential table, of
-/// its row altitudes.
+/// The terminal events of the law's switching functions and, for the exponential table with
+/// [`Switches::LocateWithRows`], of its row altitudes.
 fn switch_events(model: &Arc<FlatPlateLeo>, m: &LeoMission, coords: Coords) -> Vec<Event> {
     let mut events = Vec::new();
     for k in 0..m.law.switching_count() {
@@ -398,7 +410,8 @@ fn switch_events(model: &Arc<FlatPlateLeo>, m: &LeoMission, coords: Coords) -> V
             .terminal(),
         );
     }
-    if matches!(m.atmosphere, LeoAtmosphere::Exponential) {
+    if matches!(m.atmosphere, LeoAtmosphere::Exponential) && m.switches == Switches::LocateWithRows
+    {
         for row in VALLADO_TABLE.iter().skip(1) {
             let radius = m.earth_radius_m + row.0 * 1e3;
             let name = format!("table row {} km", row.0);
