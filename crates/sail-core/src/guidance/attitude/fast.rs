@@ -30,6 +30,7 @@ use super::sqp::Branch;
 use crate::error::Result;
 use crate::leo::optima::{self, Extremum};
 use crate::Vec3;
+use std::cell::Cell;
 
 /// Samples of the boundary scan over c ∈ (−1, 0).
 const SCAN: usize = 96;
@@ -389,13 +390,34 @@ fn interior(m: &Model, sg: f64, start: &Vec3, iters: &mut usize) -> Option<Vec3>
 
 /// The candidates of the paper's law: the NDS and the best point off the seam (boundary or
 /// interior), each with its value S·a_h/scale.
+#[derive(Debug, Clone, Copy, PartialEq)]
 struct Candidates {
     nds: (f64, Vec3),
     back: Option<(f64, Vec3)>,
     iters: usize,
 }
 
+thread_local! {
+    /// The last candidates computed on this thread, with their model and sign. The full run
+    /// asks for the same ones twice at the end of every step off the seam: its right-hand
+    /// side's last stage, then the seam's switching function at the same state (one call in
+    /// nine over 20 days at 700 km, a0 = 0.2 mm/s²).
+    static LAST: Cell<Option<(Model, f64, Candidates)>> = const { Cell::new(None) };
+}
+
+/// [`candidates_of`], remembered for the last model and sign asked on this thread.
 fn candidates(m: &Model, sg: f64) -> Result<Candidates> {
+    if let Some((lm, ls, c)) = LAST.with(Cell::get) {
+        if lm == *m && ls == sg {
+            return Ok(c);
+        }
+    }
+    let c = candidates_of(m, sg)?;
+    LAST.with(|last| last.set(Some((*m, sg, c))));
+    Ok(c)
+}
+
+fn candidates_of(m: &Model, sg: f64) -> Result<Candidates> {
     let ext = if sg > 0.0 {
         Extremum::Max
     } else {
@@ -511,6 +533,27 @@ pub fn paper_law_seam_switch(p: &AttitudeProblem) -> Result<Option<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn remembered_candidates_are_those_of_their_own_model() {
+        let (a, b) = (
+            model(Vec3::new(0.3, -0.8, 0.4)),
+            model(Vec3::new(0.5, 0.6, -0.2)),
+        );
+        let fresh = |m: &Model, sg: f64| candidates_of(m, sg).unwrap();
+        for (m, sg) in [
+            (a, 1.0),
+            (a, 1.0),
+            (b, 1.0),
+            (a, -1.0),
+            (b, -1.0),
+            (b, -1.0),
+            (a, 1.0),
+        ] {
+            assert_eq!(candidates(&m, sg).unwrap(), fresh(&m, sg));
+        }
+        assert_ne!(fresh(&a, 1.0), fresh(&b, 1.0));
+    }
 
     fn model(sun: Vec3) -> Model {
         Model {
