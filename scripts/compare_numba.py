@@ -64,6 +64,11 @@ the binding read the plate in place and fill the result's slots directly, a scip
 starting beside it): numba per call 4.24 us median (max 13.8), one kernel 3.04 us a row;
 ss.optimal_attitude 4.18 us (mean 4.35, max 6.94); ratio median 0.93 (0.37 to 2.84); batch
 ss 1.86 us a row (2 threads), numba 3.02 (1 thread), 1.55 (prange); objectives as above.
+Run again at 00:01 UTC 2026-12-22 (the same command; since the fast path remembers the last
+problem it solved, each call is now timed with the previous case in turn and halved, for
+both): numba per call 3.22 us median (max 8.01), one kernel 2.30 us a row; ss.optimal_attitude
+3.19 us (max 4.92); ratio median 0.98 (0.52 to 2.21); batch ss 1.60 us a row (2 threads),
+numba 2.32 (1 thread), 1.21 (prange); objectives as above.
 
 mission (700 km, 0.2 mm/s^2, 10 days, step 60 s; 15:26): switches located, 60 s: 0.1026 s a
 simulated day (37.5 s a year), di 0.1993639 deg, da 27.7967 km; 30 s: 0.1303 s/day,
@@ -445,8 +450,14 @@ def attitude(args) -> None:
         s, a0, kq, sg = k["sun"], k["a0"], k["kq"], k["sg"]
         plate = ss.FlatPlate(a0, k["am"], SIGMA_N, SIGMA_T, VB)
         kw = dict(density=k["rho"], speed=k["v"], radius=k["r"], cos_theta=k["cos_theta"])
-        tn = median_time(lambda: solve(s, a0, kq, sg, cfg), R)
-        to = median_time(lambda: ss.optimal_attitude(plate, s, **kw), R)
+        # each timed with the previous case in turn, halved: the fast path remembers the last
+        # problem it solved, so the same call repeated would time that memory, not a solve
+        p = ks[i - 1]
+        plate_p = ss.FlatPlate(p["a0"], p["am"], SIGMA_N, SIGMA_T, VB)
+        kw_p = dict(density=p["rho"], speed=p["v"], radius=p["r"], cos_theta=p["cos_theta"])
+        tn = median_time(lambda: (solve(s, a0, kq, sg, cfg), solve(p["sun"], p["a0"], p["kq"], p["sg"], cfg)), R) / 2
+        to = median_time(lambda: (ss.optimal_attitude(plate, s, **kw),
+                                  ss.optimal_attitude(plate_p, p["sun"], **kw_p)), R) / 2
         n, a, br, _ = solve(s, a0, kq, sg, cfg)
         res = ss.optimal_attitude(plate, s, **kw)
         # (numba - ss) / |ss|, floored as compare_scipy does at 1e-6 of the largest |di/dt|

@@ -32,8 +32,14 @@ fn problems(constraint: &str) -> (AttitudeProblem, AttitudeProblem) {
 fn attitude(c: &mut Criterion) {
     let mut g = c.benchmark_group("attitude_solver");
     let (p, next) = problems("sma_nondecreasing");
+    // two problems in turn: the fast path remembers the last one it solved on this thread
+    let pair = [p.clone(), next.clone()];
+    let mut k = 0;
     g.bench_function("fast_path", |b| {
-        b.iter(|| solve_paper_law(black_box(&p)).unwrap())
+        b.iter(|| {
+            k ^= 1;
+            solve_paper_law(black_box(&pair[k])).unwrap()
+        })
     });
     let mut ws = Workspace::new();
     g.bench_function("general_cold", |b| {
