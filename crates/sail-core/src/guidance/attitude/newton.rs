@@ -78,11 +78,14 @@ pub(crate) fn newton_polish_within(
         let f = model.functional(&p.objective, 0.0, sg, &n);
         let b = tangent_basis(&n);
         let (gf, hf) = pull_back(&f, &n, &b);
-        let cols: Vec<([f64; 2], [[f64; 2]; 2])> = active
-            .iter()
-            .map(|&i| pull_back(&jets[i], &n, &b))
-            .collect();
-        let (lambda, residual) = multipliers(&gf, &cols)?;
+        // at most two active (checked above): their pulled-back jets and multipliers in place
+        let mut pulled = [([0.0; 2], [[0.0; 2]; 2]); 2];
+        for (c, &i) in pulled.iter_mut().zip(&active) {
+            *c = pull_back(&jets[i], &n, &b);
+        }
+        let cols = &pulled[..active.len()];
+        let (multiplier, residual) = multipliers(&gf, cols)?;
+        let lambda = &multiplier[..active.len()];
         if let Some(k) = (0..lambda.len()).min_by(|&a, &c| lambda[a].total_cmp(&lambda[c])) {
             if lambda[k] < 0.0 {
                 active.remove(k);
@@ -90,14 +93,14 @@ pub(crate) fn newton_polish_within(
             }
         }
         let mut hl = hf;
-        for ((_, h), l) in cols.iter().zip(&lambda) {
+        for ((_, h), l) in cols.iter().zip(lambda) {
             for r in 0..2 {
                 for c in 0..2 {
                     hl[r][c] += l * h[r][c];
                 }
             }
         }
-        if !negative_on_free_directions(&hl, &cols) {
+        if !negative_on_free_directions(&hl, cols) {
             return None;
         }
         let violation = jets.iter().fold(0.0_f64, |v, j| v.max(-j.v));
@@ -167,7 +170,7 @@ fn newton(
             }
             _ => return None,
         };
-        let len = step[0].hypot(step[1]);
+        let len = (step[0] * step[0] + step[1] * step[1]).sqrt();
         if !len.is_finite() || len > max_step {
             return None;
         }
@@ -179,21 +182,19 @@ fn newton(
     None
 }
 
-/// Least-squares multipliers of ∇f + Σ λᵢ∇cᵢ = 0 (tangent coordinates) and the residual.
-fn multipliers(gf: &[f64; 2], cols: &[([f64; 2], [[f64; 2]; 2])]) -> Option<(Vec<f64>, f64)> {
+/// Least-squares multipliers of ∇f + Σ λᵢ∇cᵢ = 0 (tangent coordinates; the first
+/// `cols.len()` entries, at most two) and the residual.
+fn multipliers(gf: &[f64; 2], cols: &[([f64; 2], [[f64; 2]; 2])]) -> Option<([f64; 2], f64)> {
     let lambda = match cols {
-        [] => vec![],
+        [] => [0.0; 2],
         [(c, _)] => {
             let cc = c[0] * c[0] + c[1] * c[1];
             if cc == 0.0 {
                 return None;
             }
-            vec![-(gf[0] * c[0] + gf[1] * c[1]) / cc]
+            [-(gf[0] * c[0] + gf[1] * c[1]) / cc, 0.0]
         }
-        [(a, _), (b, _)] => {
-            let x = solve2([[a[0], b[0]], [a[1], b[1]]], [-gf[0], -gf[1]])?;
-            vec![x[0], x[1]]
-        }
+        [(a, _), (b, _)] => solve2([[a[0], b[0]], [a[1], b[1]]], [-gf[0], -gf[1]])?,
         _ => return None,
     };
     let mut r = *gf;
@@ -201,7 +202,8 @@ fn multipliers(gf: &[f64; 2], cols: &[([f64; 2], [[f64; 2]; 2])]) -> Option<(Vec
         r[0] += l * c[0];
         r[1] += l * c[1];
     }
-    Some((lambda, r[0].hypot(r[1])))
+    // tangent-plane components of order one or less: no overflow in the squares
+    Some((lambda, (r[0] * r[0] + r[1] * r[1]).sqrt()))
 }
 
 /// Whether the 2 × 2 Hessian of the Lagrangian is negative definite on the tangent

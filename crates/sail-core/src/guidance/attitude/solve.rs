@@ -282,6 +282,10 @@ pub(crate) fn screened_lattice(p: &AttitudeProblem, out: &mut Vec<Vec3>) {
         };
         let score = score[i] - 10.0 * viol[i];
         let kept = &mut best[side];
+        // most points rank below every kept one: nothing to place
+        if kept.len() == SCREENED_STARTS && kept[SCREENED_STARTS - 1].0.total_cmp(&score).is_ge() {
+            continue;
+        }
         // after every kept score not below this one (total order, NaN last as in the sort)
         let at = kept.partition_point(|(k, _)| k.total_cmp(&score).is_ge());
         if at < SCREENED_STARTS {
