@@ -18,7 +18,7 @@
 use super::model::{pull_back, retract, tangent_basis, Model};
 use super::problem::AttitudeProblem;
 use super::solve::FEASIBILITY_TOL;
-use super::sqp::{constraints, Branch, Local};
+use super::sqp::{constraint_jet, constraints, Branch, Local};
 use crate::Vec3;
 
 /// Slack (normalised units) below which a constraint at the start joins the active set.
@@ -63,7 +63,7 @@ pub(crate) fn newton_polish_within(
         if active.len() > 2 {
             return None;
         }
-        let (n, its) = newton(model, p, branch, start, &active, &mut jets, max_step)?;
+        let (n, its) = newton(model, p, branch, start, &active, max_step)?;
         iterations += its;
         constraints(model, p, branch, &n, &mut jets);
         // a violated constraint joins the set
@@ -126,21 +126,22 @@ fn newton(
     branch: Branch,
     start: &Vec3,
     active: &[usize],
-    jets: &mut Vec<super::model::Jet>,
     max_step: f64,
 ) -> Option<(Vec3, usize)> {
     let sg = branch.sigma();
     let mut n = *start;
     let mut lambda = 0.0;
     for it in 1..=MAX_NEWTON {
-        constraints(model, p, branch, &n, jets);
+        // the active constraints' jets only: the others do not enter the step
+        let jet = |i: usize| constraint_jet(model, p, branch, i, &n);
         let f = model.functional(&p.objective, 0.0, sg, &n);
         let b = tangent_basis(&n);
         let (g, h) = pull_back(&f, &n, &b);
         let step = match *active {
             [] => solve2(h, [-g[0], -g[1]])?,
             [i] => {
-                let (gc, hc) = pull_back(&jets[i], &n, &b);
+                let ji = jet(i);
+                let (gc, hc) = pull_back(&ji, &n, &b);
                 if it == 1 {
                     let gg = gc[0] * gc[0] + gc[1] * gc[1];
                     lambda = if gg > 0.0 {
@@ -159,14 +160,15 @@ fn newton(
                     [gc[0], gc[1], 0.0],
                 ];
                 // ∇f + λ∇c + H_L s + ∇c Δλ = 0 and c + ∇c·s = 0, in the unknowns (s, λ_new)
-                let x = solve3(m, [-g[0], -g[1], -jets[i].v])?;
+                let x = solve3(m, [-g[0], -g[1], -ji.v])?;
                 lambda = x[2];
                 [x[0], x[1]]
             }
             [i, j] => {
-                let (gi, _) = pull_back(&jets[i], &n, &b);
-                let (gj, _) = pull_back(&jets[j], &n, &b);
-                solve2([gi, gj], [-jets[i].v, -jets[j].v])?
+                let (ji, jj) = (jet(i), jet(j));
+                let (gi, _) = pull_back(&ji, &n, &b);
+                let (gj, _) = pull_back(&jj, &n, &b);
+                solve2([gi, gj], [-ji.v, -jj.v])?
             }
             _ => return None,
         };
@@ -286,6 +288,33 @@ mod tests {
             Some([1.0, 0.5])
         );
         assert!(solve2([[1.0, 2.0], [2.0, 4.0]], [1.0, 1.0]).is_none());
+    }
+
+    #[test]
+    fn one_constraint_jet_is_that_entry_of_the_list() {
+        let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+        let cond = Conditions {
+            sun_tnh: Vec3::new(-0.5, 0.7, -0.3).normalize(),
+            density: 1e-13,
+            speed: 7500.0,
+        };
+        let n = Vec3::new(-0.2, 0.6, 0.7).normalize();
+        for set in ["sma_nondecreasing", "perigee_nondecreasing"] {
+            let p = AttitudeProblem::inclination(&plate, &cond, 7.078e6, 0.7, set).unwrap();
+            let m = Model::of(&p);
+            for branch in [Branch::Front, Branch::Back] {
+                let mut all = Vec::new();
+                constraints(&m, &p, branch, &n, &mut all);
+                assert_eq!(all.len(), p.inequalities.len() + 2);
+                for (i, j) in all.iter().enumerate() {
+                    assert_eq!(
+                        constraint_jet(&m, &p, branch, i, &n),
+                        *j,
+                        "{set} {branch:?} {i}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]

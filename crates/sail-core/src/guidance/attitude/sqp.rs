@@ -95,6 +95,27 @@ pub(crate) fn constraints(
     }
 }
 
+/// Jet `i` of the list [`constraints`] builds at `n`, alone (the inequalities, then
+/// sun-facing, then the side of the front or back branch).
+pub(crate) fn constraint_jet(
+    model: &Model,
+    p: &AttitudeProblem,
+    branch: Branch,
+    i: usize,
+    n: &Vec3,
+) -> Jet {
+    let m = p.inequalities.len();
+    if let Some((c, b)) = p.inequalities.get(i) {
+        model.functional(c, *b, branch.sigma(), n)
+    } else if i == m {
+        Jet::linear(&model.sun, 0.0, n)
+    } else if branch == Branch::Back {
+        Jet::linear(&(-Vec3::x()), 0.0, n)
+    } else {
+        Jet::linear(&Vec3::x(), 0.0, n)
+    }
+}
+
 fn violation(cons: &[Jet], seam: &Option<Jet>) -> f64 {
     let v = cons.iter().fold(0.0_f64, |a, j| a.max(-j.v));
     seam.map_or(v, |s| v.max(s.v.abs()))
