@@ -38,16 +38,23 @@ pub(crate) fn newton_polish(
     branch: Branch,
     start: &Vec3,
 ) -> Option<Local> {
-    newton_polish_within(model, p, branch, start, MAX_STEP)
+    newton_polish_within(model, p, branch, start, MAX_STEP, None)
 }
 
-/// [`newton_polish`] with steps of at most `max_step` (rad).
+/// Distance (rad) from a known maximum within which Newton's method from another start
+/// stops ([`newton_polish_within`]): it would converge to that maximum.
+pub(crate) const KNOWN_RADIUS: f64 = 1e-3;
+
+/// [`newton_polish`] with steps of at most `max_step` (rad); `None` too as soon as an
+/// iterate comes within [`KNOWN_RADIUS`] of `known` (a certified maximum found before: Newton's
+/// method, quadratically convergent there, would only return to it).
 pub(crate) fn newton_polish_within(
     model: &Model,
     p: &AttitudeProblem,
     branch: Branch,
     start: &Vec3,
     max_step: f64,
+    known: Option<&Vec3>,
 ) -> Option<Local> {
     if branch == Branch::Seam {
         return None;
@@ -63,7 +70,7 @@ pub(crate) fn newton_polish_within(
         if active.len() > 2 {
             return None;
         }
-        let (n, its) = newton(model, p, branch, start, &active, max_step)?;
+        let (n, its) = newton(model, p, branch, start, &active, max_step, known)?;
         iterations += its;
         constraints(model, p, branch, &n, &mut jets);
         // a violated constraint joins the set
@@ -127,6 +134,7 @@ fn newton(
     start: &Vec3,
     active: &[usize],
     max_step: f64,
+    known: Option<&Vec3>,
 ) -> Option<(Vec3, usize)> {
     let sg = branch.sigma();
     let mut n = *start;
@@ -179,6 +187,9 @@ fn newton(
         n = retract(&n, &b, &step);
         if len <= 1e-14 {
             return Some((n, it));
+        }
+        if known.is_some_and(|k| (n - k).norm() < KNOWN_RADIUS) {
+            return None;
         }
     }
     None
@@ -345,6 +356,13 @@ mod tests {
             };
             let start = (sol.normal_tnh + Vec3::new(0.0, 1e-4, -1e-4)).normalize();
             let r = newton_polish(&Model::of(&p), &p, branch, &start).expect("certified");
+            // told of that maximum, it stops on reaching it; told of another point, it does not
+            let m = Model::of(&p);
+            let near = Some(&sol.normal_tnh);
+            assert!(newton_polish_within(&m, &p, branch, &start, MAX_STEP, near).is_none());
+            let far = -sol.normal_tnh;
+            let again = newton_polish_within(&m, &p, branch, &start, MAX_STEP, Some(&far));
+            assert_eq!(again, Some(r));
             // the same maximum: the cold solve's point is certified to a KKT residual of
             // ~1e-8 (normals ~1e-8 apart), Newton's to rounding
             assert!(

@@ -417,7 +417,9 @@ fn warm_local(
         } else {
             Branch::Back
         };
-        if let Some(q) = newton_polish_within(&model, p, b, m, 0.3) {
+        // a start heading into the certified maximum in hand is stopped there
+        let known = (r.converged && r.branch == b).then_some(r.n);
+        if let Some(q) = newton_polish_within(&model, p, b, m, 0.3, known.as_ref()) {
             iterations += q.iterations;
             if better(&q, &r) {
                 r = q;
