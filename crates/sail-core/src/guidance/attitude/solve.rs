@@ -4,7 +4,7 @@
 use super::model::Model;
 use super::newton::{newton_polish, newton_polish_within};
 use super::problem::AttitudeProblem;
-use super::screening::row_values;
+use super::screening::{row_values, LatticeAcceleration};
 use super::seam::solve_seam;
 use super::sqp::{solve_branch, Branch, Local, Workspace};
 use crate::error::Result;
@@ -255,12 +255,13 @@ pub(crate) fn multistart(
 pub(crate) fn screened_lattice(p: &AttitudeProblem, out: &mut Vec<Vec3>) {
     let model = Model::of(p);
     let s = p.conditions.sun_tnh;
+    let acc = LatticeAcceleration::of(&model);
     let mut score = [0.0; LATTICE_POINTS];
-    row_values(&model, &p.objective, &mut score);
+    acc.row(&p.objective, &mut score);
     let mut viol = [0.0_f64; LATTICE_POINTS];
     let mut row = [0.0; LATTICE_POINTS];
     for (r, b) in &p.inequalities {
-        row_values(&model, r, &mut row);
+        acc.row(r, &mut row);
         for (v, x) in viol.iter_mut().zip(&row) {
             *v = v.max(b - x);
         }
