@@ -253,6 +253,12 @@ pub(crate) fn multistart(
 /// [`SCREENED_STARTS`] sun-facing points of a [`LATTICE_POINTS`] lattice with the best
 /// penalty value objective − 10·violation (evaluated, not solved).
 pub(crate) fn screened_lattice(p: &AttitudeProblem, out: &mut Vec<Vec3>) {
+    screened_lattice_scored(p, out);
+}
+
+/// [`screened_lattice`], returning the objective's values at the lattice points too (for
+/// [`beaten_from`]).
+fn screened_lattice_scored(p: &AttitudeProblem, out: &mut Vec<Vec3>) -> [f64; LATTICE_POINTS] {
     let model = Model::of(p);
     let s = p.conditions.sun_tnh;
     let acc = LatticeAcceleration::of(&model);
@@ -297,6 +303,7 @@ pub(crate) fn screened_lattice(p: &AttitudeProblem, out: &mut Vec<Vec3>) {
     for kept in &best {
         out.extend(kept.iter().map(|(_, n)| *n));
     }
+    score
 }
 
 /// The best feasible attitude for `p` (a cold, global solve): the SQP method on the front and
@@ -410,7 +417,7 @@ fn warm_local(
     // beside `previous`; in 360 rows one row's lies 1.2 % above): Newton from the screened
     // lattice starts too, the best certified point winning
     let mut seeds = Vec::with_capacity(2 * SCREENED_STARTS);
-    screened_lattice(p, &mut seeds);
+    let objective = screened_lattice_scored(p, &mut seeds);
     let mut iterations = r.iterations;
     for m in &seeds {
         let b = if m.x > 0.0 {
@@ -430,7 +437,8 @@ fn warm_local(
     // a seam point (searched on the seam) stands only where the objective does not rise off
     // it, which `conclude` checks with the seam's own KKT estimate
     let sol = conclude(p, Some(r), iterations)?;
-    let accepted = sol.status == SolveStatus::Optimal && !beaten(p, &sol.normal_tnh)?;
+    let accepted =
+        sol.status == SolveStatus::Optimal && !beaten_from(p, &sol.normal_tnh, &objective)?;
     Ok((accepted.then_some(sol), iterations))
 }
 
@@ -515,6 +523,13 @@ fn leaves_seam(model: &Model, p: &AttitudeProblem, n: &Vec3) -> bool {
 
 /// Whether a feasible analytic candidate or lattice point has a larger objective than `n`.
 fn beaten(p: &AttitudeProblem, n: &Vec3) -> Result<bool> {
+    let mut objective = [0.0; LATTICE_POINTS];
+    row_values(&Model::of(p), &p.objective, &mut objective);
+    beaten_from(p, n, &objective)
+}
+
+/// [`beaten`] given the objective's values at the lattice points.
+fn beaten_from(p: &AttitudeProblem, n: &Vec3, objective: &[f64; LATTICE_POINTS]) -> Result<bool> {
     let model = Model::of(p);
     let s = p.conditions.sun_tnh;
     let v0 = p.objective.dot(&model.accel(n));
@@ -528,12 +543,10 @@ fn beaten(p: &AttitudeProblem, n: &Vec3) -> Result<bool> {
     if seeds.iter().any(beats) {
         return Ok(true);
     }
-    // the lattice: the objective at every point at once, the constraints where it is above
-    let mut obj = [0.0; LATTICE_POINTS];
-    row_values(&model, &p.objective, &mut obj);
+    // the lattice: the objective at every point, the constraints where it is above
     Ok(lattice_points()
         .iter()
-        .zip(&obj)
+        .zip(objective)
         .any(|(m, &v)| v > v0 + 1e-12 && beats(m)))
 }
 
