@@ -40,6 +40,9 @@ pub(crate) fn columns() -> &'static Columns {
 pub(crate) struct LatticeAcceleration {
     alpha: [f64; LATTICE_POINTS],
     beta: [f64; LATTICE_POINTS],
+    /// t̂·N̂ᵢ of the point's sun-facing side (−N̂ᵢ where u < 0): the side of the seam it
+    /// screens for.
+    pub side_c: [f64; LATTICE_POINTS],
 }
 
 impl LatticeAcceleration {
@@ -51,13 +54,16 @@ impl LatticeAcceleration {
         let mut acc = LatticeAcceleration {
             alpha: [0.0; LATTICE_POINTS],
             beta: [0.0; LATTICE_POINTS],
+            side_c: [0.0; LATTICE_POINTS],
         };
         let points = l.x.iter().zip(&l.y).zip(&l.z);
-        for ((a, b), ((&x, &y), &z)) in acc.alpha.iter_mut().zip(&mut acc.beta).zip(points) {
+        let out = acc.alpha.iter_mut().zip(&mut acc.beta).zip(&mut acc.side_c);
+        for (((a, b), c), ((&x, &y), &z)) in out.zip(points) {
             let u = s.x * x + s.y * y + s.z * z;
             let ac = x.abs();
             *a = -k0 * u * u.abs() - kq * (e1 + e2 * ac) * x;
             *b = -kq * st * ac;
+            *c = if u < 0.0 { -x } else { x };
         }
         acc
     }

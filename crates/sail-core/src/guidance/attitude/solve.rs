@@ -278,11 +278,10 @@ fn screened_lattice_scored(p: &AttitudeProblem, out: &mut Vec<Vec3>) -> [f64; LA
         Vec::with_capacity(SCREENED_STARTS + 1),
         Vec::with_capacity(SCREENED_STARTS + 1),
     ];
-    for (i, &n) in lattice_points().iter().enumerate() {
-        let n = sun_side(n, &s);
-        let side = if n.x > 0.0 {
+    for (i, &c) in acc.side_c.iter().enumerate() {
+        let side = if c > 0.0 {
             0
-        } else if n.x < 0.0 {
+        } else if c < 0.0 {
             1
         } else {
             continue;
@@ -296,7 +295,7 @@ fn screened_lattice_scored(p: &AttitudeProblem, out: &mut Vec<Vec3>) -> [f64; LA
         // after every kept score not below this one (total order, NaN last as in the sort)
         let at = kept.partition_point(|(k, _)| k.total_cmp(&score).is_ge());
         if at < SCREENED_STARTS {
-            kept.insert(at, (score, n));
+            kept.insert(at, (score, sun_side(lattice_points()[i], &s)));
             kept.truncate(SCREENED_STARTS);
         }
     }
