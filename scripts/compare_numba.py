@@ -70,6 +70,12 @@ both): numba per call 3.22 us median (max 8.01), one kernel 2.30 us a row; ss.op
 3.19 us (max 4.92); ratio median 0.98 (0.52 to 2.21); batch ss 1.60 us a row (2 threads),
 numba 2.32 (1 thread), 1.21 (prange); objectives as above.
 
+mission again at 00:58 UTC 2026-12-22 (the wheel of the commit that remembers the fast path's
+last candidates, with the table's rows stepped through): numba RK4 switches located 0.0517 s
+a simulated day at 60 s, 0.0773 at 30 s, 0.1299 at 15 s (di 0.1993639 / 0.1993917 /
+0.1993928 deg); ss full rtol 1e-10 0.0089 s a day (di 0.1994025 deg, da 28.0476 km), rtol
+1e-12 0.0146 (0.1994035 deg), averaged 0.0057; ratios 5.84 (60 s) and 14.66 (15 s).
+
 mission (700 km, 0.2 mm/s^2, 10 days, step 60 s; 15:26): switches located, 60 s: 0.1026 s a
 simulated day (37.5 s a year), di 0.1993639 deg, da 27.7967 km; 30 s: 0.1303 s/day,
 0.1993917 deg, 28.0381 km (step check: di -2.8e-5 deg, -1.4e-4 relative; da -241 m, RK4's
