@@ -881,6 +881,53 @@ fn the_held_branches_continue_the_paper_law_past_its_switches() {
 }
 
 #[test]
+fn the_seam_held_from_the_plate_and_conditions_is_the_held_law_to_the_bit() {
+    use sail_core::guidance::attitude::fast::{paper_law_normal_on, paper_law_seam_normal};
+    let mut rng = Rng(29);
+    for k in 0..400 {
+        let mut c = random_case(&mut rng, 2 * k);
+        // a Sun a few ulps off unit length, as a frame rotation leaves it (renormalised alike)
+        c.cond.sun_tnh *= 1.0 + (k % 7) as f64 * f64::EPSILON;
+        for s in [1.0, -1.0] {
+            let p = AttitudeProblem::paper_law_signed(&c.plate, &c.cond, s).unwrap();
+            let held = paper_law_normal_on(&p, s, true).unwrap().unwrap();
+            let direct = paper_law_seam_normal(&c.plate, &c.cond, s).unwrap();
+            assert_eq!(direct, held, "case {k}, sign {s}");
+        }
+    }
+    // and the same checks of the arguments as the problem's
+    let c = random_case(&mut rng, 0);
+    for (name, cond) in [
+        (
+            "sun_tnh",
+            Conditions {
+                sun_tnh: 1.1 * c.cond.sun_tnh,
+                ..c.cond
+            },
+        ),
+        (
+            "density",
+            Conditions {
+                density: -1e-12,
+                ..c.cond
+            },
+        ),
+        (
+            "speed",
+            Conditions {
+                speed: f64::NAN,
+                ..c.cond
+            },
+        ),
+    ] {
+        let direct = paper_law_seam_normal(&c.plate, &cond, 1.0).unwrap_err();
+        let built = AttitudeProblem::paper_law_signed(&c.plate, &cond, 1.0).unwrap_err();
+        assert_eq!(direct.to_string(), built.to_string());
+        assert!(direct.to_string().contains(name), "{direct}");
+    }
+}
+
+#[test]
 fn the_fast_path_reports_its_exact_optima_as_optimal() {
     // the paper's law solved from its structure is the global optimum (checked above against
     // the general solver and the grid); on the seam its KKT estimate must say so too

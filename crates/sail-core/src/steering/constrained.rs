@@ -6,7 +6,10 @@ use super::{Branches, LeoContext, PlateSteering};
 use crate::check;
 use crate::error::Result;
 use crate::guidance::attitude::{
-    fast::{paper_law_normal, paper_law_normal_on, paper_law_seam_switch, paper_law_sign},
+    fast::{
+        paper_law_normal, paper_law_normal_on, paper_law_seam_normal, paper_law_seam_switch,
+        paper_law_sign,
+    },
     solve_attitude, solve_attitude_warm, solve_paper_law, AttitudeProblem, AttitudeSolution,
     Conditions, GaussRows, Objective, Rate, RateBound, SolutionBranch, Workspace,
 };
@@ -253,6 +256,11 @@ impl PlateSteering for ConstrainedAttitude {
     /// As [`ConstrainedAttitude::problem_at`].
     fn normal_tnh_on(&self, ctx: &LeoContext, branches: &Branches) -> Result<Vec3> {
         let [s, b, ..] = branches.0;
+        if self.paper_form && s != 0 && b < 0 {
+            // on the held seam: the NDS, which needs neither the orbit nor the air
+            let (plate, cond) = self.plate_and_conditions(ctx)?;
+            return paper_law_seam_normal(&plate, &cond, f64::from(s));
+        }
         if self.paper_form && s != 0 {
             // the sign is held: the problem needs no Gauss rows of the osculating orbit
             let p = self.paper_problem_signed(ctx, f64::from(s))?;

@@ -100,6 +100,27 @@ pub fn paper_law_normal_on(p: &AttitudeProblem, sign: f64, on_seam: bool) -> Res
     }))
 }
 
+/// The paper's law held on the seam ([`paper_law_normal_on`] with `on_seam`): the NDS for
+/// S = `sign`, from the plate and the conditions without building the problem (which the
+/// NDS does not need; they are checked as [`AttitudeProblem::paper_law_signed`] checks them,
+/// and the Sun renormalised as it is there, so the normal is the same to the last bit).
+///
+/// # Errors
+/// As [`AttitudeProblem::paper_law_signed`].
+pub fn paper_law_seam_normal(
+    plate: &crate::leo::FlatPlate,
+    conditions: &super::problem::Conditions,
+    sign: f64,
+) -> Result<Vec3> {
+    let (_, cond, _, _) = super::problem::validated_parts(plate, conditions)?;
+    let ext = if sign < 0.0 {
+        Extremum::Min
+    } else {
+        Extremum::Max
+    };
+    optima::no_drag_solution(&cond.sun_tnh, ext)
+}
+
 /// The boundary a_t = 0, c < 0 of one problem as a function of c (module docs).
 ///
 /// With d(c) = u_req(c) − s_x c, the normals of the boundary at c are

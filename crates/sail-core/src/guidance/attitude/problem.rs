@@ -297,27 +297,10 @@ impl AttitudeProblem {
     /// The plate and the conditions checked, with q and the scale; no objective and no rows
     /// yet (the constructors fill them).
     fn validated(plate: &FlatPlate, conditions: &Conditions) -> Result<Self> {
-        let plate = FlatPlate::new(plate.a0, plate.area_to_mass, plate.gas)?;
-        let s = check::finite_vec("sun_tnh", &conditions.sun_tnh)?;
-        if (s.norm() - 1.0).abs() > UNIT_TOLERANCE {
-            return Err(SailError::invalid(
-                "sun_tnh",
-                "a unit vector (|s| = 1 to 1e-9)",
-                [s.x, s.y, s.z],
-            ));
-        }
-        let density = check::density("density", conditions.density)?;
-        let speed = check::speed("speed", conditions.speed)?;
-        let q = 0.5 * density * speed * speed * plate.area_to_mass;
-        let g = plate.gas;
-        let scale = plate.a0 + 2.0 * q * (g.sigma_t + g.eps1() + g.eps2());
+        let (plate, conditions, q, scale) = validated_parts(plate, conditions)?;
         Ok(AttitudeProblem {
             plate,
-            conditions: Conditions {
-                sun_tnh: s / s.norm(),
-                density,
-                speed,
-            },
+            conditions,
             q,
             scale,
             objective: Vec3::zeros(),
@@ -364,6 +347,38 @@ impl AttitudeProblem {
             &bounds,
         )
     }
+}
+
+/// The plate and the conditions of a problem checked (as [`AttitudeProblem::new`] checks
+/// them), the Sun renormalised, with the dynamic pressure q·(A/m) = ½ρv²A/m and the scale
+/// a0 + 2q(σ_t + ε1 + ε2), without building the problem.
+///
+/// # Errors
+/// As [`AttitudeProblem::new`] for the plate and the conditions.
+pub(crate) fn validated_parts(
+    plate: &FlatPlate,
+    conditions: &Conditions,
+) -> Result<(FlatPlate, Conditions, f64, f64)> {
+    let plate = FlatPlate::new(plate.a0, plate.area_to_mass, plate.gas)?;
+    let s = check::finite_vec("sun_tnh", &conditions.sun_tnh)?;
+    if (s.norm() - 1.0).abs() > UNIT_TOLERANCE {
+        return Err(SailError::invalid(
+            "sun_tnh",
+            "a unit vector (|s| = 1 to 1e-9)",
+            [s.x, s.y, s.z],
+        ));
+    }
+    let density = check::density("density", conditions.density)?;
+    let speed = check::speed("speed", conditions.speed)?;
+    let q = 0.5 * density * speed * speed * plate.area_to_mass;
+    let g = plate.gas;
+    let scale = plate.a0 + 2.0 * q * (g.sigma_t + g.eps1() + g.eps2());
+    let conditions = Conditions {
+        sun_tnh: s / s.norm(),
+        density,
+        speed,
+    };
+    Ok((plate, conditions, q, scale))
 }
 
 /// The unit objective row, its length, and the normalised inequalities.
