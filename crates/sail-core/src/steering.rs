@@ -366,6 +366,61 @@ pub trait PlateSteering: Send + Sync {
     fn normal_tnh_on(&self, ctx: &LeoContext, _branches: &Branches) -> Result<Vec3> {
         self.normal_tnh(ctx)
     }
+
+    /// [`PlateSteering::normal_tnh_on`] for an integration segment that also keeps the law's
+    /// [`Track`]: the law may continue from what it found at its last evaluation of the
+    /// segment (a local optimum followed by a few Newton steps instead of a global search),
+    /// provided it also reports, through [`PlateSteering::switching_count_on`] and
+    /// [`PlateSteering::switching_value_on`], a switching function that changes sign where
+    /// the point it follows stops being the one its global search finds. The default ignores
+    /// `track`.
+    ///
+    /// # Errors
+    /// As [`PlateSteering::normal_tnh_on`].
+    fn normal_tnh_tracked(
+        &self,
+        ctx: &LeoContext,
+        branches: &Branches,
+        _track: &mut Track,
+    ) -> Result<Vec3> {
+        self.normal_tnh_on(ctx, branches)
+    }
+
+    /// How many switching functions the law has on a segment holding `branches` with a
+    /// [`Track`]: [`PlateSteering::switching_count`] and, after them, those that watch the
+    /// track (the default: none).
+    fn switching_count_on(&self, _branches: &Branches) -> usize {
+        self.switching_count()
+    }
+
+    /// Switching function `index` (< [`PlateSteering::switching_count_on`]) on a segment
+    /// holding `branches` with `track` (which it reads, not changes): for an index below
+    /// [`PlateSteering::switching_count`] the same as [`PlateSteering::switching_value`]
+    /// (the default for every index).
+    ///
+    /// # Errors
+    /// As [`PlateSteering::switching_value`].
+    fn switching_value_on(
+        &self,
+        index: usize,
+        ctx: &LeoContext,
+        _branches: &Branches,
+        _track: &Track,
+    ) -> Result<f64> {
+        self.switching_value(index, ctx)
+    }
+}
+
+/// What a law remembers over one integration segment ([`PlateSteering::normal_tnh_tracked`]):
+/// the point it found at its last evaluation there and which of its pieces that point lies on
+/// (the law's own numbering; 0 with no point: nothing found yet). A new segment starts with
+/// [`Track::default`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Track {
+    /// The piece of the law the point lies on (0: none).
+    pub piece: u8,
+    /// The point, t,n,h.
+    pub point: Vec3,
 }
 
 /// The branches of a law's switching functions held over an integration segment

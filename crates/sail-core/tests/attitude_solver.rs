@@ -832,6 +832,89 @@ fn the_seam_switch_is_continuous_where_the_optimum_leaves_the_seam_continuously(
 }
 
 #[test]
+fn the_followed_law_is_the_searched_law_wherever_its_switch_is_positive() {
+    // Off the seam a full run follows the best point off the seam from one evaluation to the
+    // next (paper_law_normal_tracked) and restarts where paper_law_track_switch turns
+    // negative. Along revolutions (the Sun turning about ĥ at elevation β, the altitude
+    // swinging by ±150 km about 450 or 750 km or ±250 km about 600 km, evaluations `step` apart as a run's stages are), the
+    // followed law must be the globally searched one wherever that switch is positive; and
+    // so too from a point followed from far away (`lag` steps back), where the switch must
+    // say when the point reached is not the best.
+    use sail_core::guidance::attitude::fast::{
+        paper_law_normal_on, paper_law_normal_tracked, paper_law_track_switch, BOUNDARY, INTERIOR,
+        TRACK_TOLERANCE,
+    };
+    use sail_core::steering::Track;
+    // (the problem scaled by its a0 depends on a0 only through A/m ∝ a0: one plate)
+    let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+    let at = |(h0, swing): (f64, f64), beta: f64, tau: f64, sign: f64| {
+        let alt = h0 + swing * (tau + beta).cos();
+        let radius = R_EARTH_M + alt;
+        let cond = Conditions {
+            sun_tnh: Vec3::new(beta.cos() * tau.cos(), beta.cos() * tau.sin(), beta.sin()),
+            density: ExponentialAtmosphere.density(alt).unwrap(),
+            speed: (MU_EARTH / radius).sqrt(),
+        };
+        AttitudeProblem::paper_law_signed(&plate, &cond, sign).unwrap()
+    };
+    let (mut agreed, mut restarts, mut on) = (0, [0usize; 2], [0usize; 3]);
+    let grid = [(450e3, 150e3), (600e3, 250e3), (750e3, 150e3)]
+        .into_iter()
+        .flat_map(|h| [-1.3, -0.9, -0.5, -0.2, 0.0, 0.3, 0.6, 1.0, 1.4].map(|b| (h, b)));
+    for (h0, beta) in grid {
+        for sign in [1.0, -1.0] {
+            for (step_deg, lag) in [(0.5, 1), (3.0, 1), (3.0, 10)] {
+                let n = (360.0 / step_deg) as usize;
+                let problem = |i: usize| at(h0, beta, (i as f64 * step_deg).to_radians(), sign);
+                let mut track = Track::default();
+                for i in lag..n + lag {
+                    let p = problem(i);
+                    if lag > 1 {
+                        // the point followed from the optimum `lag` steps back
+                        track = Track::default();
+                        paper_law_normal_tracked(&problem(i - lag), sign, &mut track).unwrap();
+                    }
+                    let followed = paper_law_normal_tracked(&p, sign, &mut track)
+                        .unwrap()
+                        .unwrap();
+                    let searched = paper_law_normal_on(&p, sign, false).unwrap().unwrap();
+                    let g = paper_law_track_switch(&p, sign, &track).unwrap().unwrap();
+                    let (vf, vs) = (evaluate(&p, &followed).0, evaluate(&p, &searched).0);
+                    let at = format!("h {h0:?}, beta {beta}, sign {sign}, point {i}, lag {lag}");
+                    if g <= 0.0 {
+                        // the search's law is the better: the run restarts here, afresh
+                        assert!(vs > vf, "{at}: searched {vs}, followed {vf}");
+                        restarts[usize::from(lag > 1)] += 1;
+                        track = Track::default();
+                        continue;
+                    }
+                    assert!(vf >= vs - TRACK_TOLERANCE, "{at}: {vf} < searched {vs}");
+                    if vf <= vs + TRACK_TOLERANCE {
+                        let d = (followed - searched).norm();
+                        assert!(d < 1e-6, "{at}: {followed:?} vs {searched:?}");
+                    }
+                    agreed += 1;
+                    if searched.x < -1e-9 {
+                        on[usize::from(track.piece)] += 1;
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("{agreed} agreed, restarts {restarts:?}, off the seam on pieces {on:?}");
+    assert!(
+        on[usize::from(BOUNDARY)] > 200 && on[usize::from(INTERIOR)] > 2000,
+        "{on:?}"
+    );
+    // followed step by step the point is nearly always the best (at one point of these
+    // paths the search finds another optimum 2e-3 rad away, 3.5e-6 of the scale higher)
+    assert!(
+        restarts[0] >= 1 && restarts[0] * 1000 < agreed,
+        "{restarts:?} in {agreed}"
+    );
+}
+
+#[test]
 fn the_held_branches_continue_the_paper_law_past_its_switches() {
     use sail_core::guidance::attitude::fast::{
         paper_law_normal, paper_law_normal_on, paper_law_seam_switch, paper_law_sign,

@@ -564,3 +564,87 @@ fn the_inclination_optimum_holds_the_side_of_cos_theta() {
         Branches::NONE
     );
 }
+
+/// A law that delegates to the paper's law but keeps the trait's defaults for the track: on a
+/// held segment off the seam every evaluation searches globally.
+struct Untracked(ConstrainedAttitude);
+
+impl PlateSteering for Untracked {
+    fn normal_tnh(&self, ctx: &sail_core::steering::LeoContext) -> sail_core::Result<Vec3> {
+        self.0.normal_tnh(ctx)
+    }
+    fn name(&self) -> &str {
+        "untracked"
+    }
+    fn switching_count(&self) -> usize {
+        self.0.switching_count()
+    }
+    fn switching_value(
+        &self,
+        index: usize,
+        ctx: &sail_core::steering::LeoContext,
+    ) -> sail_core::Result<f64> {
+        self.0.switching_value(index, ctx)
+    }
+    fn region(
+        &self,
+        ctx: &sail_core::steering::LeoContext,
+    ) -> sail_core::Result<Option<&'static str>> {
+        self.0.region(ctx)
+    }
+    fn branches(
+        &self,
+        ctx: &sail_core::steering::LeoContext,
+    ) -> sail_core::Result<sail_core::steering::Branches> {
+        self.0.branches(ctx)
+    }
+    fn normal_tnh_on(
+        &self,
+        ctx: &sail_core::steering::LeoContext,
+        branches: &sail_core::steering::Branches,
+    ) -> sail_core::Result<Vec3> {
+        self.0.normal_tnh_on(ctx, branches)
+    }
+}
+
+#[test]
+fn following_the_optimum_off_the_seam_changes_nothing_but_the_work() {
+    // The paper's law follows its best point off the seam over a held segment (a few Newton
+    // iterations a call) instead of searching for it at every call; the same run with the
+    // search at every call must agree with it to the integrator's noise. At 700 km, 0.2
+    // mm/s², half of the first day is off the seam (srp_dominated).
+    let a0 = 2e-4;
+    let am = sail_core::leo::srp::area_to_mass_from_a0(a0, 0.85, sail_core::P_1AU_N_M2).unwrap();
+    let plate = FlatPlate::new(a0, am, FreeMolecular::default()).unwrap();
+    let law = sail_core::mission::paper_law(a0).unwrap();
+    let mut tracked = LeoMission::paper(700e3, a0, 1.5 * DAY, law).unwrap();
+    tracked.sample_step_s = 60.0;
+    let mut untracked = tracked.clone();
+    untracked.law = Arc::new(Untracked(ConstrainedAttitude::paper(plate).unwrap()));
+    let (a, b) = (
+        tracked.run(None).unwrap().summary,
+        untracked.run(None).unwrap().summary,
+    );
+    assert!(
+        a.region_shares
+            .iter()
+            .any(|&(r, s)| r == "srp_dominated" && s > 0.2),
+        "{:?}",
+        a.region_shares
+    );
+    assert_eq!(a.region_shares, b.region_shares);
+    assert_eq!(a.switches, b.switches);
+    assert!(
+        (a.delta_i_rad - b.delta_i_rad).abs() < 1e-11,
+        "Δi {} vs {}",
+        a.delta_i_rad,
+        b.delta_i_rad
+    );
+    assert!(
+        (a.delta_a_m - b.delta_a_m).abs() < 1e-3,
+        "Δa {} vs {}",
+        a.delta_a_m,
+        b.delta_a_m
+    );
+    assert!(a.delta_i_rad > 3e-4, "Δi {}", a.delta_i_rad);
+}

@@ -43,8 +43,8 @@ use crate::math::Vec3;
 use crate::orbit::frames::relative_velocity;
 use crate::orbit::{OrbitState, Tnh};
 use crate::propagation::ForceModel;
-use crate::steering::{Branches, LeoContext, PlateSteering};
-use std::sync::Arc;
+use crate::steering::{Branches, LeoContext, PlateSteering, Track};
+use std::sync::{Arc, Mutex};
 
 /// The J2 perturbation of the central body alone (add [`crate::propagation::PointMassGravity`] for the
 /// central term), from [`j2_acceleration`]. The inertial z axis must be the polar axis.
@@ -243,6 +243,8 @@ pub struct FlatPlateLeo {
     omega_rad_s: f64,
     name: String,
     held: Held,
+    /// The law's [`Track`] over the held segment (a fresh one for each [`FlatPlateLeo::holding`]).
+    track: Arc<Mutex<Track>>,
 }
 
 /// What [`FlatPlateLeo::held_at`] holds over an integration segment: the law's branches and
@@ -289,6 +291,7 @@ impl FlatPlateLeo {
             omega_rad_s: 0.0,
             name,
             held: Held::default(),
+            track: Arc::default(),
         })
     }
 
@@ -333,10 +336,43 @@ impl FlatPlateLeo {
     /// ([`AtmosphereModel::density_on_piece`]), so that its acceleration is smooth up to and
     /// past the switches where they change — for an integration segment that ends at the first
     /// located switch ([`super::run_full`]). [`Held::default`] holds nothing.
+    ///
+    /// The law also keeps a [`Track`] over the segment (a new one here, shared by the clones
+    /// of the returned model): [`PlateSteering::normal_tnh_tracked`] may follow the point it
+    /// found at its last evaluation, and [`FlatPlateLeo::switching_count`] and
+    /// [`FlatPlateLeo::switching_value`] include the functions that watch it.
     pub fn holding(&self, held: Held) -> FlatPlateLeo {
         FlatPlateLeo {
             held,
+            track: Arc::default(),
             ..self.clone()
+        }
+    }
+
+    /// How many switching functions the law has here: [`PlateSteering::switching_count_on`]
+    /// of the held branches on a held model, [`PlateSteering::switching_count`] otherwise.
+    pub fn switching_count(&self) -> usize {
+        if self.held.branches.any() {
+            self.law.switching_count_on(&self.held.branches)
+        } else {
+            self.law.switching_count()
+        }
+    }
+
+    /// The law's switching function `index` (< [`FlatPlateLeo::switching_count`]) at this
+    /// state: [`PlateSteering::switching_value_on`] with the held branches and the segment's
+    /// track on a held model, [`PlateSteering::switching_value`] otherwise.
+    ///
+    /// # Errors
+    /// As [`FlatPlateLeo::context`] and the law's switching function.
+    pub fn switching_value(&self, index: usize, t_s: f64, state: &OrbitState) -> Result<f64> {
+        let ctx = self.context(t_s, state)?;
+        if self.held.branches.any() {
+            let track = *self.track.lock().unwrap_or_else(|e| e.into_inner());
+            self.law
+                .switching_value_on(index, &ctx, &self.held.branches, &track)
+        } else {
+            self.law.switching_value(index, &ctx)
         }
     }
 
@@ -456,7 +492,9 @@ impl FlatPlateLeo {
     pub fn evaluate(&self, t_s: f64, state: &OrbitState) -> Result<PlateEvaluation> {
         let (ctx, frame, v_rel) = self.context_and_frame(t_s, state)?;
         let n = if self.held.branches.any() {
-            self.law.normal_tnh_on(&ctx, &self.held.branches)?
+            let mut track = self.track.lock().unwrap_or_else(|e| e.into_inner());
+            self.law
+                .normal_tnh_tracked(&ctx, &self.held.branches, &mut track)?
         } else {
             self.law.normal_tnh(&ctx)?
         };

@@ -22,6 +22,14 @@
 //!   10 days 2968 rejected trial steps against 6339 accepted, 32 % of the trials; over 30
 //!   days 426 563 evaluations, against 211 732 held, and 183 151 with the dense stages
 //!   computed only for the steps that need them).
+//!   A segment held off the seam also keeps the law's [`crate::steering::Track`]
+//!   ([`FlatPlateLeo::holding`]): the paper's law follows its best point off the seam from one
+//!   evaluation to the next by a few Newton iterations instead of searching for it at every
+//!   stage, and adds a third switching function
+//!   ([`crate::guidance::attitude::fast::paper_law_track_switch`]) that turns negative where
+//!   the global search, run once a step for the seam's switching function anyway, finds a
+//!   better law than the followed point: a jump between two optima off the seam, located and
+//!   restarted at as the others are.
 //! - With [`AttitudeMode::Held`], each segment is one hold interval: the law is asked at its
 //!   start and its normal is held fixed in t,n,h (the right-hand side is then smooth).
 //! - Segments also end every `progress_step_s`, where the progress callback is called.
@@ -163,7 +171,8 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
         }
         (ev, evc, at)
     };
-    let mut guard = ChatterGuard::new(located.len(), period);
+    // (one more for the function a held segment adds: [`switch_events`])
+    let mut guard = ChatterGuard::new(located.len() + 1, period);
     let (mut stepped, mut stepped_cartesian, mut stepped_at) = calm_events(guard.muted());
 
     let (mut t, mut y) = (0.0, s0.to_array());
@@ -221,6 +230,13 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
             keep_dense: false,
         };
         let seg_calm = guard.is_calm(t);
+        if locate && !seg_calm && m.attitude == AttitudeMode::Recomputed {
+            // the held segment's own functions (those watching its law's track)
+            located = vec![impact(coords)];
+            located.extend(switch_events(&seg_model, m, coords));
+            located_cartesian = vec![impact(Coords::Cartesian)];
+            located_cartesian.extend(switch_events(&seg_model, m, Coords::Cartesian));
+        }
         let (events, cartesian) = if seg_calm {
             (&stepped, &stepped_cartesian)
         } else {
@@ -395,21 +411,21 @@ impl ChatterGuard {
 /// The terminal events of the law's switching functions and, for the exponential table with
 /// [`Switches::LocateWithRows`], of its row altitudes.
 fn switch_events(model: &Arc<FlatPlateLeo>, m: &LeoMission, coords: Coords) -> Vec<Event> {
-    let mut events = Vec::new();
-    for k in 0..m.law.switching_count() {
+    let law_event = |k: usize| {
         let model = model.clone();
-        events.push(
-            Event::new(format!("switch {k}"), move |t, y| {
-                let value = coords
-                    .cartesian(y)
-                    .and_then(|y| OrbitState::from_slice(&y))
-                    .and_then(|s| model.context(t, &s))
-                    .and_then(|c| model.law().switching_value(k, &c));
-                value.unwrap_or(f64::NAN)
-            })
-            .terminal(),
-        );
-    }
+        Event::new(format!("switch {k}"), move |t, y| {
+            let value = coords
+                .cartesian(y)
+                .and_then(|y| OrbitState::from_slice(&y))
+                .and_then(|s| model.switching_value(k, t, &s));
+            value.unwrap_or(f64::NAN)
+        })
+        .terminal()
+    };
+    // the law's own functions, the table's rows, then those a held segment adds (so that
+    // the indices of the first two groups are those of every segment)
+    let (own, held) = (m.law.switching_count(), model.switching_count());
+    let mut events: Vec<Event> = (0..own).map(law_event).collect();
     if matches!(m.atmosphere, LeoAtmosphere::Exponential) && m.switches == Switches::LocateWithRows
     {
         for row in VALLADO_TABLE.iter().skip(1) {
@@ -418,6 +434,7 @@ fn switch_events(model: &Arc<FlatPlateLeo>, m: &LeoMission, coords: Coords) -> V
             events.push(coords.radius_crossing(name, radius).terminal());
         }
     }
+    events.extend((own..held).map(law_event));
     events
 }
 

@@ -2,13 +2,13 @@
 //! Gauss rates: at each instant the plate normal of
 //! [`crate::guidance::attitude`], warm-started from the previous solution.
 
-use super::{Branches, LeoContext, PlateSteering};
+use super::{Branches, LeoContext, PlateSteering, Track};
 use crate::check;
 use crate::error::Result;
 use crate::guidance::attitude::{
     fast::{
-        paper_law_normal, paper_law_normal_on, paper_law_seam_normal, paper_law_seam_switch,
-        paper_law_sign,
+        paper_law_normal, paper_law_normal_on, paper_law_normal_tracked, paper_law_seam_normal,
+        paper_law_seam_switch, paper_law_sign, paper_law_track_switch, TRACK_TOLERANCE,
     },
     solve_attitude, solve_attitude_warm, solve_paper_law, AttitudeProblem, AttitudeSolution,
     Conditions, GaussRows, Objective, Rate, RateBound, SolutionBranch, Workspace,
@@ -42,7 +42,11 @@ thread_local! {
 /// ([`LeoContext::cos_latitude_switch`]), where the objective row ∝ cos θ ĥ of di/dt changes
 /// sign; for the paper's law, 1 is the best value off the seam minus the NDS's
 /// ([`crate::guidance::attitude::fast::paper_law_seam_switch`]), where the optimum jumps
-/// between the NDS and the full or SRP-dominated branch. The regions are those of
+/// between the NDS and the full or SRP-dominated branch; on an integration segment held off
+/// the seam ([`PlateSteering::normal_tnh_tracked`]: the best point off the seam followed from
+/// one call to the next instead of searched for), 2 is
+/// [`crate::guidance::attitude::fast::paper_law_track_switch`], where the followed point stops
+/// being the best. The regions are those of
 /// [`SolutionBranch`]: `"no_drag"`, `"full"`, `"srp_dominated"`.
 #[derive(Debug)]
 pub struct ConstrainedAttitude {
@@ -269,6 +273,60 @@ impl PlateSteering for ConstrainedAttitude {
             }
         }
         self.normal_tnh(ctx)
+    }
+
+    /// For the paper's law held off the seam with its sign: [`paper_law_normal_tracked`] (the
+    /// best point off the seam followed by Newton's method from the last one instead of
+    /// searched for at every call); otherwise [`PlateSteering::normal_tnh_on`].
+    ///
+    /// # Errors
+    /// As [`ConstrainedAttitude::problem_at`].
+    fn normal_tnh_tracked(
+        &self,
+        ctx: &LeoContext,
+        branches: &Branches,
+        track: &mut Track,
+    ) -> Result<Vec3> {
+        let [s, b, ..] = branches.0;
+        if self.paper_form && s != 0 && b == 0 {
+            let p = self.paper_problem_signed(ctx, f64::from(s))?;
+            if let Some(n) = paper_law_normal_tracked(&p, f64::from(s), track)? {
+                return Ok(n);
+            }
+        }
+        self.normal_tnh_on(ctx, branches)
+    }
+
+    /// 3 for the paper's law held off the seam with its sign (cos θ, the seam, and
+    /// [`paper_law_track_switch`]: where the followed point stops being the best off the
+    /// seam), otherwise [`PlateSteering::switching_count`].
+    fn switching_count_on(&self, branches: &Branches) -> usize {
+        let [s, b, ..] = branches.0;
+        if self.paper_form && s != 0 && b == 0 {
+            3
+        } else {
+            self.switching_count()
+        }
+    }
+
+    /// Index 2 on a segment held off the seam: [`paper_law_track_switch`]; otherwise
+    /// [`PlateSteering::switching_value`].
+    ///
+    /// # Errors
+    /// As [`ConstrainedAttitude::problem_at`].
+    fn switching_value_on(
+        &self,
+        index: usize,
+        ctx: &LeoContext,
+        branches: &Branches,
+        track: &Track,
+    ) -> Result<f64> {
+        let [s, b, ..] = branches.0;
+        if index == 2 && self.paper_form && s != 0 && b == 0 {
+            let p = self.paper_problem_signed(ctx, f64::from(s))?;
+            return Ok(paper_law_track_switch(&p, f64::from(s), track)?.unwrap_or(TRACK_TOLERANCE));
+        }
+        self.switching_value(index, ctx)
     }
 
     /// The region of the solution: `"no_drag"`, `"full"` or `"srp_dominated"`.

@@ -29,6 +29,7 @@ use super::solve::{finish, kkt_estimate, AttitudeSolution};
 use super::sqp::Branch;
 use crate::error::Result;
 use crate::leo::optima::{self, Extremum};
+use crate::steering::Track;
 use crate::Vec3;
 use std::cell::Cell;
 
@@ -44,6 +45,10 @@ const BRACKET: f64 = 1e-13;
 
 /// The point c = −SEAM_PROBE where the boundary's slope at the seam is probed.
 const SEAM_PROBE: f64 = 1e-12;
+
+/// How far (relative) a point of the boundary's search may lie above its converged maximum in
+/// value and still count as rounding of that maximum ([`best_boundary`]).
+const BOUNDARY_ROUNDING: f64 = 16.0 * f64::EPSILON;
 
 /// Iterations of the safeguarded Newton search of the boundary's maximum.
 const REFINE: usize = 40;
@@ -225,10 +230,11 @@ impl Boundary {
 /// boundary, its points, if any, form an interval narrower than the samples' spacing about
 /// the sample of largest D (where the boundary is born as the conditions change, its best
 /// point can beat the NDS at once): D is maximized there ([`widest_point`]) and the search
-/// starts from that maximum if D > 0 there. Returns (normal, evaluations).
-fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
+/// starts from that maximum if D > 0 there. Returns (normal, evaluations, whether the value
+/// rises all the way to the seam: the normal is then the best point seen, not a maximum).
+fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize, bool) {
     let Some(bd) = Boundary::of(m, sg) else {
-        return (None, 0);
+        return (None, 0, false);
     };
     let x = |i: usize| -1.0 + i as f64 * (1.0 / SCAN as f64);
     // the scan: D and the value's numerator (the value times |s⊥|² > 0, which orders the
@@ -260,12 +266,13 @@ fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
         evals += n;
         match c {
             Some(c) => (widest.1, c),
-            None => return (None, evals),
+            None => return (None, evals, false),
         }
     };
     let seam = x(at + 1).min(-1e-300);
     let (mut lo, mut hi) = (x(at - 1), seam);
     let (mut c, mut top) = (c0, (bd.value(c0), c0));
+    let (mut converged, mut to_seam) = (false, false);
     for _ in 0..REFINE {
         evals += 1;
         let next = match bd.jet(c) {
@@ -285,7 +292,10 @@ fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
                 if hi == seam && at + 1 == SCAN && dv > 0.0 && (ddv >= 0.0 || newton >= hi) {
                     evals += 1;
                     match bd.jet(-SEAM_PROBE) {
-                        Some((_, d0, _)) if d0 > 0.0 => break,
+                        Some((_, d0, _)) if d0 > 0.0 => {
+                            to_seam = true;
+                            break;
+                        }
                         _ => hi = -SEAM_PROBE,
                     }
                 }
@@ -309,12 +319,22 @@ fn best_boundary(m: &Model, sg: f64) -> (Option<Vec3>, usize) {
         let done = (next - c).abs() <= 4.0 * f64::EPSILON || hi - lo <= BRACKET;
         c = next;
         if done {
+            converged = true;
             break;
         }
     }
-    let c = if bd.value(c) >= top.0 { c } else { top.1 };
+    // The value is flat at the maximum: an iterate ~1e-8 before it can round a few ulps above
+    // the converged point, which would put the normal ~1e-9 off the maximum (and off the
+    // point a search from elsewhere converges to: [`paper_law_normal_tracked`]'s). The
+    // converged point is kept unless an iterate beats it by more than that rounding.
+    let rounding = BOUNDARY_ROUNDING * top.0.abs();
+    let c = if bd.value(c) >= top.0 - if converged { rounding } else { 0.0 } {
+        c
+    } else {
+        top.1
+    };
     let n = bd.point(c).or_else(|| bd.point(c0));
-    (n, evals)
+    (n, evals, to_seam)
 }
 
 /// Golden-section steps of [`widest_point`] (the bracket shrinks by 0.618 a step: from the
@@ -415,6 +435,9 @@ fn interior(m: &Model, sg: f64, start: &Vec3, iters: &mut usize) -> Option<Vec3>
 struct Candidates {
     nds: (f64, Vec3),
     back: Option<(f64, Vec3)>,
+    /// The piece the best point off the seam lies on ([`BOUNDARY`] or [`INTERIOR`]; 0 for a
+    /// point of a boundary rising into the seam, which is no maximum to follow).
+    piece: u8,
     iters: usize,
 }
 
@@ -447,18 +470,20 @@ fn candidates_of(m: &Model, sg: f64) -> Result<Candidates> {
     let value = |n: &Vec3| sg * m.accel(n).z;
     let nds = optima::no_drag_solution(&m.sun, ext)?;
     let mut back: Option<(f64, Vec3)> = None;
+    let mut piece = 0;
     let mut iters = 1;
-    let (bnd, evals) = best_boundary(m, sg);
+    let (bnd, evals, to_seam) = best_boundary(m, sg);
     iters += evals;
     let srp = optima::srp_only_optimum(&m.sun, ext)?;
-    let mut consider = |n: Vec3| {
+    let mut consider = |n: Vec3, on: u8| {
         let v = value(&n);
         if back.is_none_or(|(b, _)| v > b) {
             back = Some((v, n));
+            piece = on;
         }
     };
     if let Some(n) = bnd {
-        consider(n);
+        consider(n, if to_seam { 0 } else { BOUNDARY });
     }
     // from the boundary's best point only where the objective rises into a_t > 0 (else that
     // point is a KKT point of a_t ≥ 0 and Newton's ascent leaves the region at once)
@@ -471,12 +496,13 @@ fn candidates_of(m: &Model, sg: f64) -> Result<Candidates> {
     let from_boundary = bnd.filter(|n| rises(n));
     for s in std::iter::once(&srp).chain(from_boundary.as_ref()) {
         if let Some(n) = interior(m, sg, s, &mut iters) {
-            consider(n);
+            consider(n, INTERIOR);
         }
     }
     Ok(Candidates {
         nds: (value(&nds), nds),
         back,
+        piece,
         iters,
     })
 }
@@ -549,6 +575,182 @@ pub fn paper_law_seam_switch(p: &AttitudeProblem) -> Result<Option<f64>> {
     let ascent = -m.functional(&Vec3::new(0.0, 0.0, sg), 0.0, -1.0, &nds).g.x;
     let inside = m.sun.dot(&nds) - bd.q[0].sqrt();
     Ok(Some(off.max(ascent.min(inside))))
+}
+
+/// [`Track::piece`] of a point on the boundary a_t = 0, c < 0.
+pub const BOUNDARY: u8 = 1;
+
+/// [`Track::piece`] of an interior stationary point (c < 0, a_t > 0).
+pub const INTERIOR: u8 = 2;
+
+/// How far (in the law's value S·a_h/scale) the global search's optimum may lie above the
+/// followed one before [`paper_law_track_switch`] turns negative. Above the noise of the two
+/// routes to one maximum: where the boundary's maximum lies next to the end of its interval
+/// (the square root of D → 0, its curvature ~1e6) the acceleration's own a_h at the two
+/// normals differs by up to ~1e-11 (measured over 60 days at 700 km, a0 = 0.2 mm/s²: with
+/// 1e-12 there, 657 false switches; with 1e-9, none); far below any jump of the law.
+pub const TRACK_TOLERANCE: f64 = 1e-9;
+
+/// Half-width in c of the bracket about the followed boundary point in which its maximum is
+/// sought (over 60 days at 700 km, a0 = 0.2 mm/s², with the scan's spacing 1/96 a quarter of
+/// the follows ended on the bracket's edge and fell back to the global search; with 0.25,
+/// 155 of ~270 000, all at the seam).
+const TRACK_BRACKET: f64 = 0.25;
+
+/// The maximum of the boundary's value in c next to `c0`, by the safeguarded Newton search of
+/// [`best_boundary`] in [c0 − [`TRACK_BRACKET`], c0 + [`TRACK_BRACKET`]] ∩ (−1, 0); `None`
+/// where the boundary has no point at c0, or the search ends on the bracket's edge (the
+/// maximum left it, or the boundary rises into the seam).
+fn boundary_near(bd: &Boundary, c0: f64) -> Option<f64> {
+    let (edge_lo, edge_hi) = (
+        (c0 - TRACK_BRACKET).max(-1.0),
+        (c0 + TRACK_BRACKET).min(0.0),
+    );
+    let (mut lo, mut hi) = (edge_lo, edge_hi);
+    let mut c = c0;
+    for _ in 0..REFINE {
+        let (_, dv, ddv) = bd.jet(c)?;
+        if dv > 0.0 {
+            lo = c;
+        } else {
+            hi = c;
+        }
+        let newton = c - dv / ddv;
+        // a Newton step below the resolution of c: the maximum is here
+        let here = ddv < 0.0 && (newton - c).abs() <= 4.0 * f64::EPSILON;
+        let next = if here || (ddv < 0.0 && newton > lo && newton < hi) {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        let done = here || (next - c).abs() <= 4.0 * f64::EPSILON || hi - lo <= BRACKET;
+        c = next;
+        if done {
+            let inside = c > edge_lo + BRACKET && c < edge_hi - BRACKET;
+            return (inside && bd.jet(c).is_some_and(|(_, _, ddv)| ddv < 0.0)).then_some(c);
+        }
+    }
+    None
+}
+
+/// The point off the seam that `track` follows, continued to `m`: an interior stationary point
+/// by Newton's method from the tracked one, or a boundary maximum by [`boundary_near`] (and
+/// into the interior where the objective rises off it, as [`candidates_of`] does). Returns
+/// (value S·a_h/scale, normal, piece), or `None` when the point is lost (an interior point
+/// heading for the boundary, a boundary point off its interval): the caller searches
+/// globally.
+fn follow(m: &Model, sg: f64, track: &Track) -> Option<(f64, Vec3, u8)> {
+    let value = |n: &Vec3| sg * m.accel(n).z;
+    let start = track.point;
+    let mut iters = 0;
+    if track.piece == INTERIOR {
+        // (where Newton's method leaves a_t > 0 the point is heading for the boundary: the
+        // global search takes over there)
+        let n = interior(m, sg, &start, &mut iters)?;
+        return Some((value(&n), n, INTERIOR));
+    } else if track.piece != BOUNDARY {
+        return None;
+    }
+    let bd = Boundary::of(m, sg)?;
+    let c = boundary_near(&bd, start.x.clamp(-1.0, -f64::MIN_POSITIVE))?;
+    let n = bd.point(c)?;
+    let tangent = |g: Vec3| g - g.dot(&n) * n;
+    let gf = tangent(m.functional(&Vec3::new(0.0, 0.0, sg), 0.0, -1.0, &n).g);
+    let ga = tangent(m.functional(&Vec3::x(), 0.0, -1.0, &n).g);
+    if gf.dot(&ga) > 0.0 {
+        if let Some(i) = interior(m, sg, &n, &mut iters) {
+            let (vi, vb) = (value(&i), value(&n));
+            if vi > vb {
+                return Some((vi, i, INTERIOR));
+            }
+        }
+    }
+    Some((value(&n), n, BOUNDARY))
+}
+
+/// The paper's law held off the seam with S = `sign` ([`paper_law_normal_on`] without
+/// `on_seam`), following `track` ([`crate::steering::PlateSteering::normal_tnh_tracked`]):
+/// the better of the NDS and the point off the seam continued from `track` (by Newton's
+/// method on the interior or on the boundary a_t = 0, a few iterations from a nearby point),
+/// or, with nothing to follow or the point lost, of [`paper_law_normal_on`]'s candidates;
+/// `track` is set to the point off the seam used (the followed one or the new search's best).
+/// [`paper_law_track_switch`] tells where the followed point stops being the best off the
+/// seam. `None` when `p` does not have the paper's structure.
+///
+/// # Errors
+/// None for a validated problem.
+pub fn paper_law_normal_tracked(
+    p: &AttitudeProblem,
+    sign: f64,
+    track: &mut Track,
+) -> Result<Option<Vec3>> {
+    if !paper_law_structure(p) {
+        return Ok(None);
+    }
+    let sg = if sign < 0.0 { -1.0 } else { 1.0 };
+    let m = Model::of(p);
+    let (nds, back) = match follow(&m, sg, track) {
+        Some((v, n, piece)) => {
+            *track = Track { piece, point: n };
+            let ext = if sg > 0.0 {
+                Extremum::Max
+            } else {
+                Extremum::Min
+            };
+            let nds = optima::no_drag_solution(&m.sun, ext)?;
+            ((sg * m.accel(&nds).z, nds), Some((v, n)))
+        }
+        None => {
+            let c = candidates(&m, sg)?;
+            *track = match c.back {
+                Some((_, n)) => Track {
+                    piece: c.piece,
+                    point: n,
+                },
+                None => Track::default(),
+            };
+            (c.nds, c.back)
+        }
+    };
+    let out = match back {
+        Some((v, n)) if v > nds.0 => n,
+        _ => nds.1,
+    };
+    Ok(Some(out))
+}
+
+/// The switching function of a segment held off the seam that follows `track`
+/// ([`paper_law_normal_tracked`]): [`TRACK_TOLERANCE`] − (max(v_best, v_NDS) −
+/// max(v_followed, v_NDS)), with v_best the value of the best point off the seam of the global
+/// search ([`paper_law_normal_on`]'s), v_followed that of the point `track` follows, continued
+/// to `p`, and v_NDS the NDS's: the law's value by the search less the law's value by the
+/// followed point. Positive while the two give the law alike (or the followed point is the
+/// better); it crosses zero (just after) where another local optimum overtakes the followed
+/// one, a jump of the law the followed point would miss. [`TRACK_TOLERANCE`] where nothing is followed, the point is
+/// lost, or there is no point off the seam. `None` when `p` does not have the paper's
+/// structure.
+///
+/// # Errors
+/// None for a validated problem.
+pub fn paper_law_track_switch(
+    p: &AttitudeProblem,
+    sign: f64,
+    track: &Track,
+) -> Result<Option<f64>> {
+    if !paper_law_structure(p) {
+        return Ok(None);
+    }
+    let sg = if sign < 0.0 { -1.0 } else { 1.0 };
+    let m = Model::of(p);
+    let Some((followed, _, _)) = follow(&m, sg, track) else {
+        return Ok(Some(TRACK_TOLERANCE));
+    };
+    let c = candidates(&m, sg)?;
+    let g = match c.back {
+        Some((best, _)) => TRACK_TOLERANCE - (best.max(c.nds.0) - followed.max(c.nds.0)),
+        None => TRACK_TOLERANCE,
+    };
+    Ok(Some(g))
 }
 
 #[cfg(test)]
@@ -661,7 +863,7 @@ mod tests {
                 continue;
             }
             near_seam += 1;
-            let (p, _) = best_boundary(&m, sg);
+            let (p, _, _) = best_boundary(&m, sg);
             let v = -sg * p.expect("a boundary point").z;
             assert!(
                 v >= brute - 1e-12,
@@ -736,7 +938,7 @@ mod tests {
             let brute = (0..=100_000)
                 .map(|i| bd.value(a + (b - a) * i as f64 / 100_000.0))
                 .fold(f64::NEG_INFINITY, f64::max);
-            let (n, _) = best_boundary(&m, sg);
+            let (n, _, _) = best_boundary(&m, sg);
             let n = n.unwrap_or_else(|| panic!("case {k}: the sliver [{a}, {b}] was missed"));
             assert!(m.accel(&n).x.abs() < 1e-12, "case {k}: on the boundary");
             let v = -sg * n.z;
