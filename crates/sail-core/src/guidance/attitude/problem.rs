@@ -360,6 +360,20 @@ pub(crate) fn validated_parts(
     conditions: &Conditions,
 ) -> Result<(FlatPlate, Conditions, f64, f64)> {
     let plate = FlatPlate::new(plate.a0, plate.area_to_mass, plate.gas)?;
+    let conditions = checked_conditions(conditions)?;
+    let q = 0.5 * conditions.density * conditions.speed * conditions.speed * plate.area_to_mass;
+    let g = plate.gas;
+    let scale = plate.a0 + 2.0 * q * (g.sigma_t + g.eps1() + g.eps2());
+    Ok((plate, conditions, q, scale))
+}
+
+/// The conditions of an attitude problem checked as every problem checks them (the flat
+/// plate's and the tensor sail's): the Sun finite and of unit length to [`UNIT_TOLERANCE`]
+/// (then renormalised), the density ([`check::density`]) and the speed ([`check::speed`]).
+///
+/// # Errors
+/// [`SailError::InvalidArgument`] naming `sun_tnh`, `density` or `speed`.
+pub(crate) fn checked_conditions(conditions: &Conditions) -> Result<Conditions> {
     let s = check::finite_vec("sun_tnh", &conditions.sun_tnh)?;
     if (s.norm() - 1.0).abs() > UNIT_TOLERANCE {
         return Err(SailError::invalid(
@@ -368,17 +382,11 @@ pub(crate) fn validated_parts(
             [s.x, s.y, s.z],
         ));
     }
-    let density = check::density("density", conditions.density)?;
-    let speed = check::speed("speed", conditions.speed)?;
-    let q = 0.5 * density * speed * speed * plate.area_to_mass;
-    let g = plate.gas;
-    let scale = plate.a0 + 2.0 * q * (g.sigma_t + g.eps1() + g.eps2());
-    let conditions = Conditions {
+    Ok(Conditions {
         sun_tnh: s / s.norm(),
-        density,
-        speed,
-    };
-    Ok((plate, conditions, q, scale))
+        density: check::density("density", conditions.density)?,
+        speed: check::speed("speed", conditions.speed)?,
+    })
 }
 
 /// The unit objective row, its length, and the normalised inequalities.

@@ -27,7 +27,7 @@
 //! that the three-parameter solve finds the same optimum. [`Dof::Full`]: R itself, moved by
 //! rotations exp(\[ω\]×) R in t,n,h (for sails without that symmetry).
 
-use super::problem::{Conditions, GaussRows, Objective, Rate, RateBound, UNIT_TOLERANCE};
+use super::problem::{Conditions, GaussRows, Objective, Rate, RateBound};
 use crate::check;
 use crate::error::{Result, SailError};
 use crate::evaluation::tensor_force_moment;
@@ -132,7 +132,7 @@ impl TensorAttitudeProblem {
     /// # Errors
     /// [`SailError::InvalidArgument`] naming `mass_kg` (see [`check::mass`]), `sun_distance_m`
     /// (see [`crate::SolarPressure::pressure`]), `sun_tnh` (not finite, not of unit length to
-    /// [`UNIT_TOLERANCE`]), `density`, `speed`, a gas parameter ([`FreeMolecular::new`]),
+    /// [`super::problem::UNIT_TOLERANCE`]), `density`, `speed`, a gas parameter ([`FreeMolecular::new`]),
     /// `bounds` (NaN, lower > upper), `sail` (no normal cone, or one of half-angle ≥ 90°:
     /// never entirely lit), or a rate undefined on the orbit ([`GaussRows::row`]).
     #[allow(clippy::too_many_arguments)]
@@ -151,16 +151,8 @@ impl TensorAttitudeProblem {
             .pressure()
             .pressure(sun_distance_m)
             .map_err(|e| e.renamed(|_| "sun_distance_m".to_string()))?;
-        let s = check::finite_vec("sun_tnh", &conditions.sun_tnh)?;
-        if (s.norm() - 1.0).abs() > UNIT_TOLERANCE {
-            return Err(SailError::invalid(
-                "sun_tnh",
-                "a unit vector (|s| = 1 to 1e-9)",
-                [s.x, s.y, s.z],
-            ));
-        }
-        let density = check::density("density", conditions.density)?;
-        let speed = check::speed("speed", conditions.speed)?;
+        let conditions = super::problem::checked_conditions(conditions)?;
+        let (density, speed) = (conditions.density, conditions.speed);
         let gas = FreeMolecular::new(gas.sigma_n, gas.sigma_t, gas.vb_over_v)?;
         let (cone_axis, half) = validity_cone(sail).ok_or_else(|| {
             SailError::invalid("sail", "a sail with a cone bounding its normals", "none")
@@ -183,11 +175,7 @@ impl TensorAttitudeProblem {
             sail: sail.clone(),
             aero: TensorAero::new(gas),
             mass_kg,
-            conditions: Conditions {
-                sun_tnh: s / s.norm(),
-                density,
-                speed,
-            },
+            conditions,
             sun_distance_m,
             pressure,
             scale,
