@@ -230,7 +230,7 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
             keep_dense: false,
         };
         let seg_calm = guard.is_calm(t);
-        if locate && !seg_calm && m.attitude == AttitudeMode::Recomputed {
+        if locate && !seg_calm {
             // the held segment's own functions (those watching its law's track)
             located = vec![impact(coords)];
             located.extend(switch_events(&seg_model, m, coords));
