@@ -33,7 +33,7 @@ those of ``Mission.leo_inclination``)::
     sample_days = 1.0              # output cadence, days
     floor_altitude_m = 0.0         # the run ends as an impact at this altitude, m
     rtol = 1e-10                   # the integrator's relative tolerance, full mode
-    averaged_rtol = 1e-7           # and averaged mode
+    averaged_rtol = 1e-6           # and averaged mode
 
 A key that is not in the schema, a value of the wrong kind or out of its range raises
 :class:`InvalidInputError` naming it by its dotted key (`orbit.altitude_m`).

@@ -478,7 +478,7 @@ class Mission:
         floor_altitude_m: float = 0.0,
         sample_days: float = 1.0,
         rtol: float = 1e-10,
-        averaged_rtol: float = 1e-7,
+        averaged_rtol: float = 1e-6,
         sun_longitude_deg: float = 0.0,
         f107: float = 150.0,
         f107_average: float = 150.0,

@@ -49,6 +49,18 @@ def test_the_averaged_mode_tracks_the_full_one():
     assert avg.summary["evaluations"] * 10 < full["evaluations"]
 
 
+def test_the_averaged_modes_default_tolerance_moves_the_gains_less_than_the_mode_differs_from_the_full_run():
+    # the paper's law with air, 700 km / 0.3 mm/s^2 (the cell the default's tolerance moves most
+    # over the year: 6.4e-4 deg, 0.44 km, against the mode's own 0.0031 deg and 1.1 km from
+    # the full run); over 60 days the default is 7e-5 deg and 0.1 km from a run at 1e-10
+    kw = dict(altitude_m=700e3, a0=3e-4, days=60.0, mode="averaged")
+    default = ss.Mission.leo_inclination(**kw).run().summary
+    tight = ss.Mission.leo_inclination(**kw, averaged_rtol=1e-10).run().summary
+    assert abs(default["delta_i_rad"] - tight["delta_i_rad"]) < np.radians(6.4e-4)
+    assert abs(default["delta_a_m"] - tight["delta_a_m"]) < 440.0
+    assert default["evaluations"] < 0.3 * tight["evaluations"]
+
+
 @pytest.mark.parametrize(
     "kwargs, name",
     [

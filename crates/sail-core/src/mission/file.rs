@@ -32,7 +32,7 @@
 //! sample_days = 1.0              # output cadence, days
 //! floor_altitude_m = 0.0         # the run ends as an impact at this altitude, m
 //! rtol = 1e-10
-//! averaged_rtol = 1e-7
+//! averaged_rtol = 1e-6
 //! ```
 //!
 //! A number may be written as a TOML integer or float. [`MissionArguments::from_toml`] names
@@ -611,7 +611,7 @@ mod tests {
             };
             assert_eq!(kind, k.kind, "{}", k.argument);
         }
-        assert_eq!(a.value("averaged_rtol"), Some(toml::Value::Float(1e-7)));
+        assert_eq!(a.value("averaged_rtol"), Some(toml::Value::Float(1e-6)));
         assert_eq!(a.value("orbit.altitude_m"), None);
         assert_eq!(a.value("period"), None);
     }

@@ -51,7 +51,7 @@ impl Mission {
         floor_altitude_m = 0.0,
         sample_days = 1.0,
         rtol = 1e-10,
-        averaged_rtol = 1e-7,
+        averaged_rtol = 1e-6,
         sun_longitude_deg = 0.0,
         f107 = 150.0,
         f107_average = 150.0,
