@@ -225,7 +225,7 @@ class MissionResult(_Result):
     the orbit-averaged mode; and the summary: law, end ("completed",
     "impact", "interrupted", "step_budget"), final_t_s, delta_i_rad, delta_a_m, final_e,
     min_perigee_altitude_m, min_perigee_t_s, impact_t_s (None without an impact), switches,
-    evaluations, steps, region_shares (share of the sampled time in each region)."""
+    evaluations, steps, rejected_steps, region_shares (share of the sampled time in each region)."""
 
     __slots__ = (
         "t",

@@ -49,9 +49,19 @@ def test_the_averaged_mode_tracks_the_full_one():
     assert avg.summary["evaluations"] * 10 < full["evaluations"]
 
 
+def test_the_full_run_starts_short_where_the_law_jumps_onto_a_point_just_born():
+    # from about day 30 at 700 km / 0.2 mm/s^2 the law leaves the seam for points of the
+    # boundary a_t = 0 born at that instant, whose path goes as sqrt(t - t0): a first step as
+    # long as the last one failed the error test about eight times in a row there (30 % of the
+    # steps over these 100 days were rejected; 9.5 % with the short first step)
+    s = ss.Mission.leo_inclination(altitude_m=700e3, a0=2e-4, days=100.0).run().summary
+    assert s["switches"] > 6000
+    assert s["rejected_steps"] < 0.15 * s["steps"]
+
+
 def test_the_averaged_modes_default_tolerance_moves_the_gains_less_than_the_mode_differs_from_the_full_run():
     # the paper's law with air, 700 km / 0.3 mm/s^2 (the cell the default's tolerance moves most
-    # over the year: 6.4e-4 deg, 0.44 km, against the mode's own 0.0031 deg and 1.1 km from
+    # over the year: 6.4e-4 deg, 0.44 km, against the mode's own 0.0033 deg and 1.0 km from
     # the full run); over 60 days the default is 7e-5 deg and 0.1 km from a run at 1e-10
     kw = dict(altitude_m=700e3, a0=3e-4, days=60.0, mode="averaged")
     default = ss.Mission.leo_inclination(**kw).run().summary

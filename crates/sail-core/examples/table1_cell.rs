@@ -24,12 +24,13 @@ fn main() {
     let r = m.run(None).unwrap();
     let s = &r.summary;
     println!(
-        "{h_km} km, {} mm/s², {days} days: Δi {:.5} deg, Δa {:.3} km, {} evaluations, {} steps, {} switches, {:.3} s",
+        "{h_km} km, {} mm/s², {days} days: Δi {:.5} deg, Δa {:.3} km, {} evaluations, {} steps ({} rejected), {} switches, {:.3} s",
         a0 * 1e3,
         s.delta_i_rad.to_degrees(),
         s.delta_a_m / 1e3,
         s.evaluations,
         s.steps,
+        s.rejected_steps,
         s.switches,
         start.elapsed().as_secs_f64()
     );

@@ -17,7 +17,7 @@
 
 pub mod constrained;
 
-pub use constrained::ConstrainedAttitude;
+pub use constrained::{ConstrainedAttitude, NEWBORN_STEP_FACTOR};
 
 use crate::check;
 use crate::error::{Result, SailError};
@@ -408,6 +408,15 @@ pub trait PlateSteering: Send + Sync {
         _track: &Track,
     ) -> Result<f64> {
         self.switching_value(index, ctx)
+    }
+
+    /// The factor (in (0, 1]) on the first step of an integration segment that starts at a
+    /// switch from `before` to `after`, the branches held on each side: below 1 where the
+    /// law's path may start from a singularity there (the default: 1). For the paper's law,
+    /// leaving the seam can be a jump onto a point born at that instant whose path goes as
+    /// √(t − t0) (`mission::leo_run` measures what a shorter first step saves).
+    fn restart_step_factor(&self, _before: &Branches, _after: &Branches) -> f64 {
+        1.0
     }
 }
 

@@ -605,6 +605,36 @@ impl PlateSteering for Untracked {
     ) -> sail_core::Result<Vec3> {
         self.0.normal_tnh_on(ctx, branches)
     }
+    fn restart_step_factor(
+        &self,
+        before: &sail_core::steering::Branches,
+        after: &sail_core::steering::Branches,
+    ) -> f64 {
+        self.0.restart_step_factor(before, after)
+    }
+}
+
+#[test]
+fn the_paper_law_restarts_short_only_where_it_leaves_the_seam() {
+    use sail_core::steering::{Branches, NEWBORN_STEP_FACTOR};
+    let a0 = 2e-4;
+    let am = sail_core::leo::srp::area_to_mass_from_a0(a0, 0.85, sail_core::P_1AU_N_M2).unwrap();
+    let plate = FlatPlate::new(a0, am, FreeMolecular::default()).unwrap();
+    let law = ConstrainedAttitude::paper(plate).unwrap();
+    let f = |a: [i8; 4], b: [i8; 4]| law.restart_step_factor(&Branches(a), &Branches(b));
+    const { assert!(NEWBORN_STEP_FACTOR > 0.0 && NEWBORN_STEP_FACTOR < 1.0) };
+    assert_eq!(f([1, -1, 0, 0], [1, 0, 0, 0]), NEWBORN_STEP_FACTOR);
+    assert_eq!(f([-1, -1, 0, 0], [-1, 0, 0, 0]), NEWBORN_STEP_FACTOR);
+    // onto the seam, across cos θ = 0, between points off the seam, nothing held: unchanged
+    assert_eq!(f([1, 0, 0, 0], [1, -1, 0, 0]), 1.0);
+    assert_eq!(f([1, -1, 0, 0], [-1, -1, 0, 0]), 1.0);
+    assert_eq!(f([1, 0, 0, 0], [1, 0, 0, 0]), 1.0);
+    assert_eq!(f([1, -1, 0, 0], [0, 0, 0, 0]), 1.0);
+    // a law other than the paper's keeps the trait's default
+    assert_eq!(
+        srp_law().restart_step_factor(&Branches([1, -1, 0, 0]), &Branches([1, 0, 0, 0])),
+        1.0
+    );
 }
 
 #[test]

@@ -315,6 +315,7 @@ pub fn run_averaged(mission: &LeoMission, mut progress: Option<Progress<'_>>) ->
             switches: warm.summary.switches,
             evaluations: warm.summary.evaluations,
             steps: warm.summary.steps,
+            rejected_steps: warm.summary.rejected_steps,
         };
         (w.duration_s, samples, warm.final_state, c)
     } else {
@@ -366,6 +367,7 @@ pub fn run_averaged(mission: &LeoMission, mut progress: Option<Progress<'_>>) ->
     )?;
     counters.evaluations += sol.stats.evaluations;
     counters.steps += sol.stats.accepted;
+    counters.rejected_steps += sol.stats.rejected;
     for p in &sol.samples {
         let el = mean_elements(&p.y).to_keplerian()?;
         samples.push(LeoSample::of(p.t, &el, m.earth_radius_m, None));

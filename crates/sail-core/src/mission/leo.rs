@@ -349,6 +349,11 @@ impl FlatPlateLeo {
         }
     }
 
+    /// What this model holds ([`Held::default`] for one that holds nothing).
+    pub fn held(&self) -> Held {
+        self.held
+    }
+
     /// How many switching functions the law has here: [`PlateSteering::switching_count_on`]
     /// of the held branches on a held model, [`PlateSteering::switching_count`] otherwise.
     pub fn switching_count(&self) -> usize {

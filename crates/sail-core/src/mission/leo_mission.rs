@@ -36,8 +36,8 @@ pub const PAPER_YEAR_S: f64 = 365.25 * DAY_S;
 /// revolution and differ from the full run's by more than the error of a looser integration:
 /// over the year of Table 1's nine cells the averaged gains at 1e-6 are within 6.4e-4° (Δi)
 /// and 0.44 km (Δa) of those at 1e-10 (at 1e-7: 1.2e-4° and 0.09 km), in 17–32 % of the
-/// evaluations (1e-7: 23–36 %), while the averaged gains at either lie up to 0.0031° and
-/// 1.1 km from the full run's. At 1e-5 the 700 km / 0.3 mm/s² cell moves by 0.0037° and 2.8 km.
+/// evaluations (1e-7: 23–36 %), while the averaged gains at 1e-6 lie up to 0.0033° and
+/// 1.0 km from the full run's. At 1e-5 the 700 km / 0.3 mm/s² cell moves by 0.0037° and 2.8 km.
 pub const AVERAGED_RTOL: f64 = 1e-6;
 
 /// The largest number of samples of a run.

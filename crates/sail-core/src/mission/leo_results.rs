@@ -116,6 +116,8 @@ pub struct LeoSummary {
     pub evaluations: usize,
     /// Accepted integrator steps.
     pub steps: usize,
+    /// Integrator steps rejected by the error test (each cost the evaluations of a step).
+    pub rejected_steps: usize,
     /// Share of the sampled time in each region the law named (empty for a law without
     /// regions), in order of first appearance.
     pub region_shares: Vec<(&'static str, f64)>,
@@ -139,6 +141,7 @@ pub(crate) struct Counters {
     pub switches: usize,
     pub evaluations: usize,
     pub steps: usize,
+    pub rejected_steps: usize,
 }
 
 /// The summary of `samples` ending at `final_el` (time `final_t`).
@@ -176,6 +179,7 @@ pub(crate) fn summarize(
         switches: counters.switches,
         evaluations: counters.evaluations,
         steps: counters.steps,
+        rejected_steps: counters.rejected_steps,
         region_shares: region_shares(samples),
     }
 }

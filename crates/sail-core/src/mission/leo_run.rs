@@ -43,11 +43,19 @@
 //! The table's rows are kinks, not jumps (its density is continuous across them to its 4
 //! digits; [`super::LeoAtmosphere::Exponential`]): stepped through by default. One year,
 //! against a reference in equinoctial elements at rtol 1e-12 with the rows located, at the
-//! default rtol 1e-10: at 700 km / 0.2 mm/s² the rows located put Δi 1.6e-4° and Δa 0.16 km
-//! from it, stepped through 2.0e-4° and 0.21 km, in 3.8 s instead of 4.9 s (57 696 switches
-//! against 20 291); at 500 km / 0.1 mm/s² 1.34e-3° and 0.36 km, against 1.42e-3° and
-//! 0.38 km. The reference itself, rows stepped through, moves by 3e-5° and 0.003 km at 700 km
-//! and by 1.0e-3° and 0.26 km at 500 km (that cell's sensitivity to the step sequence).
+//! default rtol 1e-10: at 700 km / 0.2 mm/s² the rows located put Δi 4e-5° and Δa 0.011 km
+//! from it, stepped through 2e-5° and 0.078 km (2.33 × 10⁶ evaluations against 1.83 × 10⁶;
+//! 57 696 switches against 20 291 when this was first measured); at 500 km / 0.1 mm/s² 8e-5°
+//! and 0.031 km, against 6e-5° and 0.028 km. The reference itself, rows stepped through,
+//! moves by 1.1e-4° and 0.025 km at 700 km and by 9.4e-4° and 0.25 km at 500 km. (Before the
+//! first step after a jump onto a newborn point was cut short, the
+//! default stepping through was 2.0e-4° and 0.21 km from it at 700 km and 1.42e-3° and 0.38 km
+//! at 500 km.)
+//!
+//! After a switch where the held law starts following a point off the seam, the first step
+//! is an eighth of the last whole one
+//! ([`crate::steering::PlateSteering::restart_step_factor`]): the point may have been born
+//! at the switch and move as √(t − t0) from it.
 //!
 //! The impact (|r| − R_E falling to the floor altitude) is a terminal event in every segment.
 
@@ -179,6 +187,8 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
     let mut samples = Vec::with_capacity(times.len());
     let mut next = 0;
     let mut counters = Counters::default();
+    // the branches held by the segment before, when it ended at a switch
+    let mut held_before: Option<crate::steering::Branches> = None;
     let mut attempts_left = m.max_steps;
     let mut last_progress = 0.0;
     let end = loop {
@@ -211,6 +221,16 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
             }
         };
         let seg_end = if seg_end > t { seg_end } else { m.duration_s };
+        // a law whose path may start from a singularity at the switch starts with a
+        // shorter step ([`PlateSteering::restart_step_factor`])
+        if let Some(before) = held_before.take() {
+            let factor = m
+                .law
+                .restart_step_factor(&before, &seg_model.held().branches);
+            if factor > 0.0 && factor < 1.0 {
+                options.initial_step = options.initial_step.map(|h| h * factor);
+            }
+        }
         let mut dynamics = Dynamics::new().with(gravity);
         let mut perturbation = Dynamics::new();
         if let Some(j) = j2 {
@@ -265,6 +285,7 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
         }
         counters.evaluations += sol.stats.evaluations;
         counters.steps += sol.stats.accepted;
+        counters.rejected_steps += sol.stats.rejected;
         attempts_left = attempts_left.saturating_sub(sol.stats.accepted + sol.stats.rejected);
         for p in &sol.samples {
             samples.push(sample(&seg_model, m, p.t, &p.y)?);
@@ -289,6 +310,7 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
             Hit::End => {}
             Hit::Switch(k, crossing) => {
                 counters.switches += 1;
+                held_before = Some(seg_model.held().branches);
                 let at = t;
                 (t, y) = nudge(
                     &dynamics,

@@ -19,6 +19,22 @@ use crate::Vec3;
 use std::cell::RefCell;
 use std::sync::Mutex;
 
+/// The factor on the last whole step for the first step of a segment where the paper's law
+/// leaves the held seam ([`PlateSteering::restart_step_factor`]). The paper's law leaves the seam
+/// with a jump where a point of the boundary a_t = 0 beats the NDS as soon as that boundary
+/// opens (its discriminant D turning positive), and that point moves as √(t − t0) from there
+/// (the normal at 700 km / 0.2 mm/s² on day 40: 0.026 in its first 0.25 s, 0.036 in 0.5 s).
+/// A first step as long as the last one fails the error test some eight times in a row there,
+/// shrinking by little each time (the error falls only as ~h, not h⁸). Measured over the
+/// year of Table 1 at rtol 1e-10: with the last step itself (factor 1) 18 939 rejected first
+/// attempts at 700 km / 0.2 mm/s² (1.98 × 10⁶ evaluations), with an eighth 874
+/// (1.83 × 10⁶), a sixteenth 67 (1.86 × 10⁶); and the steps across the singularity resolve it better: Δi and
+/// Δa −0.00018° and −0.196 km from a converged run at 700 km / 0.2 mm/s², −0.00002° and
+/// −0.078 km with an eighth; at 500 km / 0.1 mm/s² −0.0014° and −0.38 km, +0.00006° and
+/// +0.028 km (the converged run: equinoctial elements at rtol 1e-12, the table's rows
+/// located).
+pub const NEWBORN_STEP_FACTOR: f64 = 0.125;
+
 thread_local! {
     /// The solver's workspace of this thread (Clarabel solvers are reused across calls).
     static WORKSPACE: RefCell<Workspace> = RefCell::new(Workspace::new());
@@ -327,6 +343,17 @@ impl PlateSteering for ConstrainedAttitude {
             return Ok(paper_law_track_switch(&p, f64::from(s), track)?.unwrap_or(TRACK_TOLERANCE));
         }
         self.switching_value(index, ctx)
+    }
+
+    /// [`NEWBORN_STEP_FACTOR`] where the paper's law leaves the held seam for a point off it
+    /// with its sign held; 1 otherwise.
+    fn restart_step_factor(&self, before: &Branches, after: &Branches) -> f64 {
+        let ([_, seam_before, ..], [s, seam_after, ..]) = (before.0, after.0);
+        if self.paper_form && seam_before < 0 && seam_after == 0 && s != 0 {
+            NEWBORN_STEP_FACTOR
+        } else {
+            1.0
+        }
     }
 
     /// The region of the solution: `"no_drag"`, `"full"` or `"srp_dominated"`.

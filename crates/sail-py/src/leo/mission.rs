@@ -478,6 +478,7 @@ fn result<'py>(py: Python<'py>, run: &ms::LeoRun) -> PyResult<Bound<'py, PyAny>>
     sd.set_item("switches", s.switches)?;
     sd.set_item("evaluations", s.evaluations)?;
     sd.set_item("steps", s.steps)?;
+    sd.set_item("rejected_steps", s.rejected_steps)?;
     let shares = PyDict::new(py);
     for (name, share) in &s.region_shares {
         shares.set_item(name, share)?;
