@@ -82,11 +82,33 @@ impl Model {
             - kq * (st * sigma * wt * t
                 + e1 * (m * t + c * w)
                 + e2 * sigma * (2.0 * c * m * t + c * c * w));
-        let tw = t * w.transpose() + w * t.transpose();
-        let h = -k0
-            * (2.0 * m * s * s.transpose() + 2.0 * u * (s * w.transpose() + w * s.transpose()))
-            - kq * (e1 * tw + e2 * sigma * (2.0 * m * t * t.transpose() + 2.0 * c * tw));
-        Jet { v: v - b, g, h }
+        Jet {
+            v: v - b,
+            g,
+            h: self.hessian(w, sigma, c, u, m),
+        }
+    }
+
+    /// ∇²φ of [`Model::functional`] (module docs) entry by entry with t̂ = x̂: the terms in t̂
+    /// enter only the first row and column. Each entry is the same sequence of operations as
+    /// the matrix expression −k0 (2m ssᵀ + 2u (swᵀ + wsᵀ)) − kq [ε1 tw + ε2σ (2m t̂t̂ᵀ + 2c tw)]
+    /// (tw = t̂wᵀ + wt̂ᵀ) evaluated with 3 × 3 matrices, less its products with the zeros of t̂,
+    /// so the two agree to the bit (a test), at about half the operations.
+    fn hessian(&self, w: &Vec3, sigma: f64, c: f64, u: f64, m: f64) -> Mat3 {
+        let (s, k0, kq, e1) = (&self.sun, self.k0, self.kq, self.e1);
+        let (two_m, two_u, two_c, e2s) = (2.0 * m, 2.0 * u, 2.0 * c, self.e2 * sigma);
+        let first =
+            |i: usize, j: usize| -k0 * (two_m * s[i] * s[j] + two_u * (s[i] * w[j] + w[i] * s[j]));
+        let mut h = Mat3::from_fn(first);
+        // the first row and column: tw = w there (2w_x at the corner), t̂t̂ᵀ only at the corner
+        let tw0 = w.x + w.x;
+        h[(0, 0)] -= kq * (e1 * tw0 + e2s * (two_m + two_c * tw0));
+        for k in 1..3 {
+            let edge = kq * (e1 * w[k] + e2s * (two_c * w[k]));
+            h[(0, k)] -= edge;
+            h[(k, 0)] -= edge;
+        }
+        h
     }
 }
 
@@ -132,6 +154,45 @@ mod tests {
             e1: 0.04,
             e2: 0.4,
             sun: Vec3::new(0.3, -0.5, 0.8).normalize(),
+        }
+    }
+
+    /// The Hessian as the matrix expression of the module docs.
+    fn hessian_as_matrices(m: &Model, w: &Vec3, sigma: f64, n: &Vec3) -> Mat3 {
+        let t = Vec3::x();
+        let s = &m.sun;
+        let (c, u, mm) = (n.x, s.dot(n), w.dot(n));
+        let tw = t * w.transpose() + w * t.transpose();
+        -m.k0 * (2.0 * mm * s * s.transpose() + 2.0 * u * (s * w.transpose() + w * s.transpose()))
+            - m.kq * (m.e1 * tw + m.e2 * sigma * (2.0 * mm * t * t.transpose() + 2.0 * c * tw))
+    }
+
+    #[test]
+    fn the_hessian_entry_by_entry_is_the_matrix_expression_to_the_bit() {
+        let mut seed: u64 = 7;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for _ in 0..20_000 {
+            let m = Model {
+                k0: rnd().abs(),
+                kq: rnd().abs() * 3.0,
+                sigma_t: 0.8,
+                e1: rnd().abs() * 0.1,
+                e2: rnd().abs(),
+                sun: Vec3::new(rnd(), rnd(), rnd()).normalize(),
+            };
+            let w = Vec3::new(rnd(), rnd(), rnd());
+            let n = Vec3::new(rnd(), rnd(), rnd()).normalize();
+            let sigma = if rnd() < 0.0 { -1.0 } else { 1.0 };
+            let h = m.functional(&w, 0.0, sigma, &n).h;
+            let want = hessian_as_matrices(&m, &w, sigma, &n);
+            for (a, b) in h.iter().zip(want.iter()) {
+                assert_eq!(a.to_bits(), b.to_bits(), "{h} vs {want}");
+            }
         }
     }
 
