@@ -414,7 +414,7 @@ pub trait PlateSteering: Send + Sync {
     /// switch from `before` to `after`, the branches held on each side: below 1 where the
     /// law's path may start from a singularity there (the default: 1). For the paper's law,
     /// leaving the seam can be a jump onto a point born at that instant whose path goes as
-    /// √(t − t0) (`mission::leo_run` measures what a shorter first step saves).
+    /// √(t − t0) ([`NEWBORN_STEP_FACTOR`] states what a shorter first step saves).
     fn restart_step_factor(&self, _before: &Branches, _after: &Branches) -> f64 {
         1.0
     }

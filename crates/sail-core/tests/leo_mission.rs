@@ -565,6 +565,17 @@ fn the_inclination_optimum_holds_the_side_of_cos_theta() {
     );
 }
 
+/// The study's plate of characteristic acceleration `a0` (A/m = a0/(2ηP)).
+fn paper_plate(a0: f64) -> FlatPlate {
+    let am = sail_core::leo::srp::area_to_mass_from_a0(
+        a0,
+        sail_core::leo::ETA_PAPER,
+        sail_core::P_1AU_N_M2,
+    )
+    .unwrap();
+    FlatPlate::new(a0, am, FreeMolecular::default()).unwrap()
+}
+
 /// A law that delegates to the paper's law but keeps the trait's defaults for the track: on a
 /// held segment off the seam every evaluation searches globally.
 struct Untracked(ConstrainedAttitude);
@@ -618,8 +629,7 @@ impl PlateSteering for Untracked {
 fn the_paper_law_restarts_short_only_where_it_leaves_the_seam() {
     use sail_core::steering::{Branches, NEWBORN_STEP_FACTOR};
     let a0 = 2e-4;
-    let am = sail_core::leo::srp::area_to_mass_from_a0(a0, 0.85, sail_core::P_1AU_N_M2).unwrap();
-    let plate = FlatPlate::new(a0, am, FreeMolecular::default()).unwrap();
+    let plate = paper_plate(a0);
     let law = ConstrainedAttitude::paper(plate).unwrap();
     let f = |a: [i8; 4], b: [i8; 4]| law.restart_step_factor(&Branches(a), &Branches(b));
     const { assert!(NEWBORN_STEP_FACTOR > 0.0 && NEWBORN_STEP_FACTOR < 1.0) };
@@ -644,8 +654,7 @@ fn following_the_optimum_off_the_seam_changes_nothing_but_the_work() {
     // search at every call must agree with it to the integrator's noise. At 700 km, 0.2
     // mm/s², half of the first day is off the seam (srp_dominated).
     let a0 = 2e-4;
-    let am = sail_core::leo::srp::area_to_mass_from_a0(a0, 0.85, sail_core::P_1AU_N_M2).unwrap();
-    let plate = FlatPlate::new(a0, am, FreeMolecular::default()).unwrap();
+    let plate = paper_plate(a0);
     let law = sail_core::mission::paper_law(a0).unwrap();
     let mut tracked = LeoMission::paper(700e3, a0, 1.5 * DAY, law).unwrap();
     tracked.sample_step_s = 60.0;

@@ -23,13 +23,14 @@ use std::sync::Mutex;
 /// leaves the held seam ([`PlateSteering::restart_step_factor`]). The paper's law leaves the seam
 /// with a jump where a point of the boundary a_t = 0 beats the NDS as soon as that boundary
 /// opens (its discriminant D turning positive), and that point moves as √(t − t0) from there
-/// (the normal at 700 km / 0.2 mm/s² on day 40: 0.026 in its first 0.25 s, 0.036 in 0.5 s).
-/// A first step as long as the last one fails the error test some eight times in a row there,
-/// shrinking by little each time (the error falls only as ~h, not h⁸). Measured over the
-/// year of Table 1 at rtol 1e-10: with the last step itself (factor 1) 18 939 rejected first
-/// attempts at 700 km / 0.2 mm/s² (1.98 × 10⁶ evaluations), with an eighth 874
-/// (1.83 × 10⁶), a sixteenth 67 (1.86 × 10⁶); and the steps across the singularity resolve it better: Δi and
-/// Δa −0.00018° and −0.196 km from a converged run at 700 km / 0.2 mm/s², −0.00002° and
+/// (the normal's h component at 700 km / 0.2 mm/s² on day 40: 0.026 in its first 0.25 s,
+/// 0.036 in 0.5 s). A first step as long as the last one fails the error test some eight
+/// times in a row there, shrinking by little each time (the error falls only as ~h, not h⁸).
+/// Measured over the year of Table 1 at rtol 1e-10: with the last step itself (factor 1)
+/// 18 939 rejected first attempts at 700 km / 0.2 mm/s² (1.98 × 10⁶ evaluations), with an
+/// eighth 874 (1.83 × 10⁶), a sixteenth 67 (1.86 × 10⁶); and the steps across the
+/// singularity resolve it better: Δi and Δa −0.00018° and −0.196 km from a converged run at
+/// 700 km / 0.2 mm/s², −0.00002° and
 /// −0.078 km with an eighth; at 500 km / 0.1 mm/s² −0.0014° and −0.38 km, +0.00006° and
 /// +0.028 km (the converged run: equinoctial elements at rtol 1e-12, the table's rows
 /// located).
