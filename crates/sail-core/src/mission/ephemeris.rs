@@ -8,6 +8,7 @@ use crate::leo::sun::{
     low_precision_sun, paper_sun_direction, OBLIQUITY_PAPER_RAD, TROPICAL_YEAR_S,
 };
 use crate::math::Vec3;
+use std::f64::consts::TAU;
 
 /// Where the Sun is, relative to the central body, as a function of time.
 pub trait SunEphemeris: Send + Sync {
@@ -37,6 +38,8 @@ pub struct CircularSun {
     period_s: f64,
     obliquity: f64,
     distance_m: f64,
+    /// sin and cos of the obliquity, which every position needs.
+    sin_cos_obliquity: (f64, f64),
 }
 
 impl CircularSun {
@@ -53,6 +56,7 @@ impl CircularSun {
             period_s,
             obliquity,
             distance_m: check::positive("distance_m", distance_m, "m")?,
+            sin_cos_obliquity: obliquity.sin_cos(),
         })
     }
 
@@ -64,6 +68,7 @@ impl CircularSun {
             period_s: TROPICAL_YEAR_S,
             obliquity: OBLIQUITY_PAPER_RAD,
             distance_m: crate::AU_M,
+            sin_cos_obliquity: OBLIQUITY_PAPER_RAD.sin_cos(),
         }
     }
 }
@@ -76,15 +81,17 @@ impl Default for CircularSun {
 }
 
 impl SunEphemeris for CircularSun {
-    /// distance · [`paper_sun_direction`].
+    /// distance · [`paper_sun_direction`] (the same arithmetic, with the parameters checked
+    /// once, when the Sun was built, and the obliquity's sine and cosine kept).
     ///
     /// # Errors
     /// [`crate::SailError::InvalidArgument`] naming `t_s` if not finite.
     fn sun_position_m(&self, t_s: f64) -> Result<Vec3> {
-        Ok(
-            self.distance_m
-                * paper_sun_direction(t_s, self.lambda0, self.period_s, self.obliquity)?,
-        )
+        let t_s = check::finite("t_s", t_s)?;
+        let lam = self.lambda0 + TAU * (t_s / self.period_s).rem_euclid(1.0);
+        let (sl, cl) = lam.sin_cos();
+        let (se, ce) = self.sin_cos_obliquity;
+        Ok(self.distance_m * Vec3::new(cl, ce * sl, se * sl))
     }
 }
 
@@ -120,5 +127,31 @@ impl SunEphemeris for LowPrecisionSun {
     fn sun_position_m(&self, t_s: f64) -> Result<Vec3> {
         let (d, r) = low_precision_sun(self.jd_epoch + t_s / 86_400.0)?;
         Ok(r * d)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The circular Sun keeps the obliquity's sine and cosine; its positions are distance ·
+    /// paper_sun_direction to the last bit, for the paper's Sun and for another.
+    #[test]
+    fn the_circular_sun_is_the_papers_direction_to_the_last_bit() {
+        let other = CircularSun::new(1.3, 2.0e7, 0.3, 2.0e11).unwrap();
+        for (sun, (l0, period, eps, dist)) in [
+            (
+                CircularSun::paper(),
+                (0.0, TROPICAL_YEAR_S, OBLIQUITY_PAPER_RAD, crate::AU_M),
+            ),
+            (other, (1.3, 2.0e7, 0.3, 2.0e11)),
+        ] {
+            for k in 0..2000 {
+                let t = -3.0e7 + 7.77e4 * k as f64 + 0.123 * (k * k) as f64;
+                let direct = dist * paper_sun_direction(t, l0, period, eps).unwrap();
+                assert_eq!(sun.sun_position_m(t).unwrap(), direct, "t = {t}");
+            }
+        }
+        assert!(CircularSun::paper().sun_position_m(f64::NAN).is_err());
     }
 }

@@ -7,11 +7,11 @@ use crate::check;
 use crate::error::Result;
 use crate::guidance::attitude::{
     fast::{
-        paper_law_normal, paper_law_normal_on, paper_law_normal_tracked, paper_law_seam_normal,
-        paper_law_seam_switch, paper_law_sign, paper_law_track_switch, TRACK_TOLERANCE,
+        normal_on_model, normal_tracked_model, paper_law_sign, paper_model, seam_switch_model,
+        track_switch_model,
     },
     solve_attitude, solve_attitude_warm, solve_paper_law, AttitudeProblem, AttitudeSolution,
-    Conditions, GaussRows, Objective, Rate, RateBound, SolutionBranch, Workspace,
+    Conditions, GaussRows, Model, Objective, Rate, RateBound, SolutionBranch, Workspace,
 };
 use crate::leo::FlatPlate;
 use crate::orbit::{Keplerian, OrbitState};
@@ -140,29 +140,30 @@ impl ConstrainedAttitude {
         AttitudeProblem::new(&plate, &cond, &rows, &self.objective, &self.bounds)
     }
 
-    /// The paper's law's problem at `ctx`: S = sign(cos θ) ([`LeoContext::cos_latitude_sign`],
+    /// The model of the paper's law's problem at `ctx` and S = ±1: S = sign(cos θ) ([`LeoContext::cos_latitude_sign`],
     /// the sign of the di/dt row's ĥ component that [`ConstrainedAttitude::problem_at`] would
     /// build from the osculating elements, with the same node convention) and
     /// [`ConstrainedAttitude::paper_problem_signed`]: the paper's law needs no other Gauss row.
     ///
     /// # Errors
     /// As [`LeoContext::cos_latitude_sign`] and [`ConstrainedAttitude::paper_problem_signed`].
-    fn paper_problem(&self, ctx: &LeoContext) -> Result<AttitudeProblem> {
+    fn paper_problem(&self, ctx: &LeoContext) -> Result<(Model, f64)> {
         check::mu(ctx.mu_m3_s2)?;
         let sign = ctx.cos_latitude_sign()?;
-        self.paper_problem_signed(ctx, sign)
+        Ok((self.paper_model(ctx)?, if sign < 0.0 { -1.0 } else { 1.0 }))
     }
 
-    /// The paper's law's problem at `ctx` with the sign S of di/dt per unit a_h given
-    /// ([`AttitudeProblem::paper_law_signed`]), the SRP scaled by the visible fraction of the
-    /// Sun.
+    /// The model of the paper's law's problem at `ctx` ([`AttitudeProblem::paper_law_signed`]'s
+    /// to the last bit), the SRP scaled by the visible fraction of the Sun, without building
+    /// the problem: the plate was checked when the law was built, the conditions are checked
+    /// here.
     ///
     /// # Errors
     /// [`crate::SailError::InvalidArgument`] naming `sunlit_fraction` (outside [0, 1]),
     /// `sun_tnh`, `density` or `speed`.
-    fn paper_problem_signed(&self, ctx: &LeoContext, sign: f64) -> Result<AttitudeProblem> {
+    fn paper_model(&self, ctx: &LeoContext) -> Result<Model> {
         let (plate, cond) = self.plate_and_conditions(ctx)?;
-        AttitudeProblem::paper_law_signed(&plate, &cond, sign)
+        paper_model(&plate, &cond)
     }
 
     /// The plate with its SRP scaled by the visible fraction of the Sun, and the Sun and
@@ -212,10 +213,8 @@ impl PlateSteering for ConstrainedAttitude {
     /// As [`ConstrainedAttitude::problem_at`].
     fn normal_tnh(&self, ctx: &LeoContext) -> Result<Vec3> {
         if self.paper_form {
-            let p = self.paper_problem(ctx)?;
-            if let Some(n) = paper_law_normal(&p)? {
-                return Ok(n);
-            }
+            let (m, sign) = self.paper_problem(ctx)?;
+            return normal_on_model(&m, sign, false);
         }
         Ok(self.solve_at(ctx)?.normal_tnh)
     }
@@ -241,7 +240,8 @@ impl PlateSteering for ConstrainedAttitude {
         match index {
             0 => Ok(ctx.cos_latitude_switch()),
             1 if self.paper_form => {
-                Ok(paper_law_seam_switch(&self.paper_problem(ctx)?)?.unwrap_or(-1.0))
+                let (m, sign) = self.paper_problem(ctx)?;
+                seam_switch_model(&m, sign)
             }
             _ => Ok(0.0),
         }
@@ -259,42 +259,34 @@ impl PlateSteering for ConstrainedAttitude {
         if !self.paper_form {
             return Ok(Branches::NONE);
         }
-        let p = self.paper_problem(ctx)?;
-        let Some(sign) = paper_law_sign(&p) else {
-            return Ok(Branches::NONE);
-        };
+        let (m, sign) = self.paper_problem(ctx)?;
         let s = ctx.cos_latitude_branch(sign);
         // the seam is held where the law is on it (off it, the best point off the seam can
         // merge continuously into the NDS as t̂·N̂ → 0⁻ and has no continuation past that)
-        let seam = paper_law_seam_switch(&p)?.unwrap_or(-1.0);
+        let seam = seam_switch_model(&m, sign)?;
         Ok(Branches([s, if seam > 0.0 { 0 } else { -1 }, 0, 0]))
     }
 
-    /// The paper's law continued on `branches` ([`paper_law_normal_on`]) where the sign is
-    /// held; otherwise [`PlateSteering::normal_tnh`].
+    /// The paper's law continued on `branches`
+    /// ([`crate::guidance::attitude::fast::paper_law_normal_on`]) where the sign is held;
+    /// otherwise [`PlateSteering::normal_tnh`].
     ///
     /// # Errors
     /// As [`ConstrainedAttitude::problem_at`].
     fn normal_tnh_on(&self, ctx: &LeoContext, branches: &Branches) -> Result<Vec3> {
         let [s, b, ..] = branches.0;
-        if self.paper_form && s != 0 && b < 0 {
-            // on the held seam: the NDS, which needs neither the orbit nor the air
-            let (plate, cond) = self.plate_and_conditions(ctx)?;
-            return paper_law_seam_normal(&plate, &cond, f64::from(s));
-        }
         if self.paper_form && s != 0 {
-            // the sign is held: the problem needs no Gauss rows of the osculating orbit
-            let p = self.paper_problem_signed(ctx, f64::from(s))?;
-            if let Some(n) = paper_law_normal_on(&p, f64::from(s), b < 0)? {
-                return Ok(n);
-            }
+            // the sign is held: the problem needs no Gauss rows of the osculating orbit (and
+            // on the held seam, the NDS, neither the orbit nor the air)
+            return normal_on_model(&self.paper_model(ctx)?, f64::from(s), b < 0);
         }
         self.normal_tnh(ctx)
     }
 
-    /// For the paper's law held off the seam with its sign: [`paper_law_normal_tracked`] (the
-    /// best point off the seam followed by Newton's method from the last one instead of
-    /// searched for at every call); otherwise [`PlateSteering::normal_tnh_on`].
+    /// For the paper's law held off the seam with its sign:
+    /// [`crate::guidance::attitude::fast::paper_law_normal_tracked`] (the best point off the seam
+    /// followed by Newton's method from the last one instead of searched for at every call);
+    /// otherwise [`PlateSteering::normal_tnh_on`].
     ///
     /// # Errors
     /// As [`ConstrainedAttitude::problem_at`].
@@ -306,17 +298,14 @@ impl PlateSteering for ConstrainedAttitude {
     ) -> Result<Vec3> {
         let [s, b, ..] = branches.0;
         if self.paper_form && s != 0 && b == 0 {
-            let p = self.paper_problem_signed(ctx, f64::from(s))?;
-            if let Some(n) = paper_law_normal_tracked(&p, f64::from(s), track)? {
-                return Ok(n);
-            }
+            return normal_tracked_model(&self.paper_model(ctx)?, f64::from(s), track);
         }
         self.normal_tnh_on(ctx, branches)
     }
 
     /// 3 for the paper's law held off the seam with its sign (cos θ, the seam, and
-    /// [`paper_law_track_switch`]: where the followed point stops being the best off the
-    /// seam), otherwise [`PlateSteering::switching_count`].
+    /// [`crate::guidance::attitude::fast::paper_law_track_switch`]: where the followed point stops
+    /// being the best off the seam), otherwise [`PlateSteering::switching_count`].
     fn switching_count_on(&self, branches: &Branches) -> usize {
         let [s, b, ..] = branches.0;
         if self.paper_form && s != 0 && b == 0 {
@@ -326,7 +315,8 @@ impl PlateSteering for ConstrainedAttitude {
         }
     }
 
-    /// Index 2 on a segment held off the seam: [`paper_law_track_switch`]; otherwise
+    /// Index 2 on a segment held off the seam:
+    /// [`crate::guidance::attitude::fast::paper_law_track_switch`]; otherwise
     /// [`PlateSteering::switching_value`].
     ///
     /// # Errors
@@ -340,8 +330,7 @@ impl PlateSteering for ConstrainedAttitude {
     ) -> Result<f64> {
         let [s, b, ..] = branches.0;
         if index == 2 && self.paper_form && s != 0 && b == 0 {
-            let p = self.paper_problem_signed(ctx, f64::from(s))?;
-            return Ok(paper_law_track_switch(&p, f64::from(s), track)?.unwrap_or(TRACK_TOLERANCE));
+            return track_switch_model(&self.paper_model(ctx)?, f64::from(s), track);
         }
         self.switching_value(index, ctx)
     }

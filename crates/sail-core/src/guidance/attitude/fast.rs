@@ -89,6 +89,27 @@ pub fn paper_law_normal_on(p: &AttitudeProblem, sign: f64, on_seam: bool) -> Res
     if !paper_law_structure(p) {
         return Ok(None);
     }
+    Ok(Some(normal_on_model(&Model::of(p), sign, on_seam)?))
+}
+
+/// The model of the paper's law for a plate valid by construction (a law's own plate, its
+/// a0 scaled by a sunlit fraction in [0, 1]) in `conditions`: the model of
+/// [`AttitudeProblem::paper_law_signed`]'s problem to the last bit, without the problem
+/// (whose rows are the paper's by construction) and without checking the plate again. The
+/// `*_model` functions below are the public ones of this module on it.
+///
+/// # Errors
+/// As [`AttitudeProblem::paper_law_signed`] for the conditions.
+pub(crate) fn paper_model(
+    plate: &crate::leo::FlatPlate,
+    conditions: &super::problem::Conditions,
+) -> Result<Model> {
+    let (cond, q, scale) = super::problem::parts_for_valid_plate(plate, conditions)?;
+    Ok(Model::of_parts(plate, &cond.sun_tnh, q, scale))
+}
+
+/// [`paper_law_normal_on`] on the model.
+pub(crate) fn normal_on_model(m: &Model, sign: f64, on_seam: bool) -> Result<Vec3> {
     let sg = if sign < 0.0 { -1.0 } else { 1.0 };
     if on_seam {
         let ext = if sg > 0.0 {
@@ -96,13 +117,13 @@ pub fn paper_law_normal_on(p: &AttitudeProblem, sign: f64, on_seam: bool) -> Res
         } else {
             Extremum::Min
         };
-        return Ok(Some(optima::no_drag_solution(&p.conditions.sun_tnh, ext)?));
+        return optima::no_drag_solution(&m.sun, ext);
     }
-    let c = candidates(&Model::of(p), sg)?;
-    Ok(Some(match c.back {
+    let c = candidates(m, sg)?;
+    Ok(match c.back {
         Some((v, n)) if v > c.nds.0 => n,
         _ => c.nds.1,
-    }))
+    })
 }
 
 /// The paper's law held on the seam ([`paper_law_normal_on`] with `on_seam`): the NDS for
@@ -534,11 +555,7 @@ pub fn paper_law_normal(p: &AttitudeProblem) -> Result<Option<Vec3>> {
     let Some(sg) = paper_law_sign(p) else {
         return Ok(None);
     };
-    let c = candidates(&Model::of(p), sg)?;
-    Ok(Some(match c.back {
-        Some((v, n)) if v > c.nds.0 => n,
-        _ => c.nds.1,
-    }))
+    Ok(Some(normal_on_model(&Model::of(p), sg, false)?))
 }
 
 /// The switching function of the paper's law between the seam and the back branch, positive
@@ -564,17 +581,22 @@ pub fn paper_law_seam_switch(p: &AttitudeProblem) -> Result<Option<f64>> {
     let Some(sg) = paper_law_sign(p) else {
         return Ok(None);
     };
-    let m = Model::of(p);
-    let c = candidates(&m, sg)?;
+    Ok(Some(seam_switch_model(&Model::of(p), sg)?))
+}
+
+/// [`paper_law_seam_switch`] on the model for S = `sign`.
+pub(crate) fn seam_switch_model(m: &Model, sign: f64) -> Result<f64> {
+    let sg = if sign < 0.0 { -1.0 } else { 1.0 };
+    let c = candidates(m, sg)?;
     let off = c.back.map_or(-1.0, |(v, _)| v - c.nds.0);
-    let Some(bd) = Boundary::of(&m, sg) else {
-        return Ok(Some(off));
+    let Some(bd) = Boundary::of(m, sg) else {
+        return Ok(off);
     };
     let nds = c.nds.1;
     // t̂ is tangent to the sphere at the NDS (t̂·N̂ = 0 there), so −∂/∂c is the ascent off it
     let ascent = -m.functional(&Vec3::new(0.0, 0.0, sg), 0.0, -1.0, &nds).g.x;
     let inside = m.sun.dot(&nds) - bd.q[0].sqrt();
-    Ok(Some(off.max(ascent.min(inside))))
+    Ok(off.max(ascent.min(inside)))
 }
 
 /// [`Track::piece`] of a point on the boundary a_t = 0, c < 0.
@@ -687,9 +709,13 @@ pub fn paper_law_normal_tracked(
     if !paper_law_structure(p) {
         return Ok(None);
     }
+    Ok(Some(normal_tracked_model(&Model::of(p), sign, track)?))
+}
+
+/// [`paper_law_normal_tracked`] on the model.
+pub(crate) fn normal_tracked_model(m: &Model, sign: f64, track: &mut Track) -> Result<Vec3> {
     let sg = if sign < 0.0 { -1.0 } else { 1.0 };
-    let m = Model::of(p);
-    let (nds, back) = match follow(&m, sg, track) {
+    let (nds, back) = match follow(m, sg, track) {
         Some((v, n, piece)) => {
             *track = Track { piece, point: n };
             let ext = if sg > 0.0 {
@@ -701,7 +727,7 @@ pub fn paper_law_normal_tracked(
             ((sg * m.accel(&nds).z, nds), Some((v, n)))
         }
         None => {
-            let c = candidates(&m, sg)?;
+            let c = candidates(m, sg)?;
             *track = match c.back {
                 Some((_, n)) => Track {
                     piece: c.piece,
@@ -712,11 +738,10 @@ pub fn paper_law_normal_tracked(
             (c.nds, c.back)
         }
     };
-    let out = match back {
+    Ok(match back {
         Some((v, n)) if v > nds.0 => n,
         _ => nds.1,
-    };
-    Ok(Some(out))
+    })
 }
 
 /// The switching function of a segment held off the seam that follows `track`
@@ -740,17 +765,20 @@ pub fn paper_law_track_switch(
     if !paper_law_structure(p) {
         return Ok(None);
     }
+    Ok(Some(track_switch_model(&Model::of(p), sign, track)?))
+}
+
+/// [`paper_law_track_switch`] on the model.
+pub(crate) fn track_switch_model(m: &Model, sign: f64, track: &Track) -> Result<f64> {
     let sg = if sign < 0.0 { -1.0 } else { 1.0 };
-    let m = Model::of(p);
-    let Some((followed, _, _)) = follow(&m, sg, track) else {
-        return Ok(Some(TRACK_TOLERANCE));
+    let Some((followed, _, _)) = follow(m, sg, track) else {
+        return Ok(TRACK_TOLERANCE);
     };
-    let c = candidates(&m, sg)?;
-    let g = match c.back {
+    let c = candidates(m, sg)?;
+    Ok(match c.back {
         Some((best, _)) => TRACK_TOLERANCE - (best.max(c.nds.0) - followed.max(c.nds.0)),
         None => TRACK_TOLERANCE,
-    };
-    Ok(Some(g))
+    })
 }
 
 #[cfg(test)]
@@ -776,6 +804,62 @@ mod tests {
             assert_eq!(candidates(&m, sg).unwrap(), fresh(&m, sg));
         }
         assert_ne!(fresh(&a, 1.0), fresh(&b, 1.0));
+    }
+
+    /// The model a law builds from its own plate (`paper_model`) is the model of the
+    /// problem `AttitudeProblem::paper_law_signed` builds, to the last bit, and the two reject
+    /// the same bad conditions with the same error.
+    #[test]
+    fn a_laws_model_is_its_problems_model_to_the_last_bit() {
+        use super::super::problem::Conditions;
+        use crate::leo::{FlatPlate, FreeMolecular};
+        let mut seed: u64 = 7;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for k in 0..2000 {
+            let gas =
+                FreeMolecular::new(0.5 + 0.5 * rnd(), 0.5 + 0.5 * rnd(), 0.1 * rnd()).unwrap();
+            let plate = FlatPlate::new(5e-4 * rnd(), 50.0 * rnd() + 1e-3, gas).unwrap();
+            let sun = Vec3::new(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5);
+            // lengths 1 ± 1e-10: renormalised alike by both routes
+            let cond = Conditions {
+                sun_tnh: sun / sun.norm() * (1.0 + 1e-10 * (rnd() - 0.5)),
+                density: if k % 7 == 0 { 0.0 } else { 1e-11 * rnd() },
+                speed: 7.5e3 * rnd(),
+            };
+            let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+            let p = AttitudeProblem::paper_law_signed(&plate, &cond, sign).unwrap();
+            assert_eq!(paper_model(&plate, &cond).unwrap(), Model::of(&p));
+        }
+        let plate =
+            FlatPlate::new(2e-4, 29.0, FreeMolecular::new(0.8, 0.8, 0.05).unwrap()).unwrap();
+        for cond in [
+            Conditions {
+                sun_tnh: Vec3::new(0.0, 0.0, 2.0),
+                density: 1e-12,
+                speed: 7e3,
+            },
+            Conditions {
+                sun_tnh: Vec3::z(),
+                density: -1.0,
+                speed: 7e3,
+            },
+            Conditions {
+                sun_tnh: Vec3::z(),
+                density: 1e-12,
+                speed: f64::NAN,
+            },
+        ] {
+            let built = AttitudeProblem::paper_law_signed(&plate, &cond, 1.0).unwrap_err();
+            assert_eq!(
+                paper_model(&plate, &cond).unwrap_err().to_string(),
+                built.to_string()
+            );
+        }
     }
 
     fn model(sun: Vec3) -> Model {

@@ -55,6 +55,7 @@
 pub mod batch;
 pub mod fast;
 mod model;
+pub(crate) use model::Model;
 mod newton;
 pub mod problem;
 mod qp;

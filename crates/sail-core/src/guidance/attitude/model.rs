@@ -13,6 +13,7 @@
 //! (checked against finite differences in the tests).
 
 use super::problem::AttitudeProblem;
+use crate::leo::FlatPlate;
 use crate::{Mat3, Vec3};
 
 /// The normalised acceleration model of one problem.
@@ -47,18 +48,24 @@ impl Jet {
 
 impl Model {
     pub fn of(p: &AttitudeProblem) -> Model {
-        let (k0, kq) = if p.scale > 0.0 {
-            (p.plate.a0 / p.scale, 2.0 * p.q / p.scale)
+        Model::of_parts(&p.plate, &p.conditions.sun_tnh, p.q, p.scale)
+    }
+
+    /// The model of a plate with the unit Sun `sun`, q·(A/m) = `q` and the scale `scale`
+    /// (as an [`AttitudeProblem`] holds them).
+    pub fn of_parts(plate: &FlatPlate, sun: &Vec3, q: f64, scale: f64) -> Model {
+        let (k0, kq) = if scale > 0.0 {
+            (plate.a0 / scale, 2.0 * q / scale)
         } else {
             (0.0, 0.0)
         };
         Model {
             k0,
             kq,
-            sigma_t: p.plate.gas.sigma_t,
-            e1: p.plate.gas.eps1(),
-            e2: p.plate.gas.eps2(),
-            sun: p.conditions.sun_tnh,
+            sigma_t: plate.gas.sigma_t,
+            e1: plate.gas.eps1(),
+            e2: plate.gas.eps2(),
+            sun: *sun,
         }
     }
 

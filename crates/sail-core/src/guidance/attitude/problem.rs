@@ -360,11 +360,26 @@ pub(crate) fn validated_parts(
     conditions: &Conditions,
 ) -> Result<(FlatPlate, Conditions, f64, f64)> {
     let plate = FlatPlate::new(plate.a0, plate.area_to_mass, plate.gas)?;
+    let (conditions, q, scale) = parts_for_valid_plate(&plate, conditions)?;
+    Ok((plate, conditions, q, scale))
+}
+
+/// [`validated_parts`] for a plate that is valid by construction (a law's own plate, checked
+/// when the law was built, its a0 scaled by a sunlit fraction in [0, 1]): the conditions
+/// checked and the Sun renormalised as there, the plate taken as it is, so a law evaluated
+/// at every stage of a run does not check its plate again.
+///
+/// # Errors
+/// As [`checked_conditions`].
+pub(crate) fn parts_for_valid_plate(
+    plate: &FlatPlate,
+    conditions: &Conditions,
+) -> Result<(Conditions, f64, f64)> {
     let conditions = checked_conditions(conditions)?;
     let q = 0.5 * conditions.density * conditions.speed * conditions.speed * plate.area_to_mass;
     let g = plate.gas;
     let scale = plate.a0 + 2.0 * q * (g.sigma_t + g.eps1() + g.eps2());
-    Ok((plate, conditions, q, scale))
+    Ok((conditions, q, scale))
 }
 
 /// The conditions of an attitude problem checked as every problem checks them (the flat
