@@ -10,7 +10,7 @@ use common::kepler::{Kepler, MU_EARTH};
 use common::{energy, pos_err, state_of};
 use sail_core::orbit::{Keplerian, OrbitState};
 use sail_core::propagation::{
-    integrate, integrate_observed, Dynamics, ForceModel, IntegratorOptions, Output,
+    apoapsis, integrate, integrate_observed, Dynamics, ForceModel, IntegratorOptions, Output,
     PointMassGravity, Stop,
 };
 use sail_core::{SailError, Vec3};
@@ -282,4 +282,75 @@ fn tangential_thrust_raises_a_at_the_gauss_rate() {
     simpson *= hs / 3.0;
     let de = end.specific_energy(mu) - energy(&s0, mu);
     assert!(((de - simpson) / simpson).abs() < 1e-8, "{de} vs {simpson}");
+}
+
+// ------------------------------------------------------------- the last whole step
+
+/// `Solution::last_whole_step` is what a run continued from the end would start with: the
+/// step before the last one as `steps` records them (before the one holding a terminal event),
+/// for runs that complete, stop at an event, stop at the observer or run out of steps.
+#[test]
+fn the_last_whole_step_is_the_one_before_the_last_of_the_kept_steps() {
+    let k = Kepler::new(MU_EARTH, 1.0e7, 0.3);
+    let y0 = k.state(0.0).to_array();
+    let (dynamics, t_end) = (k.dynamics(), 1.3 * k.period());
+    let kept = Output {
+        keep_steps: true,
+        ..Output::default()
+    };
+    let expect = |sol: &sail_core::propagation::Solution| match sol.steps.as_slice() {
+        [.., a, b, _] => Some(b.t - a.t),
+        _ => None,
+    };
+    let apo = [apoapsis().terminal()];
+    let mut budget = k.options(1e-10);
+    budget.max_steps = 7;
+    let mut stop_after_a_third = |t: f64, _: &[f64]| t < t_end / 3.0;
+    let runs = [
+        integrate(&dynamics, 0.0, &y0, t_end, &k.options(1e-10), &[], &kept).unwrap(),
+        integrate(&dynamics, 0.0, &y0, t_end, &k.options(1e-10), &apo, &kept).unwrap(),
+        integrate(&dynamics, 0.0, &y0, t_end, &budget, &[], &kept).unwrap(),
+        integrate_observed(
+            &dynamics,
+            0.0,
+            &y0,
+            t_end,
+            &k.options(1e-10),
+            &[],
+            &kept,
+            &mut stop_after_a_third,
+        )
+        .unwrap(),
+    ];
+    let stops: Vec<Stop> = runs.iter().map(|s| s.stop).collect();
+    assert_eq!(
+        stops,
+        [
+            Stop::Completed,
+            Stop::Event(0),
+            Stop::StepBudget,
+            Stop::Observer
+        ]
+    );
+    for sol in &runs {
+        assert!(sol.last_whole_step.is_some());
+        assert_eq!(sol.last_whole_step, expect(sol), "{:?}", sol.stop);
+    }
+    let unkept = integrate(
+        &dynamics,
+        0.0,
+        &y0,
+        t_end,
+        &k.options(1e-10),
+        &apo,
+        &Output::default(),
+    )
+    .unwrap();
+    assert!(unkept.steps.is_empty());
+    assert_eq!(unkept.last_whole_step, runs[1].last_whole_step);
+    // a run of one step has none
+    let mut whole = k.options(1e-10);
+    whole.initial_step = Some(1.0);
+    let one = integrate(&dynamics, 0.0, &y0, 1.0, &whole, &[], &kept).unwrap();
+    assert_eq!((one.stats.accepted, one.last_whole_step), (1, None));
 }

@@ -246,7 +246,7 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
         options.max_steps = attempts_left;
         let output = Output {
             sample_times: times[first..next].to_vec(),
-            keep_steps: true,
+            keep_steps: false,
             keep_dense: false,
         };
         let seg_calm = guard.is_calm(t);
@@ -280,8 +280,8 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
             }
         };
         // the next segment starts with the last whole step of this one
-        if let [.., a, b, _] = sol.steps.as_slice() {
-            options.initial_step = Some(b.t - a.t);
+        if let Some(h) = sol.last_whole_step {
+            options.initial_step = Some(h);
         }
         counters.evaluations += sol.stats.evaluations;
         counters.steps += sol.stats.accepted;

@@ -282,6 +282,12 @@ pub struct Solution {
     pub steps: Vec<Point>,
     /// The dense output, when [`Output::keep_dense`].
     pub dense: Option<DenseOutput>,
+    /// The length of the last accepted step before the one that reached `t` (the end, or a
+    /// stop after a step) or that held the terminal event: the last step the error control
+    /// chose whole, which a run continued from `t` may start with. `None` before two steps
+    /// (one, at a terminal event). With [`Output::keep_steps`] it is the difference of the
+    /// last two `steps` but one, kept without them.
+    pub last_whole_step: Option<f64>,
     /// Counters.
     pub stats: Stats,
 }
@@ -488,6 +494,9 @@ struct Run<'a, S: ?Sized> {
     h: f64,
     /// Whether the last attempt was rejected (the next step may then not grow).
     rejected_last: bool,
+    /// The lengths of the last two steps moved over ([`Run::accept`]), the later second, and
+    /// how many there were (up to 2).
+    last_two: ([f64; 2], usize),
     /// The last failure of the right-hand side since the last accepted step.
     failure: Option<StageFailure>,
     attempts: usize,
@@ -526,6 +535,7 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
             samples: Vec::with_capacity(times.len()),
             steps: Vec::new(),
             dense: output.keep_dense.then(DenseOutput::default),
+            last_whole_step: None,
             stats,
         };
         if output.keep_steps {
@@ -564,6 +574,7 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
             y: y0.to_vec(),
             h,
             rejected_last: false,
+            last_two: ([0.0; 2], 0),
             failure: None,
             attempts: 0,
             g_end: vec![0.0; g_prev.len()],
@@ -761,6 +772,9 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
         self.sol.t = te;
         self.sol.y = ye;
         self.sol.stop = Stop::Event(ev);
+        // the step that held the event was not moved over: the last one before it was whole
+        let (lengths, n) = self.last_two;
+        self.sol.last_whole_step = (n >= 1).then_some(lengths[1]);
         self.sol
     }
 
@@ -770,6 +784,8 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
         if let (Some(all), Some(d)) = (self.sol.dense.as_mut(), dense) {
             all.steps.push(d);
         }
+        let (lengths, n) = self.last_two;
+        self.last_two = ([lengths[1], t_new - self.t], (n + 1).min(2));
         self.t = t_new;
         std::mem::swap(&mut self.y, &mut self.w.y1);
         self.w.k.swap(0, 12);
@@ -792,6 +808,8 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
         self.sol.t = self.t;
         self.sol.y = self.y;
         self.sol.stop = why;
+        let (lengths, n) = self.last_two;
+        self.sol.last_whole_step = (n >= 2).then_some(lengths[0]);
         self.sol
     }
 
