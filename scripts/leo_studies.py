@@ -29,7 +29,7 @@ import time
 
 import solarsail as ss
 
-DEFAULT_RTOL = 1e-10  # ss.Mission.leo_inclination's default rtol
+DEFAULT_RTOL = 1e-9  # ss.Mission.leo_inclination's default rtol
 
 
 def variants(days: float) -> dict:

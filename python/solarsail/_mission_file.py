@@ -32,7 +32,7 @@ those of ``Mission.leo_inclination``)::
     mode = "full"                  # or "averaged"
     sample_days = 1.0              # output cadence, days
     floor_altitude_m = 0.0         # the run ends as an impact at this altitude, m
-    rtol = 1e-10                   # the integrator's relative tolerance, full mode
+    rtol = 1e-9                    # the integrator's relative tolerance, full mode
     averaged_rtol = 1e-6           # and averaged mode
 
 A key that is not in the schema, a value of the wrong kind or out of its range raises

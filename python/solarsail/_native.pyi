@@ -477,7 +477,7 @@ class Mission:
         atmosphere: Literal["exponential", "nrlmsise00", "none"] = "exponential",
         floor_altitude_m: float = 0.0,
         sample_days: float = 1.0,
-        rtol: float = 1e-10,
+        rtol: float = 1e-9,
         averaged_rtol: float = 1e-6,
         sun_longitude_deg: float = 0.0,
         f107: float = 150.0,

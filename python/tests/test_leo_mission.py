@@ -60,15 +60,16 @@ def test_the_full_run_starts_short_where_the_law_jumps_onto_a_point_just_born():
 
 
 def test_the_averaged_modes_default_tolerance_moves_the_gains_less_than_the_mode_differs_from_the_full_run():
-    # the paper's law with air, 700 km / 0.3 mm/s^2 (the cell the default's tolerance moves most
-    # over the year: 6.4e-4 deg, 0.44 km, against the mode's own 0.0033 deg and 1.0 km from
-    # the full run); over 60 days the default is 7e-5 deg and 0.1 km from a run at 1e-10
+    # the paper's law with air, 700 km / 0.3 mm/s^2 (the cell whose Δa the default's tolerance
+    # moves most over the year: 0.58 km, and at most 6.1e-4 deg in Δi over the nine cells,
+    # against the mode's own 0.0027 deg and 0.41 km from the full run); over 60 days the
+    # default is 4.0e-4 deg and 0.056 km from a run at 1e-10, in 18 % of its evaluations
     kw = dict(altitude_m=700e3, a0=3e-4, days=60.0, mode="averaged")
     default = ss.Mission.leo_inclination(**kw).run().summary
     tight = ss.Mission.leo_inclination(**kw, averaged_rtol=1e-10).run().summary
-    assert abs(default["delta_i_rad"] - tight["delta_i_rad"]) < np.radians(6.4e-4)
-    assert abs(default["delta_a_m"] - tight["delta_a_m"]) < 440.0
-    assert default["evaluations"] < 0.3 * tight["evaluations"]
+    assert abs(default["delta_i_rad"] - tight["delta_i_rad"]) < np.radians(6.1e-4)
+    assert abs(default["delta_a_m"] - tight["delta_a_m"]) < 580.0
+    assert default["evaluations"] < 0.25 * tight["evaluations"]
 
 
 @pytest.mark.parametrize(
@@ -113,18 +114,22 @@ def test_a_callback_that_raises_propagates():
 
 
 def test_nrlmsise00_atmosphere_and_sun_start():
-    # NRLMSISE-00 at moderate activity against the study's table: the same SRP, other drag
-    base = ss.Mission.leo_inclination(400e3, 2e-4, 1.0, law="no_drag")
-    msis = ss.Mission.leo_inclination(400e3, 2e-4, 1.0, law="no_drag", atmosphere="nrlmsise00")
-    quiet = ss.Mission.leo_inclination(400e3, 2e-4, 1.0, law="no_drag", atmosphere="nrlmsise00", f107=70.0, f107_average=70.0, ap=4.0)
+    # NRLMSISE-00 at moderate activity against the study's table: the same SRP, other drag. The
+    # SRP-only optimum faces the Sun whatever the flow, so at 400 km drag takes tens of km of
+    # semi-major axis in 0.05 day (the no-drag law, edge-on, loses a fraction of a millimetre
+    # a day, below the integration's own error)
+    kw = dict(altitude_m=400e3, a0=2e-4, days=0.05, law="srp_only")
+    base = ss.Mission.leo_inclination(**kw)
+    msis = ss.Mission.leo_inclination(**kw, atmosphere="nrlmsise00")
+    quiet = ss.Mission.leo_inclination(**kw, atmosphere="nrlmsise00", f107=70.0, f107_average=70.0, ap=4.0)
     a, b, c = (m.run().summary for m in (base, msis, quiet))
-    # the no-drag law is edge-on to the flow: what drag there is comes from the SRP attitude
     for s in (a, b, c):
-        assert s["end"] == "completed" and s["delta_i_rad"] > 0
-    assert b["delta_a_m"] != a["delta_a_m"]
-    # quiet space weather: a thinner atmosphere, less semi-major axis lost
-    assert abs(c["delta_a_m"]) < abs(b["delta_a_m"])
+        assert s["end"] == "completed" and s["delta_i_rad"] > 0 and s["delta_a_m"] < -1e3
+    assert abs(b["delta_a_m"] - a["delta_a_m"]) > 1e3
+    # quiet space weather: a thinner atmosphere, less semi-major axis lost (5 km against 43 km)
+    assert abs(c["delta_a_m"]) < 0.5 * abs(b["delta_a_m"])
     # the Sun's starting longitude moves the Sun, so the gains
+    a = ss.Mission.leo_inclination(400e3, 2e-4, 1.0, law="no_drag").run().summary
     moved = ss.Mission.leo_inclination(400e3, 2e-4, 1.0, law="no_drag", sun_longitude_deg=90.0).run().summary
     assert moved["delta_i_rad"] != a["delta_i_rad"]
     again = pickle.loads(pickle.dumps(quiet)).run().summary

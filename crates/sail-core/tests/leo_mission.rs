@@ -149,7 +149,10 @@ fn an_impact_is_located_at_the_floor() {
 
 #[test]
 fn located_switches_agree_with_a_tight_run_stepping_through_them() {
-    let located = paper(700e3, 0.5);
+    // at rtol 1e-10, where the integration's own error over half a day lies well below the
+    // bounds below (at the default 1e-9 the Δi differs by 2.7e-9 rad)
+    let mut located = paper(700e3, 0.5);
+    located.rtol = 1e-10;
     let mut tight = located.clone();
     tight.switches = Switches::Ignore;
     tight.rtol = 1e-13;

@@ -41,6 +41,14 @@ use std::num::NonZeroUsize;
 /// mark, and does not bound the step.
 pub const MIN_AVERAGED_SEGMENT_S: f64 = 86_400.0;
 
+/// The first step of the averaged integration, s. Hairer's estimate, made for a time scale of
+/// order one, gives about a second for these rates, which change over days: the step then
+/// grew by at most 6× a step, and reaching the ~20-day steps of the year at 700 km,
+/// 0.2 mm/s² took 7 of its steps. From a day, Table 1's nine averaged years take 5388
+/// evaluations instead of 6021 (700 km / 0.2 mm/s²: 688 instead of 830), the gains moving by
+/// at most 4.5e-4° and 0.39 km, inside the tolerance's own error ([`super::AVERAGED_RTOL`]).
+pub const AVERAGED_FIRST_STEP_S: f64 = 86_400.0;
+
 /// The lowest mean perigee altitude of the averaged run, m: below 100 km a revolution loses
 /// much of its energy to drag near perigee and the averaging over a frozen revolution no longer
 /// holds, so the averaged run ends there as an impact (or at the mission's floor if higher).
@@ -326,6 +334,7 @@ pub fn run_averaged(mission: &LeoMission, mut progress: Option<Progress<'_>>) ->
     let tol = m.averaged_rtol;
     let atol = vec![eq0.p_m * tol, tol, tol, tol, tol];
     let mut options = IntegratorOptions::new(tol, 0.0).with_atol(atol);
+    options.initial_step = Some(AVERAGED_FIRST_STEP_S.min(m.duration_s - t));
     let floor_r = m.earth_radius_m + m.floor_altitude_m.max(AVERAGED_MIN_PERIGEE_ALTITUDE_M);
     let impact = Event::new("impact", move |_, y| match y {
         [p, f, g, ..] => p / (1.0 + f.hypot(*g)) - floor_r,

@@ -31,7 +31,7 @@
 //! mode = "full"                  # or "averaged"
 //! sample_days = 1.0              # output cadence, days
 //! floor_altitude_m = 0.0         # the run ends as an impact at this altitude, m
-//! rtol = 1e-10
+//! rtol = 1e-9
 //! averaged_rtol = 1e-6
 //! ```
 //!
@@ -55,7 +55,8 @@
 use super::heliocentric::DAY_S;
 use super::leo::Shadow;
 use super::leo_mission::{
-    AttitudeMode, LeoAtmosphere, LeoMission, Propagation, SunStart, AVERAGED_RTOL, PAPER_YEAR_S,
+    AttitudeMode, LeoAtmosphere, LeoMission, Propagation, SunStart, AVERAGED_RTOL, FULL_RTOL,
+    PAPER_YEAR_S,
 };
 use super::msis_air::{MsisAlongOrbit, EQUINOX_2020_JD};
 use super::table1::{paper_law, paper_law_perigee};
@@ -223,7 +224,7 @@ impl Default for MissionArguments {
             atmosphere: "exponential".into(),
             floor_altitude_m: 0.0,
             sample_days: 1.0,
-            rtol: 1e-10,
+            rtol: FULL_RTOL,
             averaged_rtol: AVERAGED_RTOL,
             sun_longitude_deg: 0.0,
             f107: 150.0,
@@ -592,10 +593,10 @@ mod tests {
         let m = mission_from_toml("").unwrap();
         assert_eq!(m.duration_s, PAPER_YEAR_S);
         assert_eq!(m.propagation, Propagation::Full);
-        assert_eq!(m.rtol, 1e-10);
+        assert_eq!((m.rtol, FULL_RTOL), (1e-9, 1e-9));
         assert_eq!(m.averaged_rtol, AVERAGED_RTOL);
-        let m = mission_from_toml("[run]\nmode = \"averaged\"\naveraged_rtol = 1e-9\n").unwrap();
-        assert_eq!((m.rtol, m.averaged_rtol), (1e-10, 1e-9));
+        let m = mission_from_toml("[run]\nmode = \"averaged\"\naveraged_rtol = 1e-8\n").unwrap();
+        assert_eq!((m.rtol, m.averaged_rtol), (FULL_RTOL, 1e-8));
     }
 
     #[test]

@@ -33,12 +33,19 @@ use std::sync::Arc;
 pub const PAPER_YEAR_S: f64 = 365.25 * DAY_S;
 
 /// The averaged run's default relative tolerance. The averaged rates are those of a frozen
-/// revolution and differ from the full run's by more than the error of a looser integration:
-/// over the year of Table 1's nine cells the averaged gains at 1e-6 are within 6.4e-4° (Δi)
-/// and 0.44 km (Δa) of those at 1e-10 (at 1e-7: 1.2e-4° and 0.09 km), in 17–32 % of the
-/// evaluations (1e-7: 23–36 %), while the averaged gains at 1e-6 lie up to 0.0033° and
-/// 1.0 km from the full run's. At 1e-5 the 700 km / 0.3 mm/s² cell moves by 0.0037° and 2.8 km.
+/// revolution and differ from the full run's: over the year of Table 1's nine cells the
+/// averaged gains at 1e-6 are within 6.1e-4° (Δi) and 0.58 km (Δa) of those at 1e-10 (at
+/// 1e-7: 3.0e-4° and 0.15 km), in 13–21 % of the evaluations (1e-7: 19–29 %), while the
+/// averaged gains at 1e-6 lie up to 0.0027° and 0.41 km from the full run's (at its default
+/// [`FULL_RTOL`]). At 1e-5 the 700 km / 0.3 mm/s² cell moves by 0.0042° and 2.1 km.
 pub const AVERAGED_RTOL: f64 = 1e-6;
+
+/// The full run's default relative tolerance ([`LeoMission::rtol`]). Over the year of
+/// Table 1's nine cells the gains at 1e-9 lie within 0.00086° (Δi) and 0.96 km (Δa) of a
+/// reference run (equinoctial elements, rtol 1e-12, the table's rows located), about as close
+/// as at 1e-10 (0.00059°, 0.93 km: what is left there is the rows stepped through), in 76 % of
+/// the evaluations of 1e-10; at 1e-8 they lie up to 0.0061° and 4.2 km from it.
+pub const FULL_RTOL: f64 = 1e-9;
 
 /// The largest number of samples of a run.
 pub const MAX_SAMPLES: f64 = 1e7;
@@ -189,7 +196,7 @@ pub struct LeoMission {
     /// The coordinates of the full run.
     pub coordinates: FullCoordinates,
     /// Relative tolerance of the integrator in the full run (absolute: this times the initial
-    /// |r| and |v|, or p and 1 for the equinoctial elements).
+    /// |r| and |v|, or p and 1 for the equinoctial elements; default [`FULL_RTOL`]).
     pub rtol: f64,
     /// Relative tolerance of the integrator in the averaged run (absolute: this times p and 1
     /// for the mean elements; default [`AVERAGED_RTOL`]).
@@ -227,7 +234,7 @@ impl LeoMission {
     /// The paper's study (see the module docs) starting on a circular equatorial orbit at
     /// `altitude_m`, with characteristic acceleration `a0_m_s2`, for `duration_s`, steered by
     /// `law`: one sample a day, floor at the surface, full run, attitude recomputed, switches
-    /// located, rtol 1e-10.
+    /// located, rtol [`FULL_RTOL`].
     ///
     /// # Errors
     /// [`SailError::InvalidArgument`] naming `altitude_m` (not finite, or not above the
@@ -270,7 +277,7 @@ impl LeoMission {
             attitude: AttitudeMode::Recomputed,
             switches: Switches::Locate,
             coordinates: FullCoordinates::Cartesian,
-            rtol: 1e-10,
+            rtol: FULL_RTOL,
             averaged_rtol: AVERAGED_RTOL,
             max_steps: 100_000_000,
             progress_step_s: DAY_S,

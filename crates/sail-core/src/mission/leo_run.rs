@@ -42,9 +42,10 @@
 //!
 //! The table's rows are kinks, not jumps (its density is continuous across them to its 4
 //! digits; [`super::LeoAtmosphere::Exponential`]): stepped through by default. One year,
-//! against a reference in equinoctial elements at rtol 1e-12 with the rows located, at the
-//! default rtol 1e-10: at 700 km / 0.2 mm/s² the rows located put Δi 4e-5° and Δa 0.011 km
-//! from it, stepped through 2e-5° and 0.078 km (2.33 × 10⁶ evaluations against 1.83 × 10⁶;
+//! against a reference in equinoctial elements at rtol 1e-12 with the rows located, at rtol
+//! 1e-10 (at the default [`super::FULL_RTOL`] of 1e-9, stepped through: 1.7e-4° and 0.18 km
+//! at 700 km, 4e-5° and 0.079 km at 500 km): at 700 km / 0.2 mm/s² the rows located put Δi
+//! 4e-5° and Δa 0.011 km from it, stepped through 2e-5° and 0.078 km (2.33 × 10⁶ evaluations against 1.83 × 10⁶;
 //! 57 696 switches against 20 291 when this was first measured); at 500 km / 0.1 mm/s² 8e-5°
 //! and 0.031 km, against 6e-5° and 0.028 km. The reference itself, rows stepped through,
 //! moves by 1.1e-4° and 0.025 km at 700 km and by 9.4e-4° and 0.25 km at 500 km. (Before the

@@ -23,7 +23,7 @@ pub use averaged::{averaged_rates, run_averaged, AveragedRates, Quadrature};
 pub use file::{mission_from_toml, MissionArguments};
 pub use leo_mission::{
     AttitudeMode, FullCoordinates, InitialOrbit, LeoAtmosphere, LeoMission, Propagation, SunStart,
-    Switches, AVERAGED_RTOL, PAPER_YEAR_S,
+    Switches, AVERAGED_RTOL, FULL_RTOL, PAPER_YEAR_S,
 };
 pub use leo_results::{LeoEnd, LeoRun, LeoSample, LeoSummary, SampleAttitude};
 pub use leo_run::{run_full, Progress};

@@ -50,7 +50,7 @@ impl Mission {
         atmosphere = "exponential",
         floor_altitude_m = 0.0,
         sample_days = 1.0,
-        rtol = 1e-10,
+        rtol = 1e-9,
         averaged_rtol = 1e-6,
         sun_longitude_deg = 0.0,
         f107 = 150.0,
