@@ -40,7 +40,7 @@ use crate::leo::j2::{j2_acceleration, J2_EARTH};
 use crate::leo::{shadow, srp, ExponentialAtmosphere, FlatPlate, FreeMolecular};
 use crate::leo::{MU_EARTH, MU_EARTH_PAPER, R_EARTH_M, R_EARTH_PAPER_M};
 use crate::math::Vec3;
-use crate::orbit::frames::relative_velocity;
+use crate::orbit::frames::relative_velocity_checked;
 use crate::orbit::{OrbitState, Tnh};
 use crate::propagation::ForceModel;
 use crate::steering::{Branches, LeoContext, PlateSteering, Track};
@@ -467,7 +467,8 @@ impl FlatPlateLeo {
             None => self.atmosphere.density_kg_m3(t_s, &r, altitude)?,
         };
         check::non_negative("density", density, "kg/m³ from the atmosphere model")?;
-        let v_rel = relative_velocity(state, self.omega_rad_s)?;
+        // r and v were checked by the frame, the rate when it was set
+        let v_rel = relative_velocity_checked(state, self.omega_rad_s);
         let sunlit = match self.shadow {
             Shadow::Off => 1.0,
             Shadow::Cylindrical => shadow::cylindrical(&r, &sun, self.earth_radius_m)?,

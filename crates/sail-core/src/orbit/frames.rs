@@ -178,5 +178,12 @@ pub fn relative_velocity(state: &OrbitState, omega: f64) -> Result<Vec3> {
     check::position("r", &state.r_m)?;
     check::velocity("v", &state.v_m_s)?;
     check::angular_rate("omega", omega)?;
-    Ok(state.v_m_s - Vec3::new(0.0, 0.0, omega).cross(&state.r_m))
+    Ok(relative_velocity_checked(state, omega))
+}
+
+/// [`relative_velocity`] of a state and a rate already checked (a force model's own rate,
+/// checked when it was set, and a state its frame was just built from): the same arithmetic
+/// without the checks, for a right-hand side evaluated at every stage.
+pub(crate) fn relative_velocity_checked(state: &OrbitState, omega: f64) -> Vec3 {
+    state.v_m_s - Vec3::new(0.0, 0.0, omega).cross(&state.r_m)
 }
