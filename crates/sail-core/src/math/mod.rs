@@ -3,6 +3,8 @@
 //! model run in `f64` or in dual numbers. Nothing here knows of sails or orbits.
 
 mod tensor3;
+#[cfg(test)]
+pub(crate) mod test_rng;
 
 pub use tensor3::Tensor3;
 

@@ -140,17 +140,18 @@ impl ConstrainedAttitude {
         AttitudeProblem::new(&plate, &cond, &rows, &self.objective, &self.bounds)
     }
 
-    /// The model of the paper's law's problem at `ctx` and S = ±1: S = sign(cos θ) ([`LeoContext::cos_latitude_sign`],
-    /// the sign of the di/dt row's ĥ component that [`ConstrainedAttitude::problem_at`] would
-    /// build from the osculating elements, with the same node convention) and
-    /// [`ConstrainedAttitude::paper_problem_signed`]: the paper's law needs no other Gauss row.
+    /// The model of the paper's law's problem at `ctx` ([`ConstrainedAttitude::paper_model`])
+    /// and S = sign(cos θ) = ±1 ([`LeoContext::cos_latitude_sign`], the sign of the di/dt
+    /// row's ĥ component that [`ConstrainedAttitude::problem_at`] would build from the
+    /// osculating elements, with the same node convention): the paper's law needs no other
+    /// Gauss row.
     ///
     /// # Errors
-    /// As [`LeoContext::cos_latitude_sign`] and [`ConstrainedAttitude::paper_problem_signed`].
-    fn paper_problem(&self, ctx: &LeoContext) -> Result<(Model, f64)> {
+    /// As [`LeoContext::cos_latitude_sign`] and [`ConstrainedAttitude::paper_model`].
+    fn paper_model_signed(&self, ctx: &LeoContext) -> Result<(Model, f64)> {
         check::mu(ctx.mu_m3_s2)?;
         let sign = ctx.cos_latitude_sign()?;
-        Ok((self.paper_model(ctx)?, if sign < 0.0 { -1.0 } else { 1.0 }))
+        Ok((self.paper_model(ctx)?, sign))
     }
 
     /// The model of the paper's law's problem at `ctx` ([`AttitudeProblem::paper_law_signed`]'s
@@ -213,7 +214,7 @@ impl PlateSteering for ConstrainedAttitude {
     /// As [`ConstrainedAttitude::problem_at`].
     fn normal_tnh(&self, ctx: &LeoContext) -> Result<Vec3> {
         if self.paper_form {
-            let (m, sign) = self.paper_problem(ctx)?;
+            let (m, sign) = self.paper_model_signed(ctx)?;
             return normal_on_model(&m, sign, false);
         }
         Ok(self.solve_at(ctx)?.normal_tnh)
@@ -240,7 +241,7 @@ impl PlateSteering for ConstrainedAttitude {
         match index {
             0 => Ok(ctx.cos_latitude_switch()),
             1 if self.paper_form => {
-                let (m, sign) = self.paper_problem(ctx)?;
+                let (m, sign) = self.paper_model_signed(ctx)?;
                 seam_switch_model(&m, sign)
             }
             _ => Ok(0.0),
@@ -259,7 +260,7 @@ impl PlateSteering for ConstrainedAttitude {
         if !self.paper_form {
             return Ok(Branches::NONE);
         }
-        let (m, sign) = self.paper_problem(ctx)?;
+        let (m, sign) = self.paper_model_signed(ctx)?;
         let s = ctx.cos_latitude_branch(sign);
         // the seam is held where the law is on it (off it, the best point off the seam can
         // merge continuously into the NDS as t̂·N̂ → 0⁻ and has no continuation past that)

@@ -108,16 +108,29 @@ pub(crate) fn paper_model(
     Ok(Model::of_parts(plate, &cond.sun_tnh, q, scale))
 }
 
+/// S as ±1: −1 for a negative `sign`, +1 otherwise.
+fn unit_sign(sign: f64) -> f64 {
+    if sign < 0.0 {
+        -1.0
+    } else {
+        1.0
+    }
+}
+
+/// The extremum of a_h that S = `sg` (±1) asks for.
+fn extremum(sg: f64) -> Extremum {
+    if sg > 0.0 {
+        Extremum::Max
+    } else {
+        Extremum::Min
+    }
+}
+
 /// [`paper_law_normal_on`] on the model.
 pub(crate) fn normal_on_model(m: &Model, sign: f64, on_seam: bool) -> Result<Vec3> {
-    let sg = if sign < 0.0 { -1.0 } else { 1.0 };
+    let sg = unit_sign(sign);
     if on_seam {
-        let ext = if sg > 0.0 {
-            Extremum::Max
-        } else {
-            Extremum::Min
-        };
-        return optima::no_drag_solution(&m.sun, ext);
+        return optima::no_drag_solution(&m.sun, extremum(sg));
     }
     let c = candidates(m, sg)?;
     Ok(match c.back {
@@ -138,13 +151,12 @@ pub fn paper_law_seam_normal(
     conditions: &super::problem::Conditions,
     sign: f64,
 ) -> Result<Vec3> {
-    let (_, cond, _, _) = super::problem::validated_parts(plate, conditions)?;
-    let ext = if sign < 0.0 {
-        Extremum::Min
-    } else {
-        Extremum::Max
-    };
-    optima::no_drag_solution(&cond.sun_tnh, ext)
+    let (plate, cond, q, scale) = super::problem::validated_parts(plate, conditions)?;
+    normal_on_model(
+        &Model::of_parts(&plate, &cond.sun_tnh, q, scale),
+        sign,
+        true,
+    )
 }
 
 /// The boundary a_t = 0, c < 0 of one problem as a function of c (module docs).
@@ -483,11 +495,7 @@ fn candidates(m: &Model, sg: f64) -> Result<Candidates> {
 }
 
 fn candidates_of(m: &Model, sg: f64) -> Result<Candidates> {
-    let ext = if sg > 0.0 {
-        Extremum::Max
-    } else {
-        Extremum::Min
-    };
+    let ext = extremum(sg);
     let value = |n: &Vec3| sg * m.accel(n).z;
     let nds = optima::no_drag_solution(&m.sun, ext)?;
     let mut back: Option<(f64, Vec3)> = None;
@@ -586,7 +594,7 @@ pub fn paper_law_seam_switch(p: &AttitudeProblem) -> Result<Option<f64>> {
 
 /// [`paper_law_seam_switch`] on the model for S = `sign`.
 pub(crate) fn seam_switch_model(m: &Model, sign: f64) -> Result<f64> {
-    let sg = if sign < 0.0 { -1.0 } else { 1.0 };
+    let sg = unit_sign(sign);
     let c = candidates(m, sg)?;
     let off = c.back.map_or(-1.0, |(v, _)| v - c.nds.0);
     let Some(bd) = Boundary::of(m, sg) else {
@@ -714,16 +722,11 @@ pub fn paper_law_normal_tracked(
 
 /// [`paper_law_normal_tracked`] on the model.
 pub(crate) fn normal_tracked_model(m: &Model, sign: f64, track: &mut Track) -> Result<Vec3> {
-    let sg = if sign < 0.0 { -1.0 } else { 1.0 };
+    let sg = unit_sign(sign);
     let (nds, back) = match follow(m, sg, track) {
         Some((v, n, piece)) => {
             *track = Track { piece, point: n };
-            let ext = if sg > 0.0 {
-                Extremum::Max
-            } else {
-                Extremum::Min
-            };
-            let nds = optima::no_drag_solution(&m.sun, ext)?;
+            let nds = optima::no_drag_solution(&m.sun, extremum(sg))?;
             ((sg * m.accel(&nds).z, nds), Some((v, n)))
         }
         None => {
@@ -770,7 +773,7 @@ pub fn paper_law_track_switch(
 
 /// [`paper_law_track_switch`] on the model.
 pub(crate) fn track_switch_model(m: &Model, sign: f64, track: &Track) -> Result<f64> {
-    let sg = if sign < 0.0 { -1.0 } else { 1.0 };
+    let sg = unit_sign(sign);
     let Some((followed, _, _)) = follow(m, sg, track) else {
         return Ok(TRACK_TOLERANCE);
     };
@@ -813,13 +816,8 @@ mod tests {
     fn a_laws_model_is_its_problems_model_to_the_last_bit() {
         use super::super::problem::Conditions;
         use crate::leo::{FlatPlate, FreeMolecular};
-        let mut seed: u64 = 7;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::math::test_rng::Lcg::new(7);
+        let mut rnd = || rng.uniform();
         for k in 0..2000 {
             let gas =
                 FreeMolecular::new(0.5 + 0.5 * rnd(), 0.5 + 0.5 * rnd(), 0.1 * rnd()).unwrap();
@@ -902,13 +900,8 @@ mod tests {
     fn a_boundary_maximum_between_the_last_sample_and_the_seam_is_found() {
         // the boundary's best point can lie between the scan's last sample (c = −1/SCAN) and
         // the seam, reached rising from that sample: against a brute force on (−1/SCAN, 0)
-        let mut seed = 0x5EED_u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::math::test_rng::Lcg::new(0x5EED);
+        let mut next = || rng.uniform();
         let (mut near_seam, mut tried) = (0, 0);
         while near_seam < 6 && tried < 100_000 {
             tried += 1;

@@ -176,13 +176,8 @@ mod tests {
 
     #[test]
     fn the_hessian_entry_by_entry_is_the_matrix_expression_to_the_bit() {
-        let mut seed: u64 = 7;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut rng = crate::math::test_rng::Lcg::new(7);
+        let mut rnd = || rng.uniform() * 2.0 - 1.0;
         for _ in 0..20_000 {
             let m = Model {
                 k0: rnd().abs(),
