@@ -52,8 +52,9 @@ def test_the_averaged_mode_tracks_the_full_one():
 def test_the_full_run_starts_short_where_the_law_jumps_onto_a_point_just_born():
     # from about day 30 at 700 km / 0.2 mm/s^2 the law leaves the seam for points of the
     # boundary a_t = 0 born at that instant, whose path goes as sqrt(t - t0): a first step as
-    # long as the last one failed the error test about eight times in a row there (30 % of the
-    # steps over these 100 days were rejected; 9.5 % with the short first step)
+    # long as the last one failed the error test about eight times in a row there (at rtol
+    # 1e-10, 30 % of the steps over these 100 days were rejected, 9.5 % with the short first
+    # step; 3.3 % at the default 1e-9)
     s = ss.Mission.leo_inclination(altitude_m=700e3, a0=2e-4, days=100.0).run().summary
     assert s["switches"] > 6000
     assert s["rejected_steps"] < 0.15 * s["steps"]
@@ -116,8 +117,8 @@ def test_a_callback_that_raises_propagates():
 def test_nrlmsise00_atmosphere_and_sun_start():
     # NRLMSISE-00 at moderate activity against the study's table: the same SRP, other drag. The
     # SRP-only optimum faces the Sun whatever the flow, so at 400 km drag takes tens of km of
-    # semi-major axis in 0.05 day (the no-drag law, edge-on, loses a fraction of a millimetre
-    # a day, below the integration's own error)
+    # semi-major axis in 0.05 day (under the no-drag law, edge-on, a moves by about a
+    # millimetre in a day, at the level of the integration's own error)
     kw = dict(altitude_m=400e3, a0=2e-4, days=0.05, law="srp_only")
     base = ss.Mission.leo_inclination(**kw)
     msis = ss.Mission.leo_inclination(**kw, atmosphere="nrlmsise00")

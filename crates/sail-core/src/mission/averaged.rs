@@ -43,10 +43,10 @@ pub const MIN_AVERAGED_SEGMENT_S: f64 = 86_400.0;
 
 /// The first step of the averaged integration, s. Hairer's estimate, made for a time scale of
 /// order one, gives about a second for these rates, which change over days: the step then
-/// grew by at most 6× a step, and reaching the ~20-day steps of the year at 700 km,
-/// 0.2 mm/s² took 7 of its steps. From a day, Table 1's nine averaged years take 5388
-/// evaluations instead of 6021 (700 km / 0.2 mm/s²: 688 instead of 830), the gains moving by
-/// at most 4.5e-4° and 0.39 km, inside the tolerance's own error ([`super::AVERAGED_RTOL`]).
+/// grew by at most 6× a step, and at 700 km, 0.2 mm/s² took 8 steps to reach a day. From a
+/// day, Table 1's nine averaged years take 5388 evaluations instead of 6021 (700 km /
+/// 0.2 mm/s²: 688 instead of 830), the gains moving by at most 4.5e-4° and 0.39 km, inside
+/// the tolerance's own error ([`super::AVERAGED_RTOL`]).
 pub const AVERAGED_FIRST_STEP_S: f64 = 86_400.0;
 
 /// The lowest mean perigee altitude of the averaged run, m: below 100 km a revolution loses
