@@ -133,7 +133,15 @@ def main() -> None:
     unknown = set(names) - set(table) - set(extra)
     if unknown:
         parser.error(f"unknown variants {sorted(unknown)}; choose from {list(table) + extra}")
-    report = [f"# Table 1 studies: {args.days:g} days", ""]
+    report = [
+        f"# Table 1 studies: {args.days:g} days",
+        "",
+        f"Run on {time.strftime('%Y-%m-%d', time.gmtime())} with solarsail {ss.__version__} and the "
+        "defaults of the README's Table 1 (the full run at rtol\n1e-9, the law's branches held "
+        "between located switches; its baseline is that table, from the\nsame code). "
+        "`python scripts/leo_studies.py` re-runs it.",
+        "",
+    ]
     results: dict = {}
     base, wall = run_table(args.days, {})
     results["baseline"] = base

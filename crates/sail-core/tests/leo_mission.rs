@@ -285,12 +285,70 @@ fn the_averaging_quadrature_is_converged_and_cut_at_the_switches() {
     for (x, y, scale) in [(a.p, b.p, b.p.abs()), (a.h, b.h, b.h.abs().max(b.k.abs()))] {
         assert!((x - y).abs() < 1e-9 * scale, "{x} vs {y}");
     }
-    // one panel: its ends are the same point, no cut is found, and 64 nodes across the two
-    // jumps of a_h do far worse than 8 × 8 cut at them
-    let unsplit = Quadrature::new(1, 64).unwrap().with_radius_cuts(rows);
+    // one panel: its ends are the same point and see no zero; the nodes do (the switching
+    // function changes sign between two of them), and the panel is cut at both zeros
+    let unsplit = Quadrature::new(1, 8).unwrap().with_radius_cuts(rows);
     let c = averaged_rates(&model, None, MU_EARTH_PAPER, 5.0 * DAY, &eq, &unsplit).unwrap();
-    assert_eq!(c.cuts, 0);
-    assert!((c.h - b.h).abs() > 100.0 * (a.h - b.h).abs().max(1e-12 * b.h.abs()));
+    assert_eq!(c.cuts, 2);
+    assert!(
+        (c.h - b.h).abs() < 1e-9 * b.h.abs().max(b.k.abs()),
+        "{} vs {}",
+        c.h,
+        b.h
+    );
+}
+
+#[test]
+fn a_switch_there_and_back_within_one_panel_is_found_at_the_nodes_and_cut() {
+    // the paper's law at 600 km, 0.1 mm/s², on an orbit of e = 0.01, i = 0.1 rad: in the
+    // panel [π/2, 3π/4] of the eight the law jumps off the NDS just past the panel's start
+    // and comes back to it continuously just before its end, so the seam's switching
+    // function has the same sign at both ends and the panel-end samples see no zero; its
+    // nodes do, and the sub-interval is cut at the two zeros (4 cuts in all, not 2)
+    let a0 = 1e-4;
+    let m = LeoMission::paper(600e3, a0, DAY, sail_core::mission::paper_law(a0).unwrap()).unwrap();
+    let model = m.force_model(m.law.clone()).unwrap();
+    let el0 = Equinoctial::from_state(&m.initial_state().unwrap(), m.mu_m3_s2).unwrap();
+    let (d, incl, ecc) = (231.0f64, 0.1f64, 0.01);
+    let el = Equinoctial {
+        f: ecc * d.cos(),
+        g: ecc * d.sin(),
+        h: (incl / 2.0).tan() * (0.3 * d).cos(),
+        k: (incl / 2.0).tan() * (0.3 * d).sin(),
+        ..el0
+    };
+    let rows: Vec<f64> = VALLADO_TABLE
+        .iter()
+        .skip(1)
+        .map(|r| R_EARTH_PAPER_M + r.0 * 1e3)
+        .collect();
+    let rates = |panels, nodes| {
+        let q = Quadrature::new(panels, nodes)
+            .unwrap()
+            .with_radius_cuts(rows.clone());
+        averaged_rates(&model, None, m.mu_m3_s2, d * DAY, &el, &q).unwrap()
+    };
+    let (coarse, fine) = (rates(8, 8), rates(64, 24));
+    assert_eq!((coarse.cuts, fine.cuts), (4, 4));
+    // the element rates to 2e-3 of the largest (integrated across the two jumps, as before
+    // the nodes were read, ⟨dg/dt⟩ was 7.4e-3 of it off, ⟨dh/dt⟩ 2.0e-4)
+    let scale = [fine.f, fine.g, fine.h, fine.k]
+        .iter()
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    for (x, y) in [
+        (coarse.f, fine.f),
+        (coarse.g, fine.g),
+        (coarse.h, fine.h),
+        (coarse.k, fine.k),
+    ] {
+        assert!((x - y).abs() < 2e-3 * scale, "{x} vs {y}");
+    }
+    assert!(
+        (coarse.h - fine.h).abs() < 1e-5 * scale,
+        "{} vs {}",
+        coarse.h,
+        fine.h
+    );
 }
 
 #[test]

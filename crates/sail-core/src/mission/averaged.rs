@@ -12,8 +12,12 @@
 //! orbit, where the switching function of [`crate::steering::InclinationOptimum`] vanishes and
 //! the law measures θ from +x, the panels with an even count start at θ = 0 and cut at
 //! θ = ±π/2 anyway. The rows of the exponential table are cut too (where r = R_E + h0).
-//! Jumps the law does not expose, and the edges of an Earth shadow, are integrated across, at
-//! the cost of accuracy.
+//! The switching functions are read again at every node: a sign change between two nodes is
+//! a pair of zeros inside one panel (a switch there and back, which the samples at the panel
+//! ends cannot see; over Table 1's nine years 0.8 to 16 % of the averages had one, at 700 km,
+//! 0.3 mm/s² 41 of 250), located by Brent's method between those nodes and cut too. Jumps
+//! the law does not expose, and the edges of an Earth shadow, are integrated across, at the
+//! cost of accuracy.
 //!
 //! The mean elements start equal to the initial osculating ones; the summary's gains are final
 //! mean minus initial osculating elements. Impact is the mean perigee altitude reaching the
@@ -191,26 +195,22 @@ pub fn averaged_rates(
         }
     }
     cuts.sort_by(f64::total_cmp);
+    let rule = Rule {
+        model,
+        j2,
+        mu: mu_m3_s2,
+        t_s,
+        orbit: &orbit,
+        nodes: &quad.nodes,
+    };
     let mut sum = [0.0; 5];
+    let mut found = 0;
     for w in cuts.windows(2) {
         let (a, b) = (w[0], w[1]);
-        if b <= a {
-            continue;
-        }
-        let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
-        for &(x, wt) in &quad.nodes {
-            let ecc = mid + half * x;
-            let local = orbit.at(ecc);
-            let s = local.to_state(mu_m3_s2)?;
-            let mut acc = model.acceleration(t_s, &s)?;
-            if let Some(j) = j2 {
-                acc += j.acceleration(t_s, &s)?;
-            }
-            let a_rth = Rth::from_state(&s)?.vector_from_inertial(&acc);
-            let r = equinoctial_rates(&local, mu_m3_s2, &a_rth)?;
-            let weight = wt * half * (1.0 - e * ecc.cos());
-            for (acc_k, rate) in sum.iter_mut().zip([r.p, r.f, r.g, r.h, r.k]) {
-                *acc_k += weight * rate;
+        if b > a {
+            let part = rule.piece(a, b, 0, &mut found)?;
+            for (acc, x) in sum.iter_mut().zip(part) {
+                *acc += x;
             }
         }
     }
@@ -221,8 +221,93 @@ pub fn averaged_rates(
         g,
         h,
         k,
-        cuts: n_switch,
+        cuts: n_switch + found,
     })
+}
+
+/// How many times [`Rule::piece`] cuts a sub-interval again at zeros its nodes reveal.
+const MAX_RECUTS: usize = 2;
+
+/// The Gauss–Legendre rule of one average.
+struct Rule<'a> {
+    model: &'a FlatPlateLeo,
+    j2: Option<&'a J2Gravity>,
+    mu: f64,
+    t_s: f64,
+    orbit: &'a Frozen,
+    nodes: &'a [(f64, f64)],
+}
+
+impl Rule<'_> {
+    /// ∫ẋ(1 − e cos E) dE over [a, b] for the five rates. The law's switching functions are
+    /// read at every node (from the context the node's acceleration was computed with): where
+    /// one changes sign between two nodes, a pair of zeros fell between two samples of
+    /// [`cuts`] (a switch there and back within one panel, which a sample at each panel end
+    /// cannot see); the zero is located by Brent's method between those nodes and the
+    /// sub-interval is cut there and integrated again, up to [`MAX_RECUTS`] deep. `found`
+    /// counts the zeros so located.
+    fn piece(&self, a: f64, b: f64, depth: usize, found: &mut usize) -> Result<[f64; 5]> {
+        let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+        let law = self.model.law();
+        let n_switch = law.switching_count();
+        let mut sum = [0.0; 5];
+        // per node: its E and the switching functions' values
+        let mut seen: Vec<(f64, [f64; 4])> = Vec::with_capacity(self.nodes.len());
+        for &(x, wt) in self.nodes {
+            let ecc = mid + half * x;
+            let local = self.orbit.at(ecc);
+            let s = local.to_state(self.mu)?;
+            let ev = self.model.evaluate(self.t_s, &s)?;
+            let mut acc = ev.total_inertial();
+            if let Some(j) = self.j2 {
+                acc += j.acceleration(self.t_s, &s)?;
+            }
+            let a_rth = Rth::from_state(&s)?.vector_from_inertial(&acc);
+            let r = equinoctial_rates(&local, self.mu, &a_rth)?;
+            let weight = wt * half * (1.0 - self.orbit.e * ecc.cos());
+            for (acc_k, rate) in sum.iter_mut().zip([r.p, r.f, r.g, r.h, r.k]) {
+                *acc_k += weight * rate;
+            }
+            if depth < MAX_RECUTS {
+                let mut g = [0.0; 4];
+                for (k, gk) in g.iter_mut().enumerate().take(n_switch) {
+                    *gk = law.switching_value(k, &ev.context)?;
+                }
+                seen.push((ecc, g));
+            }
+        }
+        let mut extra = Vec::new();
+        for pair in seen.windows(2) {
+            let ((e0, g0), (e1, g1)) = (pair[0], pair[1]);
+            for k in 0..n_switch.min(4) {
+                if (g0[k] < 0.0 && g1[k] > 0.0) || (g0[k] > 0.0 && g1[k] < 0.0) {
+                    let g = |ecc: f64| -> Result<f64> {
+                        let ctx = self.model.context(self.t_s, &self.orbit.state(ecc)?)?;
+                        law.switching_value(k, &ctx)
+                    };
+                    extra.push(brent(&g, e0, e1, g0[k], g1[k], CUT_TOLERANCE_RAD)?);
+                }
+            }
+        }
+        if extra.is_empty() {
+            return Ok(sum);
+        }
+        *found += extra.len();
+        extra.sort_by(f64::total_cmp);
+        let mut ends = vec![a];
+        ends.extend(extra);
+        ends.push(b);
+        let mut total = [0.0; 5];
+        for w in ends.windows(2) {
+            if w[1] > w[0] {
+                let part = self.piece(w[0], w[1], depth + 1, found)?;
+                for (acc, x) in total.iter_mut().zip(part) {
+                    *acc += x;
+                }
+            }
+        }
+        Ok(total)
+    }
 }
 
 /// The panel ends and the zeros of the switching functions in [0, 2π], sorted.
