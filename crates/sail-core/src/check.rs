@@ -125,6 +125,12 @@ pub fn finite_vec(name: &str, v: &Vec3) -> Result<Vec3> {
 /// # Errors
 /// [`SailError::InvalidArgument`] naming `name` for a zero, NaN or infinite vector.
 pub fn unit(name: &str, v: &Vec3) -> Result<Vec3> {
+    // most vectors are neither tiny nor huge: their squared norm is a normal number and one
+    // square root normalises them (to within an ulp of the scaled route below)
+    let n2 = v.norm_squared();
+    if (1e-290..1e290).contains(&n2) {
+        return Ok(v / n2.sqrt());
+    }
     let m = v.amax();
     if v.iter().all(|c| c.is_finite()) && m > 0.0 {
         let w = v / m;
@@ -352,5 +358,37 @@ fn with_unit(what: &str, unit: &str) -> String {
         what.to_string()
     } else {
         format!("{what} {unit}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::test_rng::Lcg;
+
+    #[test]
+    fn unit_vectors_of_every_scale_have_unit_length_and_bad_ones_are_named() {
+        let mut rng = Lcg::new(7);
+        // from 1e-300 to 1e300: below 1e-145 and above 1e145 the squared norm leaves the
+        // normal range and the scaled route takes over
+        for k in -300..=300 {
+            let scale = 10f64.powi(k);
+            let mut c = || 2.0 * rng.uniform() - 1.0;
+            let v = Vec3::new(c(), c(), c()) * scale;
+            let u = unit("v", &v).unwrap();
+            assert!((u.norm() - 1.0).abs() < 4.0 * f64::EPSILON, "{k}: {u:?}");
+            assert!((u - v / v.amax() / (v / v.amax()).norm()).amax() < 4.0 * f64::EPSILON);
+        }
+        for bad in [
+            Vec3::zeros(),
+            Vec3::new(f64::NAN, 0.0, 1.0),
+            Vec3::new(f64::INFINITY, 0.0, 0.0),
+        ] {
+            let e = unit("sun_position", &bad).unwrap_err();
+            assert!(e.to_string().contains("sun_position"), "{e}");
+        }
+        // subnormal but non-zero: the scaled route normalises it
+        let tiny = unit("v", &Vec3::new(3e-320, 4e-320, 0.0)).unwrap();
+        assert!((tiny.norm() - 1.0).abs() < 1e-3, "{tiny:?}");
     }
 }

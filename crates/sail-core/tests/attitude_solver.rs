@@ -842,7 +842,7 @@ fn the_followed_law_is_the_searched_law_wherever_its_switch_is_positive() {
     // say when the point reached is not the best.
     use sail_core::guidance::attitude::fast::{
         paper_law_normal_on, paper_law_normal_tracked, paper_law_track_switch, BOUNDARY, INTERIOR,
-        TRACK_TOLERANCE,
+        SEAM_END, TRACK_TOLERANCE,
     };
     use sail_core::steering::Track;
     // (the problem scaled by its a0 depends on a0 only through A/m ∝ a0: one plate)
@@ -858,6 +858,9 @@ fn the_followed_law_is_the_searched_law_wherever_its_switch_is_positive() {
         AttitudeProblem::paper_law_signed(&plate, &cond, sign).unwrap()
     };
     let (mut agreed, mut restarts, mut on) = (0, [0usize; 2], [0usize; 3]);
+    // points where the followed one is the end of a boundary rising into the seam (the law
+    // the NDS), followed there without a search
+    let mut at_seam_end = 0;
     let grid = [(450e3, 150e3), (600e3, 250e3), (750e3, 150e3)]
         .into_iter()
         .flat_map(|h| [-1.3, -0.9, -0.5, -0.2, 0.0, 0.3, 0.6, 1.0, 1.4].map(|b| (h, b)));
@@ -894,6 +897,9 @@ fn the_followed_law_is_the_searched_law_wherever_its_switch_is_positive() {
                         assert!(d < 1e-6, "{at}: {followed:?} vs {searched:?}");
                     }
                     agreed += 1;
+                    if track.piece == SEAM_END && track.point != Vec3::zeros() {
+                        at_seam_end += 1;
+                    }
                     if searched.x < -1e-9 {
                         on[usize::from(track.piece)] += 1;
                     }
@@ -901,11 +907,15 @@ fn the_followed_law_is_the_searched_law_wherever_its_switch_is_positive() {
             }
         }
     }
-    eprintln!("{agreed} agreed, restarts {restarts:?}, off the seam on pieces {on:?}");
+    eprintln!(
+        "{agreed} agreed, restarts {restarts:?}, off the seam on pieces {on:?}, \
+         {at_seam_end} at the seam's end"
+    );
     assert!(
         on[usize::from(BOUNDARY)] > 200 && on[usize::from(INTERIOR)] > 2000,
         "{on:?}"
     );
+    assert!(at_seam_end > 100, "{at_seam_end}");
     // followed step by step the point is nearly always the best (at one point of these
     // paths the search finds another optimum 2e-3 rad away, 3.5e-6 of the scale higher)
     assert!(

@@ -364,9 +364,11 @@ fn integrator_runs_are_reproduced_bit_for_bit() {
             // the length of the eccentricity vector, whose rounding differs in the last bits
             // from the former per-law normalisation and element route; the step sequence and
             // counters are the same. Evaluations 197 -> 173: the dense stages of the steps
-            // without a sample (the solution is the same to the bit).
-            0x4a51_0d26_7971_c417,
-            r#"Summary { law: "flat_sail_max_energy", final_t_s: 5184000.0, final_a_au: 1.1617009406764816, final_e: 0.1642351580056674, final_energy_km2_s2: -381.8228239500925, initial_energy_km2_s2: -443.56393375457316, final_r_au: 1.070622270962135, stop: Completed, stats: Stats { accepted: 13, rejected: 0, failed: 0, evaluations: 173 } }"#,
+            // without a sample (the solution is the same to the bit). Then `check::unit`
+            // normalising by one square root of the squared norm (the scaled route only for
+            // tiny or huge vectors): e and r move in the last bits, the steps do not.
+            0xe1be_2a04_1235_aeae,
+            r#"Summary { law: "flat_sail_max_energy", final_t_s: 5184000.0, final_a_au: 1.1617009406764816, final_e: 0.16423515800566696, final_energy_km2_s2: -381.8228239500925, initial_energy_km2_s2: -443.56393375457316, final_r_au: 1.0706222709621342, stop: Completed, stats: Stats { accepted: 13, rejected: 0, failed: 0, evaluations: 173 } }"#,
         ),
     ];
     let expected_errors: [&str; 5] = [

@@ -468,8 +468,9 @@ fn interior(m: &Model, sg: f64, start: &Vec3, iters: &mut usize) -> Option<Vec3>
 struct Candidates {
     nds: (f64, Vec3),
     back: Option<(f64, Vec3)>,
-    /// The piece the best point off the seam lies on ([`BOUNDARY`] or [`INTERIOR`]; 0 for a
-    /// point of a boundary rising into the seam, which is no maximum to follow).
+    /// The piece the best point off the seam lies on ([`BOUNDARY`] or [`INTERIOR`];
+    /// [`SEAM_END`] for a point of a boundary rising into the seam, which is no maximum:
+    /// [`seam_end`] follows the seam's end instead).
     piece: u8,
     iters: usize,
 }
@@ -678,6 +679,8 @@ fn follow(m: &Model, sg: f64, track: &Track) -> Option<(f64, Vec3, u8)> {
         // global search takes over there)
         let n = interior(m, sg, &start, &mut iters)?;
         return Some((value(&n), n, INTERIOR));
+    } else if track.piece == SEAM_END && track.point != Vec3::zeros() {
+        return seam_end(m, sg);
     } else if track.piece != BOUNDARY {
         return None;
     }
@@ -697,6 +700,40 @@ fn follow(m: &Model, sg: f64, track: &Track) -> Option<(f64, Vec3, u8)> {
     }
     Some((value(&n), n, BOUNDARY))
 }
+
+/// The end of the boundary a_t = 0 at the seam where the boundary's value still rises into
+/// it (the best point off the seam of a search that found no maximum, [`best_boundary`]'s
+/// `to_seam`) and the NDS beats it: (value, normal at c = −[`SEAM_PROBE`], [`SEAM_END`]), for
+/// a segment held off the seam whose law is then the NDS (measured over 3 days at 700 km,
+/// a0 = 0.2 mm/s²: 762 of 12 231 evaluations, each a global search before). `None` where the
+/// boundary no longer rises there, that point is not below the NDS, or the NDS is no local
+/// optimum: the global search then takes over. Where the search would find another optimum above the NDS, the track's
+/// switching function ([`paper_law_track_switch`]) turns negative and the switch is located.
+fn seam_end(m: &Model, sg: f64) -> Option<(f64, Vec3, u8)> {
+    let bd = Boundary::of(m, sg)?;
+    match bd.jet(-SEAM_PROBE) {
+        Some((_, d0, _)) if d0 > 0.0 => {}
+        _ => return None,
+    }
+    let n = bd.point(-SEAM_PROBE)?;
+    let v = sg * m.accel(&n).z;
+    let nds = optima::no_drag_solution(&m.sun, extremum(sg)).ok()?;
+    // where the NDS stops being a local optimum (the seam's switching function's continuous
+    // part, [`seam_switch_model`]) the optimum leaves it continuously, to a point next to the
+    // seam the search finds at once and the track's function would see only once it is
+    // 1e-9 higher
+    let ascent = -m.functional(&Vec3::new(0.0, 0.0, sg), 0.0, -1.0, &nds).g.x;
+    let inside = m.sun.dot(&nds) - bd.q[0].sqrt();
+    if ascent.min(inside) > 0.0 {
+        return None;
+    }
+    (v < sg * m.accel(&nds).z).then_some((v, n, SEAM_END))
+}
+
+/// [`Track::piece`] of the end of a boundary rising into the seam, which the NDS beats: a
+/// segment held off the seam then follows the seam's end (the law is the NDS there) without
+/// a search, until [`paper_law_track_switch`] sees a better optimum.
+pub const SEAM_END: u8 = 0;
 
 /// The paper's law held off the seam with S = `sign` ([`paper_law_normal_on`] without
 /// `on_seam`), following `track` ([`crate::steering::PlateSteering::normal_tnh_tracked`]):
