@@ -1,6 +1,7 @@
 //! Events of the DOP853 integrator: apoapsis and periapsis located on the dense output against
 //! the analytic Kepler times (`common::kepler`), a terminal event stopping a run at the
-//! analytic time (samples, steps and dense output ending there), and the crossing filters.
+//! analytic time (samples, steps and dense output ending there), the located state just past
+//! each zero, and the crossing filters.
 
 mod common;
 
@@ -67,6 +68,17 @@ fn apsis_events_are_located_to_a_microsecond() {
     }
     // In time order.
     assert!(sol.events.windows(2).all(|w| w[0].t <= w[1].t));
+    // Each located just past its zero: the function at the hit's own state has the sign it
+    // crosses to (a run restarted there does not find the same zero again), and `g` is it.
+    for h in &sol.events {
+        let g = events[h.event].value(h.t, &h.y).unwrap();
+        assert_eq!(g, h.g);
+        match h.crossing {
+            Crossing::Rising => assert!(g >= 0.0, "{h:?}"),
+            Crossing::Falling => assert!(g <= 0.0, "{h:?}"),
+            Crossing::Either => {}
+        }
+    }
 }
 
 #[test]

@@ -337,7 +337,10 @@ fn integrator_runs_are_reproduced_bit_for_bit() {
 
     let expected: [(u64, &str); 6] = [
         (
-            0xc68a_234c_48dd_6d56, // events
+            // events: each located at the end of its final bracket past the zero (Brent's
+            // method had returned its best estimate, on either side); times move by at most the
+            // location tolerance (4 ε |t|, ~3e-11 s here)
+            0x6aa8_497f_c37a_f99a,
             r#"t = 32344.045664096364, y0 = 3549029.4442292494, stats = Stats { accepted: 172, rejected: 6, failed: 0, evaluations: 2654 }, events = 14, samples = 41, steps = 173"#,
         ),
         (
@@ -352,7 +355,8 @@ fn integrator_runs_are_reproduced_bit_for_bit() {
             // flaky: the dense stages are computed only for a step that needs them (a sample or
             // an event inside it), so a step whose dense stages alone would have reached past
             // the wall is no longer retried shorter; the other runs are unchanged
-            0xd131_001e_e81a_9e39,
+            // (and its events located past their zeros, as above)
+            0x752b_8427_9c43_33e9,
             r#"t = 14928.021075736782, y0 = 11652226.453325376, stats = Stats { accepted: 62, rejected: 6, failed: 10, evaluations: 1100 }, events = 6, samples = 20, steps = 63"#,
         ),
         (

@@ -285,7 +285,7 @@ impl Rule<'_> {
                         let ctx = self.model.context(self.t_s, &self.orbit.state(ecc)?)?;
                         law.switching_value(k, &ctx)
                     };
-                    extra.push(brent(&g, e0, e1, g0[k], g1[k], CUT_TOLERANCE_RAD)?);
+                    extra.push(brent(&g, e0, e1, g0[k], g1[k], CUT_TOLERANCE_RAD)?.0);
                 }
             }
         }
@@ -326,7 +326,7 @@ fn cuts(model: &FlatPlateLeo, t: f64, orbit: &Frozen, panels: usize) -> Result<V
             let (a, b) = (out[j], out[j + 1]);
             let g1 = g(b)?;
             if (g0 < 0.0 && g1 > 0.0) || (g0 > 0.0 && g1 < 0.0) {
-                out.push(brent(&g, a, b, g0, g1, CUT_TOLERANCE_RAD)?);
+                out.push(brent(&g, a, b, g0, g1, CUT_TOLERANCE_RAD)?.0);
             }
             g0 = g1;
         }

@@ -87,8 +87,9 @@ enum Hit {
     End,
     /// Impact at the floor.
     Impact,
-    /// Switch `k` of the event list (index ≥ 1), crossing as given.
-    Switch(usize, Crossing),
+    /// Switch `k` of the event list (index ≥ 1), crossing as given, with the value of its
+    /// function at the located state.
+    Switch(usize, Crossing, Option<f64>),
     /// Out of step attempts.
     Budget,
 }
@@ -300,8 +301,11 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
             Stop::StepBudget => Hit::Budget,
             Stop::Event(0) => Hit::Impact,
             Stop::Event(k) => {
-                let crossing = sol.events.last().map_or(Crossing::Either, |h| h.crossing);
-                Hit::Switch(k, crossing)
+                let (crossing, g) = sol
+                    .events
+                    .last()
+                    .map_or((Crossing::Either, None), |h| (h.crossing, Some(h.g)));
+                Hit::Switch(k, crossing, g)
             }
         };
         match hit {
@@ -309,7 +313,7 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
             Hit::Budget => break LeoEnd::StepBudget,
             Hit::End if t >= m.duration_s => break LeoEnd::Completed,
             Hit::End => {}
-            Hit::Switch(k, crossing) => {
+            Hit::Switch(k, crossing, g) => {
                 counters.switches += 1;
                 held_before = Some(seg_model.held().branches);
                 let at = t;
@@ -317,7 +321,7 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
                     &dynamics,
                     [&cartesian[k], &events[k]],
                     coords,
-                    crossing,
+                    (crossing, g),
                     t,
                     &y,
                 )?;
@@ -547,28 +551,33 @@ fn nudge(
     dynamics: &Dynamics,
     [event, integrated]: [&Event; 2],
     coords: Coords,
-    crossing: Crossing,
+    (crossing, located): (Crossing, Option<f64>),
     t: f64,
     y: &[f64],
 ) -> Result<(f64, [f64; 6])> {
     use crate::propagation::OdeSystem;
-    let mut f = [0.0; 6];
-    dynamics.rhs(t, y, &mut f)?;
     let arrived = |g: f64| match crossing {
         Crossing::Rising => g > 0.0,
         Crossing::Falling => g < 0.0,
         Crossing::Either => g != 0.0,
     };
+    let mut out = [0.0; 6];
+    out.copy_from_slice(y);
+    // the zero is located at the end of its final bracket past it: in Cartesian coordinates
+    // (the located state itself) the function's value there already tells
+    if matches!(coords, Coords::Cartesian) && located.is_some_and(arrived) {
+        return Ok((t, out));
+    }
     // past the zero in the Cartesian state and in the integrated coordinates it restarts in
     // (their rounding differs: the next segment would find the zero again at once)
     let past = |t: f64, y: &[f64; 6]| -> Result<bool> {
         Ok(arrived(event.value(t, y)?) && arrived(integrated.value(t, &coords.integrated(y)?)?))
     };
-    let mut out = [0.0; 6];
-    out.copy_from_slice(y);
     if past(t, &out)? {
         return Ok((t, out));
     }
+    let mut f = [0.0; 6];
+    dynamics.rhs(t, y, &mut f)?;
     let mut dt = 4.0 * f64::EPSILON * t.abs().max(1.0);
     while dt < 1e-6 {
         let t1 = t + dt;

@@ -113,6 +113,9 @@ pub struct EventHit {
     pub y: Vec<f64>,
     /// [`Crossing::Rising`] or [`Crossing::Falling`].
     pub crossing: Crossing,
+    /// The event function at (`t`, `y`): of the sign it crosses to (the zero is located at
+    /// the end of its final bracket past it), or exactly zero.
+    pub g: f64,
 }
 
 /// Apoapsis passages of an orbital state `[r, v]` (m, m/s): r·v goes from positive to negative.
@@ -144,7 +147,9 @@ fn radial_rate(_t: f64, y: &[f64]) -> f64 {
 }
 
 /// Brent's method for a root of `f` in [a, b] with f(a) = fa, f(b) = fb of opposite signs (or
-/// one of them zero), to `tol` in t.
+/// one of them zero), to `tol` in t: the end of the final bracket on b's side (where f has
+/// fb's sign: just past the crossing, for an event located from a to b), or an exact zero,
+/// with f there.
 ///
 /// # Errors
 /// Whatever `f` returns.
@@ -155,14 +160,16 @@ pub(crate) fn brent(
     fa: f64,
     fb: f64,
     tol: f64,
-) -> Result<f64> {
+) -> Result<(f64, f64)> {
     let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
     if fa == 0.0 {
-        return Ok(a);
+        return Ok((a, fa));
     }
     if fb == 0.0 {
-        return Ok(b);
+        return Ok((b, fb));
     }
+    // the sign the result keeps
+    let past = fb > 0.0;
     let (mut c, mut fc) = (a, fa);
     let mut d = b - a;
     let mut e = d;
@@ -183,8 +190,11 @@ pub(crate) fn brent(
         }
         let tol1 = 2.0 * f64::EPSILON * b.abs() + 0.5 * tol;
         let xm = 0.5 * (c - b);
-        if xm.abs() <= tol1 || fb == 0.0 {
-            return Ok(b);
+        if fb == 0.0 {
+            return Ok((b, fb));
+        }
+        if xm.abs() <= tol1 {
+            return Ok(if (fb > 0.0) == past { (b, fb) } else { (c, fc) });
         }
         if e.abs() >= tol1 && fa.abs() > fb.abs() {
             let s = fb / fa;
@@ -220,5 +230,5 @@ pub(crate) fn brent(
         b += if d.abs() > tol1 { d } else { tol1.copysign(xm) };
         fb = f(b)?;
     }
-    Ok(b)
+    Ok(if (fb > 0.0) == past { (b, fb) } else { (c, fc) })
 }

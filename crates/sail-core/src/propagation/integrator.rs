@@ -697,7 +697,7 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
             let g1 = self.g_end[i];
             if let Some(crossing) = ev.direction.detect(self.g_prev[i], g1) {
                 let tol = 4.0 * f64::EPSILON * t.abs().max(t_new.abs());
-                let te = brent(
+                let (te, ge) = brent(
                     |s| {
                         d.eval_into(s, &mut buf);
                         ev.value(s, &buf)
@@ -717,6 +717,7 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
                         d.eval(te)
                     },
                     crossing,
+                    g: ge,
                 });
             }
         }
