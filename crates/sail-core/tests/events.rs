@@ -82,6 +82,39 @@ fn apsis_events_are_located_to_a_microsecond() {
 }
 
 #[test]
+fn an_event_with_a_tolerance_is_located_to_it_past_its_zero() {
+    // r = a on the way out, located to 0.5 s instead of machine precision: within 0.5 s of
+    // the analytic time (the run itself is good to ~1e-7 s), after it, and r beyond a
+    let k = Kepler::new(MU_EARTH, 1.0e7, 0.3);
+    let t_exact = (PI / 2.0 - k.e) / k.mean_motion();
+    for tol in [0.0, 1e-3, 0.5] {
+        let ev = [radius_crossing("r = a", k.a)
+            .direction(Crossing::Rising)
+            .terminal()
+            .tolerance(tol)];
+        assert_eq!(ev[0].tolerance_s, tol);
+        let sol = integrate(
+            &k.dynamics(),
+            0.0,
+            &k.state(0.0).to_array(),
+            k.period(),
+            &k.options(1e-12),
+            &ev,
+            &Output::default(),
+        )
+        .unwrap();
+        let dt = sol.t - t_exact;
+        assert!(dt > -1e-6 && dt <= tol + 1e-6, "tol {tol}: {dt:e}");
+        assert!(state_of(&sol.y).r_m.norm() >= k.a, "tol {tol}");
+        assert!(sol.events[0].g >= 0.0);
+    }
+    // a negative or NaN tolerance is machine precision
+    for bad in [-1.0, f64::NAN] {
+        assert_eq!(radius_crossing("r", 1.0).tolerance(bad).tolerance_s, 0.0);
+    }
+}
+
+#[test]
 fn a_terminal_event_stops_the_run_at_the_analytic_time() {
     let k = Kepler::new(MU_EARTH, 1.0e7, 0.3);
     // Radius r_c = a on the way out: E = π/2, t = (E − e sin E)/n.

@@ -437,6 +437,16 @@ impl ChatterGuard {
 
 /// The terminal events of the law's switching functions and, for the exponential table with
 /// [`Switches::LocateWithRows`], of its row altitudes.
+/// How closely (s) a switch of the law is located. The segment's held law continues past the
+/// zero smoothly, so a switch located δt late integrates the old branch for δt: a velocity
+/// error below |Δa|·δt for a jump Δa of the acceleration (< 1e-3 m/s² in LEO: 1e-7 m/s a
+/// switch, ~2e-3 m/s over the ~20 000 switches of a year if every one erred the same way,
+/// against the tolerance's own error). Over a year at 700 km / 0.2 mm/s², 1e-4 s instead of
+/// machine precision moved Δa by 1 m and Δi by nothing in its printed digits, and Brent's
+/// method needs fewer iterations (the switching functions of the paper's law are global
+/// searches).
+pub const SWITCH_TOLERANCE_S: f64 = 1e-4;
+
 fn switch_events(model: &Arc<FlatPlateLeo>, m: &LeoMission, coords: Coords) -> Vec<Event> {
     let law_event = |k: usize| {
         let model = model.clone();
@@ -448,6 +458,7 @@ fn switch_events(model: &Arc<FlatPlateLeo>, m: &LeoMission, coords: Coords) -> V
             value.unwrap_or(f64::NAN)
         })
         .terminal()
+        .tolerance(SWITCH_TOLERANCE_S)
     };
     // the law's own functions, the table's rows, then those a held segment adds (so that
     // the indices of the first two groups are those of every segment)

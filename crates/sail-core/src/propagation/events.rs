@@ -47,6 +47,9 @@ pub struct Event {
     pub direction: Crossing,
     /// Stop the integration at the first crossing that counts.
     pub terminal: bool,
+    /// How closely the zero is located in t, s: the larger of this and 4ε|t| (the default,
+    /// 0, locates it to machine precision).
+    pub tolerance_s: f64,
     g: Box<EventFn>,
 }
 
@@ -56,6 +59,7 @@ impl fmt::Debug for Event {
             .field("name", &self.name)
             .field("direction", &self.direction)
             .field("terminal", &self.terminal)
+            .field("tolerance_s", &self.tolerance_s)
             .finish_non_exhaustive()
     }
 }
@@ -70,6 +74,7 @@ impl Event {
             name: name.into(),
             direction: Crossing::Either,
             terminal: false,
+            tolerance_s: 0.0,
             g: Box::new(g),
         }
     }
@@ -83,6 +88,13 @@ impl Event {
     /// The same event, stopping the integration.
     pub fn terminal(mut self) -> Self {
         self.terminal = true;
+        self
+    }
+
+    /// The same event located to `tolerance_s` in t ([`Event::tolerance_s`]; a negative or
+    /// NaN value counts as 0). The located state stays on the far side of the zero.
+    pub fn tolerance(mut self, tolerance_s: f64) -> Self {
+        self.tolerance_s = if tolerance_s > 0.0 { tolerance_s } else { 0.0 };
         self
     }
 

@@ -696,7 +696,7 @@ impl<'a, S: OdeSystem + ?Sized> Run<'a, S> {
         for (i, ev) in events.iter().enumerate() {
             let g1 = self.g_end[i];
             if let Some(crossing) = ev.direction.detect(self.g_prev[i], g1) {
-                let tol = 4.0 * f64::EPSILON * t.abs().max(t_new.abs());
+                let tol = (4.0 * f64::EPSILON * t.abs().max(t_new.abs())).max(ev.tolerance_s);
                 let (te, ge) = brent(
                     |s| {
                         d.eval_into(s, &mut buf);
