@@ -106,6 +106,29 @@ def test_the_callback_sees_progress_and_can_interrupt():
     assert r.t[-1] <= r.summary["final_t_s"]
 
 
+def test_a_keyboard_interrupt_stops_a_run_grinding_through_one_segment():
+    # The SRP-only law from 185 km slides along cos theta = 0 and takes tiny steps without
+    # reaching a segment's end (a simulated day): the run still looks at Python's signals
+    # every half second of wall time, and a SIGINT ends it, marked as interrupted.
+    import os
+    import signal
+    import threading
+    import time
+
+    m = ss.Mission.leo_inclination(altitude_m=185e3, a0=2e-4, days=1.0, law="srp_only")
+    timer = threading.Timer(0.2, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    try:
+        r = m.run()
+    finally:
+        timer.cancel()
+    assert r.summary["end"] == "interrupted"
+    assert 0.0 < r.summary["final_t_s"] < 86400.0
+    # (a generous bound: the run alone would take minutes)
+    assert time.perf_counter() - start < 30.0
+
+
 def test_a_callback_that_raises_propagates():
     def progress(_t):
         raise RuntimeError("boom")

@@ -406,6 +406,27 @@ fn missions_run_in_parallel_are_bit_identical_to_each_run_alone() {
 }
 
 #[test]
+fn a_run_grinding_through_one_segment_still_reports_and_can_be_stopped() {
+    // The SRP-only law from a circular equatorial start at 185 km slides along cos θ = 0 (its
+    // own lift moves the node line faster than the orbit moves along it): the run takes tens
+    // of thousands of tiny steps per simulated minute without reaching a segment's end (a
+    // day). The callback is called from within the segment every PROGRESS_WALL_S of wall
+    // time, and stopping there ends the run with what it has.
+    let m = paper(185e3, 1.0);
+    let mut seen = Vec::new();
+    let mut cb = |t: f64| {
+        seen.push(t);
+        false
+    };
+    let r = m.run(Some(&mut cb)).unwrap();
+    assert_eq!(r.summary.end, LeoEnd::Interrupted);
+    assert_eq!(seen.len(), 1);
+    assert!(seen[0] < m.progress_step_s && seen[0] > 0.0, "{seen:?}");
+    assert_eq!(r.summary.final_t_s, seen[0]);
+    assert!(r.summary.steps >= 64, "{}", r.summary.steps);
+}
+
+#[test]
 fn a_callback_can_interrupt_a_run() {
     let mut m = paper(700e3, 2.0);
     m.progress_step_s = 0.1 * DAY;

@@ -32,7 +32,8 @@
 //!   restarted at as the others are.
 //! - With [`AttitudeMode::Held`], each segment is one hold interval: the law is asked at its
 //!   start and its normal is held fixed in t,n,h (the right-hand side is then smooth).
-//! - Segments also end every `progress_step_s`, where the progress callback is called.
+//! - Segments also end every `progress_step_s`, where the progress callback is called; a
+//!   segment that runs longer than [`PROGRESS_WALL_S`] of wall time calls it from within too.
 //!
 //! Two zeros of one switching function inside one step cancel and are missed (a row altitude
 //! grazed near perigee or apogee); the error is then that of the adaptive step across a jump,
@@ -71,11 +72,21 @@ use crate::orbit::frames::angles_from_unit;
 use crate::orbit::gauss::equinoctial_rates;
 use crate::orbit::{Equinoctial, Keplerian, OrbitState, Rth};
 use crate::propagation::{
-    integrate, Crossing, Dynamics, Event, IntegratorOptions, OdeSystem, Output, PointMassGravity,
-    Stop,
+    integrate_observed, Crossing, Dynamics, Event, IntegratorOptions, OdeSystem, Output,
+    PointMassGravity, Stop,
 };
 use crate::steering::FixedNormal;
 use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+/// The longest wall time between two calls of the full run's progress callback while a
+/// segment runs: a segment that grinds through many small steps (a law sliding along its own
+/// switch, for which the run has no Filippov sliding motion) still reports, and can be
+/// interrupted, twice a second.
+pub const PROGRESS_WALL_S: f64 = 0.5;
+
+/// Accepted steps between two looks at the clock.
+const CLOCK_EVERY_STEPS: u32 = 64;
 
 /// A progress callback: called with the simulated time reached (s); returning `false` stops
 /// the run, which then returns what it has, marked [`LeoEnd::Interrupted`].
@@ -92,12 +103,14 @@ enum Hit {
     Switch(usize, Crossing, Option<f64>),
     /// Out of step attempts.
     Budget,
+    /// The progress callback, called from within the segment, said stop.
+    Interrupted,
 }
 
 impl LeoMission {
     /// Runs the mission in its [`LeoMission::propagation`] mode ([`run_full`] or
     /// [`super::averaged::run_averaged`]), calling `progress` every `progress_step_s` of
-    /// simulated time.
+    /// simulated time (and in the full run at least every [`PROGRESS_WALL_S`] of wall time).
     ///
     /// # Errors
     /// As [`run_full`] or [`super::averaged::run_averaged`].
@@ -109,7 +122,10 @@ impl LeoMission {
     }
 }
 
-/// Runs `mission` in the full Cartesian mode (whatever its `propagation` field says).
+/// Runs `mission` in the full Cartesian mode (whatever its `propagation` field says), calling
+/// `progress` every `progress_step_s` of simulated time and, within a segment that runs
+/// longer, every [`PROGRESS_WALL_S`] of wall time; returning `false` ends the run
+/// ([`LeoEnd::Interrupted`]) with what it has.
 ///
 /// # Errors
 /// As [`LeoMission::validate`] before anything runs; the error of the law or of a force model
@@ -193,6 +209,8 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
     let mut held_before: Option<crate::steering::Branches> = None;
     let mut attempts_left = m.max_steps;
     let mut last_progress = 0.0;
+    let mut last_wall = Instant::now();
+    let wall = Duration::from_secs_f64(PROGRESS_WALL_S);
     let end = loop {
         let (seg_model, seg_end) = match m.attitude {
             // with the switches located, the segment holds the law's branches and the table's
@@ -264,8 +282,27 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
         } else {
             (&located, &located_cartesian)
         };
+        // between the segment's ends, the progress callback every PROGRESS_WALL_S of wall time
+        let mut steps_seen = 0u32;
+        let mut observer = |ts: f64, _: &[f64]| -> bool {
+            steps_seen = steps_seen.wrapping_add(1);
+            if !steps_seen.is_multiple_of(CLOCK_EVERY_STEPS) || last_wall.elapsed() < wall {
+                return true;
+            }
+            last_wall = Instant::now();
+            progress.as_mut().is_none_or(|cb| cb(ts))
+        };
         let sol = match coords {
-            Coords::Cartesian => integrate(&dynamics, t, &y, seg_end, &options, events, &output)?,
+            Coords::Cartesian => integrate_observed(
+                &dynamics,
+                t,
+                &y,
+                seg_end,
+                &options,
+                events,
+                &output,
+                &mut observer,
+            )?,
             Coords::Equinoctial(mu) => {
                 let system = EquinoctialSystem {
                     perturbation: &perturbation,
@@ -273,7 +310,16 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
                 };
                 let e = Equinoctial::from_state(&OrbitState::from_slice(&y)?, mu)?;
                 let y_el = [e.p_m, e.f, e.g, e.h, e.k, e.l_rad];
-                let mut sol = integrate(&system, t, &y_el, seg_end, &options, events, &output)?;
+                let mut sol = integrate_observed(
+                    &system,
+                    t,
+                    &y_el,
+                    seg_end,
+                    &options,
+                    events,
+                    &output,
+                    &mut observer,
+                )?;
                 for p in &mut sol.samples {
                     p.y = coords.cartesian(&p.y)?.to_vec();
                 }
@@ -296,8 +342,8 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
         t = sol.t;
         y.copy_from_slice(&sol.y);
         let hit = match sol.stop {
-            // (integrate has no observer)
-            Stop::Completed | Stop::Observer => Hit::End,
+            Stop::Completed => Hit::End,
+            Stop::Observer => Hit::Interrupted,
             Stop::StepBudget => Hit::Budget,
             Stop::Event(0) => Hit::Impact,
             Stop::Event(k) => {
@@ -309,6 +355,7 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
             }
         };
         match hit {
+            Hit::Interrupted => break LeoEnd::Interrupted,
             Hit::Impact => break LeoEnd::Impact,
             Hit::Budget => break LeoEnd::StepBudget,
             Hit::End if t >= m.duration_s => break LeoEnd::Completed,
@@ -339,6 +386,7 @@ pub fn run_full(mission: &LeoMission, mut progress: Option<Progress<'_>>) -> Res
         if let Some(cb) = progress.as_mut() {
             if t - last_progress >= m.progress_step_s || t >= m.duration_s {
                 last_progress = t;
+                last_wall = Instant::now();
                 if !cb(t) {
                     break LeoEnd::Interrupted;
                 }

@@ -26,7 +26,7 @@ pub use leo_mission::{
     Switches, AVERAGED_RTOL, FULL_RTOL, PAPER_YEAR_S,
 };
 pub use leo_results::{LeoEnd, LeoRun, LeoSample, LeoSummary, SampleAttitude};
-pub use leo_run::{run_full, Progress, SWITCH_TOLERANCE_S};
+pub use leo_run::{run_full, Progress, PROGRESS_WALL_S, SWITCH_TOLERANCE_S};
 pub use leo_sweep::run_missions;
 pub use msis_air::{MsisAlongOrbit, EQUINOX_2020_JD};
 

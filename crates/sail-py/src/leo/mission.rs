@@ -203,7 +203,8 @@ impl Mission {
     }
 
     /// Runs the mission with the GIL released. `progress(t_days)` is called about once per
-    /// simulated day (every ten days in the averaged mode); it returns False to stop. A
+    /// simulated day (every ten days in the averaged mode), and in the full mode at least twice
+    /// a second of wall time; it returns False to stop. A
     /// KeyboardInterrupt stops the run too; either way the result holds what was run, with
     /// `summary["end"] == "interrupted"`.
     #[pyo3(signature = (progress = None))]
