@@ -519,8 +519,8 @@ fn candidates_of(m: &Model, sg: f64) -> Result<Candidates> {
     // point is a KKT point of a_t ≥ 0 and Newton's ascent leaves the region at once)
     let rises = |n: &Vec3| {
         let tangent = |g: Vec3| g - g.dot(n) * n;
-        let gf = tangent(m.functional(&Vec3::new(0.0, 0.0, sg), 0.0, -1.0, n).g);
-        let ga = tangent(m.functional(&Vec3::x(), 0.0, -1.0, n).g);
+        let gf = tangent(m.gradient(&Vec3::new(0.0, 0.0, sg), -1.0, n));
+        let ga = tangent(m.gradient(&Vec3::x(), -1.0, n));
         gf.dot(&ga) > 0.0
     };
     let from_boundary = bnd.filter(|n| rises(n));
@@ -603,7 +603,7 @@ pub(crate) fn seam_switch_model(m: &Model, sign: f64) -> Result<f64> {
     };
     let nds = c.nds.1;
     // t̂ is tangent to the sphere at the NDS (t̂·N̂ = 0 there), so −∂/∂c is the ascent off it
-    let ascent = -m.functional(&Vec3::new(0.0, 0.0, sg), 0.0, -1.0, &nds).g.x;
+    let ascent = -m.gradient(&Vec3::new(0.0, 0.0, sg), -1.0, &nds).x;
     let inside = m.sun.dot(&nds) - bd.q[0].sqrt();
     Ok(off.max(ascent.min(inside)))
 }
@@ -688,8 +688,8 @@ fn follow(m: &Model, sg: f64, track: &Track) -> Option<(f64, Vec3, u8)> {
     let c = boundary_near(&bd, start.x.clamp(-1.0, -f64::MIN_POSITIVE))?;
     let n = bd.point(c)?;
     let tangent = |g: Vec3| g - g.dot(&n) * n;
-    let gf = tangent(m.functional(&Vec3::new(0.0, 0.0, sg), 0.0, -1.0, &n).g);
-    let ga = tangent(m.functional(&Vec3::x(), 0.0, -1.0, &n).g);
+    let gf = tangent(m.gradient(&Vec3::new(0.0, 0.0, sg), -1.0, &n));
+    let ga = tangent(m.gradient(&Vec3::x(), -1.0, &n));
     if gf.dot(&ga) > 0.0 {
         if let Some(i) = interior(m, sg, &n, &mut iters) {
             let (vi, vb) = (value(&i), value(&n));
@@ -722,7 +722,7 @@ fn seam_end(m: &Model, sg: f64) -> Option<(f64, Vec3, u8)> {
     // part, [`seam_switch_model`]) the optimum leaves it continuously, to a point next to the
     // seam the search finds at once and the track's function would see only once it is
     // 1e-9 higher
-    let ascent = -m.functional(&Vec3::new(0.0, 0.0, sg), 0.0, -1.0, &nds).g.x;
+    let ascent = -m.gradient(&Vec3::new(0.0, 0.0, sg), -1.0, &nds).x;
     let inside = m.sun.dot(&nds) - bd.q[0].sqrt();
     if ascent.min(inside) > 0.0 {
         return None;

@@ -80,6 +80,18 @@ impl Model {
 
     /// w·a_σ(N̂) − b with gradient and Hessian (module docs).
     pub fn functional(&self, w: &Vec3, b: f64, sigma: f64, n: &Vec3) -> Jet {
+        let (v, g) = self.value_and_gradient(w, b, sigma, n);
+        let (c, u, m) = (n.x, self.sun.dot(n), w.dot(n));
+        Jet {
+            v,
+            g,
+            h: self.hessian(w, sigma, c, u, m),
+        }
+    }
+
+    /// The value and gradient of [`Model::functional`] alone (the same operations, to the
+    /// bit), for callers that need no Hessian.
+    pub fn value_and_gradient(&self, w: &Vec3, b: f64, sigma: f64, n: &Vec3) -> (f64, Vec3) {
         let t = Vec3::x();
         let s = &self.sun;
         let (c, u, m, wt) = (n.x, s.dot(n), w.dot(n), w.x);
@@ -89,11 +101,12 @@ impl Model {
             - kq * (st * sigma * wt * t
                 + e1 * (m * t + c * w)
                 + e2 * sigma * (2.0 * c * m * t + c * c * w));
-        Jet {
-            v: v - b,
-            g,
-            h: self.hessian(w, sigma, c, u, m),
-        }
+        (v - b, g)
+    }
+
+    /// The gradient of [`Model::functional`] alone.
+    pub fn gradient(&self, w: &Vec3, sigma: f64, n: &Vec3) -> Vec3 {
+        self.value_and_gradient(w, 0.0, sigma, n).1
     }
 
     /// ∇²φ of [`Model::functional`] (module docs) entry by entry with t̂ = x̂: the terms in t̂
@@ -175,7 +188,8 @@ mod tests {
     }
 
     #[test]
-    fn the_hessian_entry_by_entry_is_the_matrix_expression_to_the_bit() {
+    fn the_hessian_entry_by_entry_is_the_matrix_expression_to_the_bit_and_the_gradient_alone_is_the_functionals(
+    ) {
         let mut rng = crate::math::test_rng::Lcg::new(7);
         let mut rnd = || rng.uniform() * 2.0 - 1.0;
         for _ in 0..20_000 {
@@ -190,7 +204,12 @@ mod tests {
             let w = Vec3::new(rnd(), rnd(), rnd());
             let n = Vec3::new(rnd(), rnd(), rnd()).normalize();
             let sigma = if rnd() < 0.0 { -1.0 } else { 1.0 };
-            let h = m.functional(&w, 0.0, sigma, &n).h;
+            let j = m.functional(&w, 0.3, sigma, &n);
+            let h = j.h;
+            // the value and gradient alone are the functional's, to the bit
+            let (v, g) = m.value_and_gradient(&w, 0.3, sigma, &n);
+            assert_eq!((v.to_bits(), g), (j.v.to_bits(), j.g));
+            assert_eq!(m.gradient(&w, sigma, &n), j.g);
             let want = hessian_as_matrices(&m, &w, sigma, &n);
             for (a, b) in h.iter().zip(want.iter()) {
                 assert_eq!(a.to_bits(), b.to_bits(), "{h} vs {want}");

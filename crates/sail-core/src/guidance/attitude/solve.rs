@@ -588,14 +588,14 @@ pub(crate) fn kkt_estimate(p: &AttitudeProblem, n: &Vec3, branch: Branch) -> f64
     let model = Model::of(p);
     let sg = branch.sigma();
     let tang = |g: Vec3| g - g.dot(n) * n;
-    let f = tang(model.functional(&p.objective, 0.0, sg, n).g);
+    let f = tang(model.gradient(&p.objective, sg, n));
     let mut cols: Vec<(Vec3, bool)> = Vec::new();
     let mut viol: f64 = 0.0;
     for (c, b) in &p.inequalities {
-        let j = model.functional(c, *b, sg, n);
-        viol = viol.max(-j.v);
-        if j.v.abs() <= 1e-9 {
-            cols.push((tang(j.g), true));
+        let (v, g) = model.value_and_gradient(c, *b, sg, n);
+        viol = viol.max(-v);
+        if v.abs() <= 1e-9 {
+            cols.push((tang(g), true));
         }
     }
     let u = p.conditions.sun_tnh.dot(n);
