@@ -203,17 +203,8 @@ pub fn averaged_rates(
         orbit: &orbit,
         nodes: &quad.nodes,
     };
-    let mut sum = [0.0; 5];
     let mut found = 0;
-    for w in cuts.windows(2) {
-        let (a, b) = (w[0], w[1]);
-        if b > a {
-            let part = rule.piece(a, b, 0, &mut found)?;
-            for (acc, x) in sum.iter_mut().zip(part) {
-                *acc += x;
-            }
-        }
-    }
+    let sum = rule.over(&cuts, 0, &mut found)?;
     let [p, f, g, h, k] = sum.map(|x| x / TAU);
     Ok(AveragedRates {
         p,
@@ -228,6 +219,16 @@ pub fn averaged_rates(
 /// How many times [`Rule::piece`] cuts a sub-interval again at zeros its nodes reveal.
 const MAX_RECUTS: usize = 2;
 
+/// The switching functions [`Rule::piece`] reads at its nodes: the first four (the laws here
+/// have at most two; [`crate::steering::Branches`] holds four).
+const READ_AT_NODES: usize = 4;
+
+/// Switching function `k` of `model`'s law at eccentric anomaly `ecc` of the frozen orbit.
+fn switch_at(model: &FlatPlateLeo, t: f64, orbit: &Frozen, k: usize, ecc: f64) -> Result<f64> {
+    let ctx = model.context(t, &orbit.state(ecc)?)?;
+    model.law().switching_value(k, &ctx)
+}
+
 /// The Gauss–Legendre rule of one average.
 struct Rule<'a> {
     model: &'a FlatPlateLeo,
@@ -239,6 +240,20 @@ struct Rule<'a> {
 }
 
 impl Rule<'_> {
+    /// [`Rule::piece`] summed over the sub-intervals between consecutive `ends` (sorted).
+    fn over(&self, ends: &[f64], depth: usize, found: &mut usize) -> Result<[f64; 5]> {
+        let mut total = [0.0; 5];
+        for w in ends.windows(2) {
+            if w[1] > w[0] {
+                let part = self.piece(w[0], w[1], depth, found)?;
+                for (acc, x) in total.iter_mut().zip(part) {
+                    *acc += x;
+                }
+            }
+        }
+        Ok(total)
+    }
+
     /// ∫ẋ(1 − e cos E) dE over [a, b] for the five rates. The law's switching functions are
     /// read at every node (from the context the node's acceleration was computed with): where
     /// one changes sign between two nodes, a pair of zeros fell between two samples of
@@ -249,10 +264,10 @@ impl Rule<'_> {
     fn piece(&self, a: f64, b: f64, depth: usize, found: &mut usize) -> Result<[f64; 5]> {
         let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
         let law = self.model.law();
-        let n_switch = law.switching_count();
+        let n_switch = law.switching_count().min(READ_AT_NODES);
         let mut sum = [0.0; 5];
         // per node: its E and the switching functions' values
-        let mut seen: Vec<(f64, [f64; 4])> = Vec::with_capacity(self.nodes.len());
+        let mut seen: Vec<(f64, [f64; READ_AT_NODES])> = Vec::with_capacity(self.nodes.len());
         for &(x, wt) in self.nodes {
             let ecc = mid + half * x;
             let local = self.orbit.at(ecc);
@@ -269,7 +284,7 @@ impl Rule<'_> {
                 *acc_k += weight * rate;
             }
             if depth < MAX_RECUTS {
-                let mut g = [0.0; 4];
+                let mut g = [0.0; READ_AT_NODES];
                 for (k, gk) in g.iter_mut().enumerate().take(n_switch) {
                     *gk = law.switching_value(k, &ev.context)?;
                 }
@@ -279,12 +294,9 @@ impl Rule<'_> {
         let mut extra = Vec::new();
         for pair in seen.windows(2) {
             let ((e0, g0), (e1, g1)) = (pair[0], pair[1]);
-            for k in 0..n_switch.min(4) {
+            for k in 0..n_switch {
                 if (g0[k] < 0.0 && g1[k] > 0.0) || (g0[k] > 0.0 && g1[k] < 0.0) {
-                    let g = |ecc: f64| -> Result<f64> {
-                        let ctx = self.model.context(self.t_s, &self.orbit.state(ecc)?)?;
-                        law.switching_value(k, &ctx)
-                    };
+                    let g = |ecc: f64| switch_at(self.model, self.t_s, self.orbit, k, ecc);
                     extra.push(brent(&g, e0, e1, g0[k], g1[k], CUT_TOLERANCE_RAD)?.0);
                 }
             }
@@ -297,16 +309,7 @@ impl Rule<'_> {
         let mut ends = vec![a];
         ends.extend(extra);
         ends.push(b);
-        let mut total = [0.0; 5];
-        for w in ends.windows(2) {
-            if w[1] > w[0] {
-                let part = self.piece(w[0], w[1], depth + 1, found)?;
-                for (acc, x) in total.iter_mut().zip(part) {
-                    *acc += x;
-                }
-            }
-        }
-        Ok(total)
+        self.over(&ends, depth + 1, found)
     }
 }
 
@@ -317,10 +320,7 @@ fn cuts(model: &FlatPlateLeo, t: f64, orbit: &Frozen, panels: usize) -> Result<V
         .map(|j| TAU * j as f64 / panels as f64)
         .collect();
     for k in 0..law.switching_count() {
-        let g = |ecc: f64| -> Result<f64> {
-            let ctx = model.context(t, &orbit.state(ecc)?)?;
-            law.switching_value(k, &ctx)
-        };
+        let g = |ecc: f64| switch_at(model, t, orbit, k, ecc);
         let mut g0 = g(0.0)?;
         for j in 0..panels {
             let (a, b) = (out[j], out[j + 1]);

@@ -483,18 +483,18 @@ impl ChatterGuard {
     }
 }
 
-/// The terminal events of the law's switching functions and, for the exponential table with
-/// [`Switches::LocateWithRows`], of its row altitudes.
 /// How closely (s) a switch of the law is located. The segment's held law continues past the
 /// zero smoothly, so a switch located δt late integrates the old branch for δt: a velocity
-/// error below |Δa|·δt for a jump Δa of the acceleration (< 1e-3 m/s² in LEO: 1e-7 m/s a
-/// switch, ~2e-3 m/s over the ~20 000 switches of a year if every one erred the same way,
-/// against the tolerance's own error). Over a year at 700 km / 0.2 mm/s², 1e-4 s instead of
-/// machine precision moved Δa by 1 m and Δi by nothing in its printed digits, and Brent's
-/// method needs fewer iterations (the switching functions of the paper's law are global
-/// searches).
+/// error below |Δa|·δt for a jump Δa of the acceleration, at most about twice the plate's
+/// face-on acceleration (for the study's plate at 0.2 mm/s²: 2.7e-4 m/s² at 700 km, 1.5e-3 at
+/// 500 km, 4.6e-2 at 300 km, so 5e-8 to 9e-6 m/s a switch at 1e-4 s). Measured over the
+/// nine Table 1 years, 1e-4 s instead of machine precision moved Δi by ≤ 4.1e-6° and Δa by
+/// ≤ 2.6 m, and Brent's method needs fewer iterations (the switching functions of the
+/// paper's law are global searches).
 pub const SWITCH_TOLERANCE_S: f64 = 1e-4;
 
+/// The terminal events of the law's switching functions and, for the exponential table with
+/// [`Switches::LocateWithRows`], of its row altitudes.
 fn switch_events(model: &Arc<FlatPlateLeo>, m: &LeoMission, coords: Coords) -> Vec<Event> {
     let law_event = |k: usize| {
         let model = model.clone();

@@ -601,11 +601,17 @@ pub(crate) fn seam_switch_model(m: &Model, sign: f64) -> Result<f64> {
     let Some(bd) = Boundary::of(m, sg) else {
         return Ok(off);
     };
-    let nds = c.nds.1;
+    Ok(off.max(nds_leaving(m, sg, &bd, &c.nds.1)))
+}
+
+/// The continuous part of [`seam_switch_model`] at the NDS `nds` of boundary `bd`:
+/// min(λ, u_NDS − u_req(0)), positive where the NDS is no local optimum and the optimum leaves
+/// it continuously.
+fn nds_leaving(m: &Model, sg: f64, bd: &Boundary, nds: &Vec3) -> f64 {
     // t̂ is tangent to the sphere at the NDS (t̂·N̂ = 0 there), so −∂/∂c is the ascent off it
-    let ascent = -m.gradient(&Vec3::new(0.0, 0.0, sg), -1.0, &nds).x;
-    let inside = m.sun.dot(&nds) - bd.q[0].sqrt();
-    Ok(off.max(ascent.min(inside)))
+    let ascent = -m.gradient(&Vec3::new(0.0, 0.0, sg), -1.0, nds).x;
+    let inside = m.sun.dot(nds) - bd.q[0].sqrt();
+    ascent.min(inside)
 }
 
 /// [`Track::piece`] of a point on the boundary a_t = 0, c < 0.
@@ -707,8 +713,9 @@ fn follow(m: &Model, sg: f64, track: &Track) -> Option<(f64, Vec3, u8)> {
 /// a segment held off the seam whose law is then the NDS (measured over 3 days at 700 km,
 /// a0 = 0.2 mm/s²: 762 of 12 231 evaluations, each a global search before). `None` where the
 /// boundary no longer rises there, that point is not below the NDS, or the NDS is no local
-/// optimum: the global search then takes over. Where the search would find another optimum above the NDS, the track's
-/// switching function ([`paper_law_track_switch`]) turns negative and the switch is located.
+/// optimum: the global search then takes over. Where the search would find another optimum
+/// above the NDS, the track's switching function ([`paper_law_track_switch`]) turns negative
+/// and the switch is located.
 fn seam_end(m: &Model, sg: f64) -> Option<(f64, Vec3, u8)> {
     let bd = Boundary::of(m, sg)?;
     match bd.jet(-SEAM_PROBE) {
@@ -718,13 +725,10 @@ fn seam_end(m: &Model, sg: f64) -> Option<(f64, Vec3, u8)> {
     let n = bd.point(-SEAM_PROBE)?;
     let v = sg * m.accel(&n).z;
     let nds = optima::no_drag_solution(&m.sun, extremum(sg)).ok()?;
-    // where the NDS stops being a local optimum (the seam's switching function's continuous
-    // part, [`seam_switch_model`]) the optimum leaves it continuously, to a point next to the
-    // seam the search finds at once and the track's function would see only once it is
-    // 1e-9 higher
-    let ascent = -m.gradient(&Vec3::new(0.0, 0.0, sg), -1.0, &nds).x;
-    let inside = m.sun.dot(&nds) - bd.q[0].sqrt();
-    if ascent.min(inside) > 0.0 {
+    // where the NDS stops being a local optimum the optimum leaves it continuously, to a
+    // point next to the seam the search finds at once and the track's function would see only
+    // once it is 1e-9 higher
+    if nds_leaving(m, sg, &bd, &nds) > 0.0 {
         return None;
     }
     (v < sg * m.accel(&nds).z).then_some((v, n, SEAM_END))

@@ -188,8 +188,7 @@ mod tests {
     }
 
     #[test]
-    fn the_hessian_entry_by_entry_is_the_matrix_expression_to_the_bit_and_the_gradient_alone_is_the_functionals(
-    ) {
+    fn the_hessian_and_the_gradient_alone_agree_with_their_references_to_the_bit() {
         let mut rng = crate::math::test_rng::Lcg::new(7);
         let mut rnd = || rng.uniform() * 2.0 - 1.0;
         for _ in 0..20_000 {
