@@ -277,6 +277,37 @@ fn a_warm_solve_from_a_neighbouring_optimum_reaches_the_cold_optimum() {
     eprintln!("{cases} warm solves; {stalled} cold solves not certified");
 }
 
+#[test]
+fn a_workspace_carries_nothing_from_one_problem_to_the_next() {
+    // the workspace keeps the lattice screening's buffers between solves: a warm solve after
+    // solves of other problems (other constraint sets: other rows of violation) is the warm
+    // solve in a fresh workspace, to the bit
+    let mut rng = Rng(91);
+    let mut used = Workspace::new();
+    for k in 0..60 {
+        let case = random_case(&mut rng, k);
+        let p = problem(&case);
+        let prev = solve_attitude(&p, None, &mut Workspace::new())
+            .unwrap()
+            .normal_tnh;
+        let cond = Conditions {
+            sun_tnh: (case.cond.sun_tnh + Vec3::new(0.004, -0.003, 0.002)).normalize(),
+            ..case.cond
+        };
+        let next = AttitudeProblem::inclination(
+            &case.plate,
+            &cond,
+            case.radius,
+            case.cos_theta,
+            case.constraint,
+        )
+        .unwrap();
+        let fresh = solve_attitude_warm(&next, &prev, &mut Workspace::new()).unwrap();
+        let reused = solve_attitude_warm(&next, &prev, &mut used).unwrap();
+        assert_eq!(fresh, reused, "case {k}");
+    }
+}
+
 fn name_of(e: &SailError) -> String {
     match e {
         SailError::InvalidArgument { name, .. } => name.clone(),

@@ -429,7 +429,8 @@ fn interior(m: &Model, sg: f64, start: &Vec3, iters: &mut usize) -> Option<Vec3>
         }
         // Newton for a maximum: needs h negative definite; otherwise a gradient step
         let det = h[0][0] * h[1][1] - h[0][1] * h[1][0];
-        let mut p = if h[0][0] < 0.0 && det > 0.0 {
+        let newton = h[0][0] < 0.0 && det > 0.0;
+        let mut p = if newton {
             [
                 -(h[1][1] * g[0] - h[0][1] * g[1]) / det,
                 -(-h[1][0] * g[0] + h[0][0] * g[1]) / det,
@@ -437,6 +438,9 @@ fn interior(m: &Model, sg: f64, start: &Vec3, iters: &mut usize) -> Option<Vec3>
         } else {
             [0.1 * g[0] / gn, 0.1 * g[1] / gn]
         };
+        // a full Newton step this short lands within ~|p|² of the stationary point: it is
+        // taken (where it stays inside) without another functional to confirm it
+        let last = newton && p[0] * p[0] + p[1] * p[1] <= NEWTON_LAST_STEP * NEWTON_LAST_STEP;
         let mut accepted = false;
         for _ in 0..BACKTRACKS {
             let plen = (p[0] * p[0] + p[1] * p[1]).sqrt();
@@ -458,9 +462,18 @@ fn interior(m: &Model, sg: f64, start: &Vec3, iters: &mut usize) -> Option<Vec3>
         if !accepted {
             return None;
         }
+        if last {
+            return Some(n);
+        }
     }
     None
 }
+
+/// Length (rad) of a full Newton step of [`interior`] after which the point is taken as the
+/// stationary point without one more functional to confirm |∇| < 1e-14: over 1267 random
+/// models the gradient left is at most 1.9e-12 (normalised units; 9.5e-15 when confirmed),
+/// the points moving by ~1e-12 rad. Saves 3 % of the instructions of a full Table 1 run.
+const NEWTON_LAST_STEP: f64 = 1e-10;
 
 /// The candidates of the paper's law: the NDS and the best point off the seam (boundary or
 /// interior), each with its value S·a_h/scale.
@@ -1067,6 +1080,48 @@ mod tests {
             found += 1;
         }
         assert!(found >= 3, "{found} slivers between the samples");
+    }
+
+    #[test]
+    fn an_interior_point_taken_after_a_short_newton_step_is_stationary() {
+        // the interior search stops after a full Newton step shorter than NEWTON_LAST_STEP
+        // without evaluating the gradient there: that point's gradient must still vanish, to
+        // 1e-11 (normalised units; the law's values are compared to 1e-9)
+        let mut rng = crate::math::test_rng::Lcg::new(7);
+        let mut found = 0;
+        let mut worst = 0.0f64;
+        for _ in 0..4000 {
+            let sun = Vec3::new(
+                2.0 * rng.uniform() - 1.0,
+                2.0 * rng.uniform() - 1.0,
+                2.0 * rng.uniform() - 1.0,
+            );
+            if sun.norm() < 0.1 {
+                continue;
+            }
+            let m = Model {
+                k0: 0.2 + rng.uniform(),
+                kq: 0.05 + 0.5 * rng.uniform(),
+                ..model(sun)
+            };
+            let sg = if rng.uniform() < 0.5 { 1.0 } else { -1.0 };
+            let Ok(start) = optima::srp_only_optimum(&m.sun, extremum(sg)) else {
+                continue;
+            };
+            let mut iters = 0;
+            let Some(n) = interior(&m, sg, &start, &mut iters) else {
+                continue;
+            };
+            found += 1;
+            let j = m.functional(&Vec3::new(0.0, 0.0, sg), 0.0, -1.0, &n);
+            let (g, _) = pull_back(&j, &n, &tangent_basis(&n));
+            worst = worst.max(g[0].hypot(g[1]));
+            assert!(n.x < 0.0 && a_t(&m, &n) > 0.0);
+        }
+        assert!(found > 500, "{found} interior points");
+        // (measured over these 1267 points: 1.9e-12 at worst, as at a last step of 1e-6;
+        // 9.5e-15 when every point is confirmed by one more functional; at 1e-4, 1.1e-8)
+        assert!(worst < 1e-11, "gradient {worst:e}");
     }
 
     #[test]

@@ -59,27 +59,48 @@ pub(crate) fn newton_polish_within(
     if branch == Branch::Seam {
         return None;
     }
+    JETS.with_borrow_mut(|jets| polish_with(model, p, branch, start, max_step, known, jets))
+}
+
+thread_local! {
+    /// The constraint jets of [`newton_polish_within`], kept between calls so that a polish
+    /// does not allocate.
+    static JETS: std::cell::RefCell<Vec<super::model::Jet>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// [`newton_polish_within`] with the buffer `jets`.
+fn polish_with(
+    model: &Model,
+    p: &AttitudeProblem,
+    branch: Branch,
+    start: &Vec3,
+    max_step: f64,
+    known: Option<&Vec3>,
+    jets: &mut Vec<super::model::Jet>,
+) -> Option<Local> {
     let sg = branch.sigma();
-    let mut jets = Vec::with_capacity(p.inequalities.len() + 2);
-    constraints(model, p, branch, start, &mut jets);
-    let mut active: Vec<usize> = (0..jets.len())
-        .filter(|&i| jets[i].v <= START_ACTIVE)
-        .collect();
-    let mut iterations = 0;
-    for _ in 0..MAX_ROUNDS {
-        if active.len() > 2 {
+    constraints(model, p, branch, start, jets);
+    // at most two active constraints are solved for: the set is kept in place
+    let mut active = Active::default();
+    for i in (0..jets.len()).filter(|&i| jets[i].v <= START_ACTIVE) {
+        if !active.push(i) {
             return None;
         }
-        let (n, its) = newton(model, p, branch, start, &active, max_step, known)?;
+    }
+    let mut iterations = 0;
+    for _ in 0..MAX_ROUNDS {
+        let (n, its) = newton(model, p, branch, start, active.as_slice(), max_step, known)?;
         iterations += its;
-        constraints(model, p, branch, &n, &mut jets);
+        constraints(model, p, branch, &n, jets);
         // a violated constraint joins the set
         if let Some(worst) = (0..jets.len())
-            .filter(|i| !active.contains(i))
+            .filter(|i| !active.as_slice().contains(i))
             .filter(|&i| jets[i].v < -FEASIBILITY_TOL)
             .min_by(|&a, &b| jets[a].v.total_cmp(&jets[b].v))
         {
-            active.push(worst);
+            if !active.push(worst) {
+                return None;
+            }
             continue;
         }
         let f = model.functional(&p.objective, 0.0, sg, &n);
@@ -87,7 +108,7 @@ pub(crate) fn newton_polish_within(
         let (gf, hf) = pull_back(&f, &n, &b);
         // at most two active (checked above): their pulled-back jets and multipliers in place
         let mut pulled = [([0.0; 2], [[0.0; 2]; 2]); 2];
-        for (c, &i) in pulled.iter_mut().zip(&active) {
+        for (c, &i) in pulled.iter_mut().zip(active.as_slice()) {
             *c = pull_back(&jets[i], &n, &b);
         }
         let cols = &pulled[..active.len()];
@@ -122,6 +143,40 @@ pub(crate) fn newton_polish_within(
         });
     }
     None
+}
+
+/// The active set of [`newton_polish_within`]: at most two constraints.
+#[derive(Debug, Default, Clone, Copy)]
+struct Active {
+    index: [usize; 2],
+    len: usize,
+}
+
+impl Active {
+    /// Adds `i`; false when the set already holds two (the polish then gives up).
+    fn push(&mut self, i: usize) -> bool {
+        if self.len == 2 {
+            return false;
+        }
+        self.index[self.len] = i;
+        self.len += 1;
+        true
+    }
+
+    fn remove(&mut self, k: usize) {
+        if k < self.len {
+            self.index.copy_within(k + 1..self.len, k);
+            self.len -= 1;
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.len
+    }
+
+    fn as_slice(&self) -> &[usize] {
+        &self.index[..self.len]
+    }
 }
 
 /// Newton's method on the system of the active set `active` from `start`; the point and the

@@ -48,16 +48,26 @@ pub(crate) struct LatticeAcceleration {
 impl LatticeAcceleration {
     /// The coefficients of `model` at the lattice points.
     pub(crate) fn of(model: &Model) -> Self {
-        let l = columns();
-        let (s, k0, kq) = (model.sun, model.k0, model.kq);
-        let (st, e1, e2) = (model.sigma_t, model.e1, model.e2);
         let mut acc = LatticeAcceleration {
             alpha: [0.0; LATTICE_POINTS],
             beta: [0.0; LATTICE_POINTS],
             side_c: [0.0; LATTICE_POINTS],
         };
+        acc.fill(model);
+        acc
+    }
+
+    /// [`LatticeAcceleration::of`] in place.
+    pub(crate) fn fill(&mut self, model: &Model) {
+        let l = columns();
+        let (s, k0, kq) = (model.sun, model.k0, model.kq);
+        let (st, e1, e2) = (model.sigma_t, model.e1, model.e2);
         let points = l.x.iter().zip(&l.y).zip(&l.z);
-        let out = acc.alpha.iter_mut().zip(&mut acc.beta).zip(&mut acc.side_c);
+        let out = self
+            .alpha
+            .iter_mut()
+            .zip(&mut self.beta)
+            .zip(&mut self.side_c);
         for (((a, b), c), ((&x, &y), &z)) in out.zip(points) {
             let u = s.x * x + s.y * y + s.z * z;
             let ac = x.abs();
@@ -65,7 +75,6 @@ impl LatticeAcceleration {
             *b = -kq * st * ac;
             *c = if u < 0.0 { -x } else { x };
         }
-        acc
     }
 
     /// r·a(N̂ᵢ)/scale for every lattice point N̂ᵢ, into `out`.
@@ -77,6 +86,40 @@ impl LatticeAcceleration {
         {
             *o = a * (r.x * x + r.y * y + r.z * z) + b * r.x;
         }
+    }
+}
+
+/// The buffers of one screening of the lattice, reused between solves (a warm solve
+/// screens once per call: zeroing them afresh cost ~8 % of it).
+pub(crate) struct Screen {
+    /// The model's coefficients at the lattice points.
+    pub acc: LatticeAcceleration,
+    /// The objective's values at the lattice points.
+    pub objective: [f64; LATTICE_POINTS],
+    /// The largest violation of the inequalities at the lattice points.
+    pub violation: [f64; LATTICE_POINTS],
+    /// One inequality's values at the lattice points.
+    pub row: [f64; LATTICE_POINTS],
+}
+
+impl Default for Screen {
+    fn default() -> Self {
+        Screen {
+            acc: LatticeAcceleration {
+                alpha: [0.0; LATTICE_POINTS],
+                beta: [0.0; LATTICE_POINTS],
+                side_c: [0.0; LATTICE_POINTS],
+            },
+            objective: [0.0; LATTICE_POINTS],
+            violation: [0.0; LATTICE_POINTS],
+            row: [0.0; LATTICE_POINTS],
+        }
+    }
+}
+
+impl std::fmt::Debug for Screen {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Screen").finish_non_exhaustive()
     }
 }
 

@@ -4,7 +4,7 @@
 use super::model::Model;
 use super::newton::{newton_polish, newton_polish_within};
 use super::problem::AttitudeProblem;
-use super::screening::{row_values, LatticeAcceleration};
+use super::screening::{row_values, Screen};
 use super::seam::solve_seam;
 use super::sqp::{solve_branch, Branch, Local, Workspace};
 use crate::error::Result;
@@ -253,22 +253,26 @@ pub(crate) fn multistart(
 /// [`SCREENED_STARTS`] sun-facing points of a [`LATTICE_POINTS`] lattice with the best
 /// penalty value objective − 10·violation (evaluated, not solved).
 pub(crate) fn screened_lattice(p: &AttitudeProblem, out: &mut Vec<Vec3>) {
-    screened_lattice_scored(p, out);
+    screened_lattice_scored(p, out, &mut Screen::default());
 }
 
-/// [`screened_lattice`], returning the objective's values at the lattice points too (for
-/// [`beaten_from`]).
-fn screened_lattice_scored(p: &AttitudeProblem, out: &mut Vec<Vec3>) -> [f64; LATTICE_POINTS] {
+/// [`screened_lattice`] in the buffers `screen`, which keep the objective's values at the
+/// lattice points (for [`beaten_from`]).
+fn screened_lattice_scored(p: &AttitudeProblem, out: &mut Vec<Vec3>, screen: &mut Screen) {
     let model = Model::of(p);
     let s = p.conditions.sun_tnh;
-    let acc = LatticeAcceleration::of(&model);
-    let mut score = [0.0; LATTICE_POINTS];
-    acc.row(&p.objective, &mut score);
-    let mut viol = [0.0_f64; LATTICE_POINTS];
-    let mut row = [0.0; LATTICE_POINTS];
+    let Screen {
+        acc,
+        objective: score,
+        violation: viol,
+        row,
+    } = screen;
+    acc.fill(&model);
+    acc.row(&p.objective, score);
+    viol.fill(0.0);
     for (r, b) in &p.inequalities {
-        acc.row(r, &mut row);
-        for (v, x) in viol.iter_mut().zip(&row) {
+        acc.row(r, row);
+        for (v, x) in viol.iter_mut().zip(row.iter()) {
             *v = v.max(b - x);
         }
     }
@@ -302,7 +306,6 @@ fn screened_lattice_scored(p: &AttitudeProblem, out: &mut Vec<Vec3>) -> [f64; LA
     for kept in &best {
         out.extend(kept.iter().map(|(_, n)| *n));
     }
-    score
 }
 
 /// The best feasible attitude for `p` (a cold, global solve): the SQP method on the front and
@@ -416,7 +419,9 @@ fn warm_local(
     // beside `previous`; in 360 rows one row's lies 1.2 % above): Newton from the screened
     // lattice starts too, the best certified point winning
     let mut seeds = Vec::with_capacity(2 * SCREENED_STARTS);
-    let objective = screened_lattice_scored(p, &mut seeds);
+    let screen = ws.screen();
+    screened_lattice_scored(p, &mut seeds, screen);
+    let objective = &screen.objective;
     let mut iterations = r.iterations;
     for m in &seeds {
         let b = if m.x > 0.0 {
@@ -437,7 +442,7 @@ fn warm_local(
     // it, which `conclude` checks with the seam's own KKT estimate
     let sol = conclude(p, Some(r), iterations)?;
     let accepted =
-        sol.status == SolveStatus::Optimal && !beaten_from(p, &sol.normal_tnh, &objective)?;
+        sol.status == SolveStatus::Optimal && !beaten_from(p, &sol.normal_tnh, objective)?;
     Ok((accepted.then_some(sol), iterations))
 }
 

@@ -12,6 +12,7 @@
 use super::model::{pull_back, retract, tangent_basis, Jet, Model};
 use super::problem::AttitudeProblem;
 use super::qp::{Qp, QpData};
+use super::screening::Screen;
 use crate::Vec3;
 
 /// Smallest eigenvalue of the model Hessian.
@@ -53,6 +54,7 @@ pub struct Workspace {
     hess: Vec<[[f64; 2]; 2]>,
     lambda: Vec<f64>,
     lambda_new: Vec<f64>,
+    screen: Option<Box<Screen>>,
 }
 
 /// The end of one local solve.
@@ -153,6 +155,11 @@ impl Workspace {
     /// An empty workspace.
     pub fn new() -> Workspace {
         Workspace::default()
+    }
+
+    /// The lattice screening's buffers.
+    pub(crate) fn screen(&mut self) -> &mut Screen {
+        self.screen.get_or_insert_with(Box::default)
     }
 
     fn qp(&mut self, m: usize, seam: bool) -> &mut Qp {
