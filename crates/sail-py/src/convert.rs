@@ -59,15 +59,58 @@ pub fn vectors(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(Vec<Vec3>, bool)
     }
 }
 
+/// A list or tuple of three Python floats or ints (bools and numpy's float64 scalars among
+/// them: subclasses), read without numpy: what `numpy.asarray(obj, dtype=float64)` gives for
+/// it. `None` for anything else, or an int beyond the floats, which the numpy route then
+/// handles (and names in its error) as before.
+fn three_numbers(obj: &Bound<'_, PyAny>) -> Option<Vec3> {
+    let number = |x: Bound<'_, PyAny>| -> Option<f64> {
+        if let Ok(f) = x.cast::<pyo3::types::PyFloat>() {
+            Some(f.value())
+        } else if x.is_instance_of::<PyInt>() {
+            x.extract::<f64>().ok()
+        } else {
+            None
+        }
+    };
+    let [a, b, c] = if let Ok(l) = obj.cast::<pyo3::types::PyList>() {
+        if l.len() != 3 {
+            return None;
+        }
+        [
+            l.get_item(0).ok()?,
+            l.get_item(1).ok()?,
+            l.get_item(2).ok()?,
+        ]
+    } else if let Ok(t) = obj.cast::<pyo3::types::PyTuple>() {
+        if t.len() != 3 {
+            return None;
+        }
+        [
+            t.get_item(0).ok()?,
+            t.get_item(1).ok()?,
+            t.get_item(2).ok()?,
+        ]
+    } else {
+        return None;
+    };
+    Some(Vec3::new(number(a)?, number(b)?, number(c)?))
+}
+
 /// A single 3-vector.
 pub fn vector(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec3> {
-    // fast path: a float64 array of shape (3,), read in place
+    // fast paths: a float64 array of shape (3,), read in place; a list or tuple of three
+    // numbers (numpy.asarray's two calls cost ~1.2 µs, as much as a call of
+    // `optimal_attitude` takes besides them)
     if let Ok(arr) = obj.cast::<numpy::PyArray1<f64>>() {
         if let Ok(ro) = arr.try_readonly() {
             if let Ok(&[x, y, z]) = ro.as_slice() {
                 return Ok(Vec3::new(x, y, z));
             }
         }
+    }
+    if let Some(v) = three_numbers(obj) {
+        return Ok(v);
     }
     match vectors(obj, name)? {
         (v, true) => Ok(v[0]),
