@@ -61,16 +61,17 @@ def test_the_full_run_starts_short_where_the_law_jumps_onto_a_point_just_born():
 
 
 def test_the_averaged_modes_default_tolerance_moves_the_gains_less_than_the_mode_differs_from_the_full_run():
-    # the paper's law with air, 700 km / 0.3 mm/s^2 (the cell whose Δa the default's tolerance
-    # moves most over the year: 0.58 km, and at most 6.1e-4 deg in Δi over the nine cells,
-    # against the mode's own 0.0027 deg and 0.41 km from the full run); over 60 days the
-    # default is 4.0e-4 deg and 0.056 km from a run at 1e-10, in 18 % of its evaluations
+    # the paper's law with air, 700 km / 0.3 mm/s^2 (over the year the default's tolerance
+    # moves the nine cells' gains by at most 4.1e-4 deg and 0.31 km, against the mode's own
+    # 0.0021 deg and 0.54 km from the full run); over 60 days the default is 3.1e-4 deg and
+    # 0.012 km from a run at 1e-10, in 517 evaluations against 1447 (of each, 369 are the
+    # first revolution, run in full)
     kw = dict(altitude_m=700e3, a0=3e-4, days=60.0, mode="averaged")
     default = ss.Mission.leo_inclination(**kw).run().summary
     tight = ss.Mission.leo_inclination(**kw, averaged_rtol=1e-10).run().summary
     assert abs(default["delta_i_rad"] - tight["delta_i_rad"]) < np.radians(6.1e-4)
     assert abs(default["delta_a_m"] - tight["delta_a_m"]) < 580.0
-    assert default["evaluations"] < 0.25 * tight["evaluations"]
+    assert default["evaluations"] < 0.4 * tight["evaluations"]
 
 
 @pytest.mark.parametrize(

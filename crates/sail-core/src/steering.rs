@@ -335,6 +335,25 @@ pub trait PlateSteering: Send + Sync {
         Ok(0.0)
     }
 
+    /// How many kink functions the law has (see [`PlateSteering::kink_value`]); 0 by default.
+    fn kink_count(&self) -> usize {
+        0
+    }
+
+    /// Kink function `index` (< [`PlateSteering::kink_count`]) at `ctx`: a function that
+    /// changes sign, continuously, where the law's normal, continuous, changes the law of its
+    /// motion (a constraint of the law's problem turning active or inactive: the normal's
+    /// derivative jumps there, and so does the acceleration's); it may jump where the law
+    /// switches. The orbit-averaging quadrature reads it at its nodes, between the cuts at
+    /// the switches, and cuts at its zeros too (a rule across a kink converges only to second
+    /// order); the full run's integrator steps through them. The default is 0 (no kink).
+    ///
+    /// # Errors
+    /// Whatever the law cannot evaluate at `ctx` (the default never fails).
+    fn kink_value(&self, _index: usize, _ctx: &LeoContext) -> Result<f64> {
+        Ok(0.0)
+    }
+
     /// The name of the law's active region at `ctx` (e.g. which solution branch it uses),
     /// for the time series and the share of time in each region; `None` (the default) for a
     /// law with one region.

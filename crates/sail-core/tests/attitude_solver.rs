@@ -798,6 +798,87 @@ fn the_seam_switch_is_positive_exactly_off_the_seam_on_random_conditions() {
 }
 
 #[test]
+fn the_kink_function_has_the_sign_of_the_region_and_passes_through_zero_between_them() {
+    // paper_law_kink: −1 on the seam (region "nds"), ≤ 0 on the boundary a_t = 0 ("full"),
+    // > 0 in the interior ("srp_dominated"); where the normal moves continuously from the
+    // boundary into the interior it vanishes on both sides of the move
+    use sail_core::guidance::attitude::fast::paper_law_kink;
+    use sail_core::guidance::attitude::SolutionBranch;
+    let mut rng = Rng(53);
+    let mut seen = [0usize; 3];
+    for k in 0..4000 {
+        let mut c = random_case(&mut rng, k);
+        c.constraint = "sma_nondecreasing";
+        let p = problem(&c);
+        let g = paper_law_kink(&p).unwrap().unwrap();
+        let sol = solve_paper_law(&p).unwrap().unwrap();
+        match sol.branch {
+            SolutionBranch::NoDrag => {
+                assert_eq!(g, -1.0, "case {k}");
+                seen[0] += 1;
+            }
+            SolutionBranch::Full => {
+                assert!(g <= 1e-9, "case {k}: {g:e}");
+                seen[1] += 1;
+            }
+            SolutionBranch::SrpDominated => {
+                assert!(g > -1e-9, "case {k}: {g:e}");
+                seen[2] += 1;
+            }
+        }
+    }
+    // (seen: 2921 on the seam, 51 on the boundary, 1028 in the interior)
+    assert!(seen.iter().all(|&n| n > 30), "{seen:?}");
+    // along a path of the Sun, where the function changes sign between the boundary and the
+    // interior (bisected on its sign): it is small on both sides of the change, not a jump
+    // (the regions' labels change where a_t = 1e-8, the activity tolerance, next to it)
+    let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+    let r = R_EARTH_M + 700e3;
+    let cond = Conditions {
+        sun_tnh: Vec3::x(),
+        density: ExponentialAtmosphere.density(700e3).unwrap(),
+        speed: (MU_EARTH / r).sqrt(),
+    };
+    let at = |beta: f64| {
+        let cond = Conditions {
+            sun_tnh: unit_from_angles(3.6, beta).unwrap(),
+            ..cond
+        };
+        let p = AttitudeProblem::paper_law_signed(&plate, &cond, 1.0).unwrap();
+        (
+            paper_law_kink(&p).unwrap().unwrap(),
+            solve_paper_law(&p).unwrap().unwrap().branch,
+        )
+    };
+    let off = |b: SolutionBranch| b != SolutionBranch::NoDrag;
+    let path: Vec<f64> = (0..=400).map(|j| -1.2 + 2.4 * j as f64 / 400.0).collect();
+    let mut moves = 0;
+    for w in path.windows(2) {
+        let ((g0, b0), (g1, b1)) = (at(w[0]), at(w[1]));
+        if !(off(b0) && off(b1) && g0 * g1 < 0.0) {
+            continue;
+        }
+        let (mut lo, mut hi) = (w[0], w[1]);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if (at(mid).0 > 0.0) == (g0 > 0.0) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let ((g0, b0), (g1, b1)) = (at(lo), at(hi));
+        assert!(off(b0) && off(b1), "{b0:?} {b1:?} at {lo}");
+        assert!(g0.abs() < 1e-9 && g1.abs() < 1e-9, "{g0:e} {g1:e} at {lo}");
+        moves += 1;
+    }
+    assert!(
+        moves > 0,
+        "no move from the boundary into the interior along the path"
+    );
+}
+
+#[test]
 fn the_seam_switch_is_continuous_where_the_optimum_leaves_the_seam_continuously() {
     // The optimum leaves the NDS either with a jump (a point off the seam overtakes it) or
     // continuously (the back branch's ascent from the NDS into t̂·N̂ < 0 turns positive, or the

@@ -304,7 +304,9 @@ fn a_switch_there_and_back_within_one_panel_is_found_at_the_nodes_and_cut() {
     // panel [π/2, 3π/4] of the eight the law jumps off the NDS just past the panel's start
     // and comes back to it continuously just before its end, so the seam's switching
     // function has the same sign at both ends and the panel-end samples see no zero; its
-    // nodes do, and the sub-interval is cut at the two zeros (4 cuts in all, not 2)
+    // nodes do, and the sub-interval is cut at the two zeros (4 switch cuts in all, not 2;
+    // and a fifth between them, at 1.748 rad, where the law's normal moves from the boundary
+    // a_t = 0 into the interior: a kink)
     let a0 = 1e-4;
     let m = LeoMission::paper(600e3, a0, DAY, sail_core::mission::paper_law(a0).unwrap()).unwrap();
     let model = m.force_model(m.law.clone()).unwrap();
@@ -329,7 +331,7 @@ fn a_switch_there_and_back_within_one_panel_is_found_at_the_nodes_and_cut() {
         averaged_rates(&model, None, m.mu_m3_s2, d * DAY, &el, &q).unwrap()
     };
     let (coarse, fine) = (rates(8, 8), rates(64, 24));
-    assert_eq!((coarse.cuts, fine.cuts), (4, 4));
+    assert_eq!((coarse.cuts, fine.cuts), (5, 5));
     // the element rates to 2e-3 of the largest (integrated across the two jumps, as before
     // the nodes were read, ⟨dg/dt⟩ was 7.4e-3 of it off, ⟨dh/dt⟩ 2.0e-4)
     let scale = [fine.f, fine.g, fine.h, fine.k]
@@ -348,6 +350,61 @@ fn a_switch_there_and_back_within_one_panel_is_found_at_the_nodes_and_cut() {
         "{} vs {}",
         coarse.h,
         fine.h
+    );
+}
+
+#[test]
+fn the_averaging_quadrature_is_cut_where_the_law_moves_into_the_interior() {
+    // the paper's law at 700 km, 0.2 mm/s², after 100 averaged days (e ≈ 0.055): off the
+    // seam the law's normal moves from the boundary a_t = 0 into the interior (the regions
+    // full → srp_dominated), continuously but with a jump in its derivative; the quadrature
+    // finds that kink at its nodes (the law's kink function changes sign) and cuts there:
+    // 5 cuts (cos θ twice, the seam twice, the kink once), and the 8 × 8 rule matches a
+    // 64 × 24 one to 2.0e-7 of the largest element rate (without the cut, 4 cuts and 1.1e-4)
+    let a0 = 2e-4;
+    let mut m = LeoMission::paper(
+        700e3,
+        a0,
+        100.0 * DAY,
+        sail_core::mission::paper_law(a0).unwrap(),
+    )
+    .unwrap();
+    m.propagation = sail_core::mission::Propagation::Averaged;
+    let r = m.run(None).unwrap();
+    assert_eq!(r.summary.end, LeoEnd::Completed);
+    let el = Equinoctial::from_state(&r.final_state, m.mu_m3_s2).unwrap();
+    let model = m.force_model(m.law.clone()).unwrap();
+    let rows: Vec<f64> = VALLADO_TABLE
+        .iter()
+        .skip(1)
+        .map(|r| R_EARTH_PAPER_M + r.0 * 1e3)
+        .collect();
+    let rates = |panels, nodes| {
+        let q = Quadrature::new(panels, nodes)
+            .unwrap()
+            .with_radius_cuts(rows.clone());
+        averaged_rates(&model, None, m.mu_m3_s2, 100.0 * DAY, &el, &q).unwrap()
+    };
+    let (coarse, fine) = (rates(8, 8), rates(64, 24));
+    let scale = [fine.f, fine.g, fine.h, fine.k]
+        .iter()
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    let worst = [
+        coarse.f - fine.f,
+        coarse.g - fine.g,
+        coarse.h - fine.h,
+        coarse.k - fine.k,
+    ]
+    .iter()
+    .fold(0.0f64, |m, x| m.max(x.abs()))
+        / scale;
+    assert_eq!((coarse.cuts, fine.cuts), (5, 5));
+    assert!(worst < 1e-5, "{worst:e}");
+    assert!(
+        (coarse.p - fine.p).abs() < 1e-5 * fine.p.abs(),
+        "{} vs {}",
+        coarse.p,
+        fine.p
     );
 }
 

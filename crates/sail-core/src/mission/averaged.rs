@@ -15,9 +15,17 @@
 //! The switching functions are read again at every node: a sign change between two nodes is
 //! a pair of zeros inside one panel (a switch there and back, which the samples at the panel
 //! ends cannot see; over Table 1's nine years 0.8 to 16 % of the averages had one, at 700 km,
-//! 0.3 mm/s² 41 of 250), located by Brent's method between those nodes and cut too. Jumps
-//! the law does not expose, and the edges of an Earth shadow, are integrated across, at the
-//! cost of accuracy.
+//! 0.3 mm/s² 41 of 250), located by Brent's method between those nodes and cut too. So are
+//! the law's kink functions ([`crate::steering::PlateSteering::kink_value`]: where its normal,
+//! continuous, changes the law of its motion, for the paper's law where it moves from the
+//! boundary a_t = 0 into the interior), read at the nodes only: between two cuts the law is
+//! on one side of the seam, where its kinks are continuous sign changes. Cut there, the
+//! 8 × 8 rule matches a 64 × 24 one over a year of Table 1's states to 1.5e-5 to 5.8e-5 of
+//! the largest element rate instead of 3.5e-4 to 7.1e-4 (at 500 km / 0.3 mm/s², 2.9e-4
+//! instead of 2.7e-4),
+//! and the nine averaged years take 10 % fewer instructions (smoother rates: fewer steps).
+//! Jumps the law does not expose, and the edges of an Earth shadow, are integrated across,
+//! at the cost of accuracy.
 //!
 //! The mean elements start equal to the initial osculating ones; the summary's gains are final
 //! mean minus initial osculating elements. Impact is the mean perigee altitude reaching the
@@ -36,6 +44,7 @@ use crate::propagation::events::brent;
 use crate::propagation::{
     integrate_observed, Crossing, Event, ForceModel, IntegratorOptions, OdeSystem, Output, Stop,
 };
+use crate::steering::{LeoContext, PlateSteering};
 use gauss_quad::legendre::GaussLegendre;
 use std::f64::consts::TAU;
 use std::num::NonZeroUsize;
@@ -131,7 +140,7 @@ pub struct AveragedRates {
     pub h: f64,
     /// ⟨dk/dt⟩, 1/s.
     pub k: f64,
-    /// Cuts found from the switching functions (the radius cuts not counted).
+    /// Cuts found from the switching and kink functions (the radius cuts not counted).
     pub cuts: usize,
 }
 
@@ -223,10 +232,27 @@ const MAX_RECUTS: usize = 2;
 /// have at most two; [`crate::steering::Branches`] holds four).
 const READ_AT_NODES: usize = 4;
 
-/// Switching function `k` of `model`'s law at eccentric anomaly `ecc` of the frozen orbit.
+/// How many functions the quadrature cuts at the zeros of: the law's switching functions
+/// (where its normal jumps), then its kink functions (where the normal's derivative jumps).
+fn cut_count(law: &dyn PlateSteering) -> usize {
+    law.switching_count() + law.kink_count()
+}
+
+/// Function `k` of [`cut_count`] at `ctx`.
+fn cut_value(law: &dyn PlateSteering, k: usize, ctx: &LeoContext) -> Result<f64> {
+    let switches = law.switching_count();
+    if k < switches {
+        law.switching_value(k, ctx)
+    } else {
+        law.kink_value(k - switches, ctx)
+    }
+}
+
+/// Function `k` of [`cut_count`] of `model`'s law at eccentric anomaly `ecc` of the frozen
+/// orbit.
 fn switch_at(model: &FlatPlateLeo, t: f64, orbit: &Frozen, k: usize, ecc: f64) -> Result<f64> {
     let ctx = model.context(t, &orbit.state(ecc)?)?;
-    model.law().switching_value(k, &ctx)
+    cut_value(model.law(), k, &ctx)
 }
 
 /// The Gauss–Legendre rule of one average.
@@ -264,7 +290,7 @@ impl Rule<'_> {
     fn piece(&self, a: f64, b: f64, depth: usize, found: &mut usize) -> Result<[f64; 5]> {
         let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
         let law = self.model.law();
-        let n_switch = law.switching_count().min(READ_AT_NODES);
+        let n_switch = cut_count(law).min(READ_AT_NODES);
         let mut sum = [0.0; 5];
         // per node: its E and the switching functions' values
         let mut seen: Vec<(f64, [f64; READ_AT_NODES])> = Vec::with_capacity(self.nodes.len());
@@ -286,19 +312,26 @@ impl Rule<'_> {
             if depth < MAX_RECUTS {
                 let mut g = [0.0; READ_AT_NODES];
                 for (k, gk) in g.iter_mut().enumerate().take(n_switch) {
-                    *gk = law.switching_value(k, &ev.context)?;
+                    *gk = cut_value(law, k, &ev.context)?;
                 }
                 seen.push((ecc, g));
             }
         }
+        let switches = law.switching_count().min(n_switch);
         let mut extra = Vec::new();
         for pair in seen.windows(2) {
             let ((e0, g0), (e1, g1)) = (pair[0], pair[1]);
-            for k in 0..n_switch {
-                if (g0[k] < 0.0 && g1[k] > 0.0) || (g0[k] > 0.0 && g1[k] < 0.0) {
-                    let g = |ecc: f64| switch_at(self.model, self.t_s, self.orbit, k, ecc);
-                    extra.push(brent(&g, e0, e1, g0[k], g1[k], CUT_TOLERANCE_RAD)?.0);
-                }
+            let changes = |k: usize| (g0[k] < 0.0 && g1[k] > 0.0) || (g0[k] > 0.0 && g1[k] < 0.0);
+            // where the law switches between two nodes, a kink function's sign change there
+            // is (as a rule) that jump: the kinks are sought again in the pieces, one level on
+            let last = if (0..switches).any(changes) {
+                switches
+            } else {
+                n_switch
+            };
+            for k in (0..last).filter(|&k| changes(k)) {
+                let g = |ecc: f64| switch_at(self.model, self.t_s, self.orbit, k, ecc);
+                extra.push(brent(&g, e0, e1, g0[k], g1[k], CUT_TOLERANCE_RAD)?.0);
             }
         }
         if extra.is_empty() {

@@ -34,11 +34,11 @@ pub const PAPER_YEAR_S: f64 = 365.25 * DAY_S;
 
 /// The averaged run's default relative tolerance. The averaged rates are those of a frozen
 /// revolution and differ from the full run's: over the year of Table 1's nine cells the
-/// averaged gains at 1e-6 are within 5.3e-4° (Δi) and 0.38 km (Δa) of those at 1e-10 (and
-/// within 5.0e-4° and 0.44 km of those at 1e-7), in 15–28 % of the evaluations (1e-7:
-/// 18–31 %), while the averaged gains at 1e-6 lie up to 0.0025° and 0.42 km from the full
-/// run's (at its default [`FULL_RTOL`]). At 1e-5 the 700 km / 0.3 mm/s² cell moves by
-/// 0.0029° and 1.5 km.
+/// averaged gains at 1e-6 are within 4.1e-4° (Δi) and 0.31 km (Δa) of those at 1e-10 (and
+/// within 4.2e-4° and 0.21 km of those at 1e-7), in 21–33 % of the evaluations (1e-7:
+/// 30–42 %), while the averaged gains at 1e-6 lie up to 0.0021° and 0.54 km from the full
+/// run's (at its default [`FULL_RTOL`]; at 1e-10, up to 0.8 km: the frozen revolution's own
+/// error). At 1e-5 the 700 km / 0.3 mm/s² cell moves by 0.0031° and 1.2 km.
 pub const AVERAGED_RTOL: f64 = 1e-6;
 
 /// The full run's default relative tolerance ([`LeoMission::rtol`]). Over the year of

@@ -7,8 +7,8 @@ use crate::check;
 use crate::error::Result;
 use crate::guidance::attitude::{
     fast::{
-        normal_on_model, normal_tracked_model, paper_law_sign, paper_model, seam_switch_model,
-        track_switch_model,
+        kink_model, normal_on_model, normal_tracked_model, paper_law_sign, paper_model,
+        seam_switch_model, track_switch_model,
     },
     solve_attitude, solve_attitude_warm, solve_paper_law, AttitudeProblem, AttitudeSolution,
     Conditions, GaussRows, Model, Objective, Rate, RateBound, SolutionBranch, Workspace,
@@ -245,6 +245,26 @@ impl PlateSteering for ConstrainedAttitude {
                 seam_switch_model(&m, sign)
             }
             _ => Ok(0.0),
+        }
+    }
+
+    /// 1 for the paper's law (where its normal, off the seam, moves between the boundary
+    /// a_t = 0 and the interior a_t > 0: the regions `"full"` and `"srp_dominated"`), 0
+    /// otherwise.
+    fn kink_count(&self) -> usize {
+        usize::from(self.paper_form)
+    }
+
+    /// For the paper's law, [`crate::guidance::attitude::fast::paper_law_kink`]; 0 otherwise.
+    ///
+    /// # Errors
+    /// As [`ConstrainedAttitude::problem_at`].
+    fn kink_value(&self, index: usize, ctx: &LeoContext) -> Result<f64> {
+        if index == 0 && self.paper_form {
+            let (m, sign) = self.paper_model_signed(ctx)?;
+            kink_model(&m, sign)
+        } else {
+            Ok(0.0)
         }
     }
 

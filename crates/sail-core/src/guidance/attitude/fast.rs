@@ -627,6 +627,51 @@ fn nds_leaving(m: &Model, sg: f64, bd: &Boundary, nds: &Vec3) -> f64 {
     ascent.min(inside)
 }
 
+/// The kink function of the paper's law ([`crate::steering::PlateSteering::kink_value`]):
+/// where the law is off the seam, at its normal N̂, a_t(N̂)/scale > 0 where N̂ is an interior
+/// stationary point (the region `"srp_dominated"`) and (∇f·∇a_t)/|∇a_t| ≤ 0 (tangent
+/// gradients of f = S·a_h and of a_t) where N̂ is the boundary's maximum (`"full"`), a KKT
+/// point of a_t ≥ 0 with multiplier λ = −(∇f·∇a_t)/|∇a_t|² ≥ 0; −1 on the seam (the NDS)
+/// and at the end of a boundary rising into it. Where the law's normal moves from the
+/// boundary into the interior both a_t and λ pass through zero: the function is continuous
+/// there and changes sign, where the normal keeps its value but its derivative jumps. (Its
+/// other sign changes, NDS ↔ interior, are jumps of the law, where the seam's switching
+/// function changes sign too.) `None` when `p` does not have the paper's structure.
+///
+/// # Errors
+/// None for a validated problem.
+pub fn paper_law_kink(p: &AttitudeProblem) -> Result<Option<f64>> {
+    let Some(sg) = paper_law_sign(p) else {
+        return Ok(None);
+    };
+    Ok(Some(kink_model(&Model::of(p), sg)?))
+}
+
+/// [`paper_law_kink`] on the model for S = `sign`.
+pub(crate) fn kink_model(m: &Model, sign: f64) -> Result<f64> {
+    let sg = unit_sign(sign);
+    let c = candidates(m, sg)?;
+    let n = match c.back {
+        Some((v, n)) if v > c.nds.0 => n,
+        _ => return Ok(-1.0),
+    };
+    Ok(match c.piece {
+        INTERIOR => a_t(m, &n),
+        BOUNDARY => {
+            let tangent = |g: Vec3| g - g.dot(&n) * n;
+            let gf = tangent(m.gradient(&Vec3::new(0.0, 0.0, sg), -1.0, &n));
+            let ga = tangent(m.gradient(&Vec3::x(), -1.0, &n));
+            let norm = ga.norm();
+            if norm > 0.0 {
+                gf.dot(&ga) / norm
+            } else {
+                -1.0
+            }
+        }
+        _ => -1.0,
+    })
+}
+
 /// [`Track::piece`] of a point on the boundary a_t = 0, c < 0.
 pub const BOUNDARY: u8 = 1;
 
