@@ -12,8 +12,9 @@ use sail_core::leo::atmosphere::VALLADO_TABLE;
 use sail_core::leo::{FlatPlate, FreeMolecular, MU_EARTH};
 use sail_core::leo::{MU_EARTH_PAPER, R_EARTH_PAPER_M};
 use sail_core::mission::{
-    averaged_rates, run_averaged, run_full, run_missions, AttitudeMode, FullCoordinates,
-    InitialOrbit, LeoAtmosphere, LeoEnd, LeoMission, Quadrature, Switches, PAPER_YEAR_S,
+    averaged_rates, run_averaged, run_full, run_missions, AttitudeMode, AveragedRates,
+    FullCoordinates, InitialOrbit, LeoAtmosphere, LeoEnd, LeoMission, Quadrature, Switches,
+    PAPER_YEAR_S,
 };
 use sail_core::orbit::{Equinoctial, Keplerian};
 use sail_core::steering::{
@@ -298,6 +299,35 @@ fn the_averaging_quadrature_is_converged_and_cut_at_the_switches() {
     );
 }
 
+/// The averaged rates of `el` at `t_s` under `model` by the default 8 × 8 rule and by a
+/// 64 × 24 one, both cut at the exponential table's rows as the averaged run cuts them.
+fn coarse_and_fine(
+    model: &sail_core::mission::FlatPlateLeo,
+    mu: f64,
+    t_s: f64,
+    el: &Equinoctial,
+) -> (AveragedRates, AveragedRates) {
+    let rows: Vec<f64> = VALLADO_TABLE
+        .iter()
+        .skip(1)
+        .map(|r| R_EARTH_PAPER_M + r.0 * 1e3)
+        .collect();
+    let rates = |panels, nodes| {
+        let q = Quadrature::new(panels, nodes)
+            .unwrap()
+            .with_radius_cuts(rows.clone());
+        averaged_rates(model, None, mu, t_s, el, &q).unwrap()
+    };
+    (rates(8, 8), rates(64, 24))
+}
+
+/// The largest of the averaged rates of f, g, h and k.
+fn largest_element_rate(r: &AveragedRates) -> f64 {
+    [r.f, r.g, r.h, r.k]
+        .iter()
+        .fold(0.0f64, |m, x| m.max(x.abs()))
+}
+
 #[test]
 fn a_switch_there_and_back_within_one_panel_is_found_at_the_nodes_and_cut() {
     // the paper's law at 600 km, 0.1 mm/s², on an orbit of e = 0.01, i = 0.1 rad: in the
@@ -319,24 +349,11 @@ fn a_switch_there_and_back_within_one_panel_is_found_at_the_nodes_and_cut() {
         k: (incl / 2.0).tan() * (0.3 * d).sin(),
         ..el0
     };
-    let rows: Vec<f64> = VALLADO_TABLE
-        .iter()
-        .skip(1)
-        .map(|r| R_EARTH_PAPER_M + r.0 * 1e3)
-        .collect();
-    let rates = |panels, nodes| {
-        let q = Quadrature::new(panels, nodes)
-            .unwrap()
-            .with_radius_cuts(rows.clone());
-        averaged_rates(&model, None, m.mu_m3_s2, d * DAY, &el, &q).unwrap()
-    };
-    let (coarse, fine) = (rates(8, 8), rates(64, 24));
+    let (coarse, fine) = coarse_and_fine(&model, m.mu_m3_s2, d * DAY, &el);
     assert_eq!((coarse.cuts, fine.cuts), (5, 5));
     // the element rates to 2e-3 of the largest (integrated across the two jumps, as before
     // the nodes were read, ⟨dg/dt⟩ was 7.4e-3 of it off, ⟨dh/dt⟩ 2.0e-4)
-    let scale = [fine.f, fine.g, fine.h, fine.k]
-        .iter()
-        .fold(0.0f64, |m, x| m.max(x.abs()));
+    let scale = largest_element_rate(&fine);
     for (x, y) in [
         (coarse.f, fine.f),
         (coarse.g, fine.g),
@@ -374,21 +391,7 @@ fn the_averaging_quadrature_is_cut_where_the_law_moves_into_the_interior() {
     assert_eq!(r.summary.end, LeoEnd::Completed);
     let el = Equinoctial::from_state(&r.final_state, m.mu_m3_s2).unwrap();
     let model = m.force_model(m.law.clone()).unwrap();
-    let rows: Vec<f64> = VALLADO_TABLE
-        .iter()
-        .skip(1)
-        .map(|r| R_EARTH_PAPER_M + r.0 * 1e3)
-        .collect();
-    let rates = |panels, nodes| {
-        let q = Quadrature::new(panels, nodes)
-            .unwrap()
-            .with_radius_cuts(rows.clone());
-        averaged_rates(&model, None, m.mu_m3_s2, 100.0 * DAY, &el, &q).unwrap()
-    };
-    let (coarse, fine) = (rates(8, 8), rates(64, 24));
-    let scale = [fine.f, fine.g, fine.h, fine.k]
-        .iter()
-        .fold(0.0f64, |m, x| m.max(x.abs()));
+    let (coarse, fine) = coarse_and_fine(&model, m.mu_m3_s2, 100.0 * DAY, &el);
     let worst = [
         coarse.f - fine.f,
         coarse.g - fine.g,
@@ -397,7 +400,7 @@ fn the_averaging_quadrature_is_cut_where_the_law_moves_into_the_interior() {
     ]
     .iter()
     .fold(0.0f64, |m, x| m.max(x.abs()))
-        / scale;
+        / largest_element_rate(&fine);
     assert_eq!((coarse.cuts, fine.cuts), (5, 5));
     assert!(worst < 1e-5, "{worst:e}");
     assert!(

@@ -100,8 +100,8 @@ fn three_numbers(obj: &Bound<'_, PyAny>) -> Option<Vec3> {
 /// A single 3-vector.
 pub fn vector(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec3> {
     // fast paths: a float64 array of shape (3,), read in place; a list or tuple of three
-    // numbers (numpy.asarray's two calls cost ~1.2 µs, as much as a call of
-    // `optimal_attitude` takes besides them)
+    // numbers (numpy.asarray's two calls cost ~1.2 µs, against ~1.8 µs for a whole call of
+    // `optimal_attitude` whose solve is remembered)
     if let Ok(arr) = obj.cast::<numpy::PyArray1<f64>>() {
         if let Ok(ro) = arr.try_readonly() {
             if let Ok(&[x, y, z]) = ro.as_slice() {

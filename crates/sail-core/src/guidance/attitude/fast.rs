@@ -405,6 +405,16 @@ fn widest_point(bd: &Boundary, a: f64, b: f64) -> (Option<f64>, usize) {
     ((f1 > 0.0).then_some(x1).or((f2 > 0.0).then_some(x2)), evals)
 }
 
+/// The gradients of f = S·a_h and of a_t on the back branch at the unit `n`, projected onto
+/// the sphere's tangent plane there: f rises into a_t > 0 where their product is positive.
+fn tangent_gradients(m: &Model, sg: f64, n: &Vec3) -> (Vec3, Vec3) {
+    let tangent = |g: Vec3| g - g.dot(n) * n;
+    (
+        tangent(m.gradient(&Vec3::new(0.0, 0.0, sg), -1.0, n)),
+        tangent(m.gradient(&Vec3::x(), -1.0, n)),
+    )
+}
+
 /// a_t·(1/scale) of the model (true |c|).
 fn a_t(m: &Model, n: &Vec3) -> f64 {
     m.accel(n).x
@@ -472,7 +482,8 @@ fn interior(m: &Model, sg: f64, start: &Vec3, iters: &mut usize) -> Option<Vec3>
 /// Length (rad) of a full Newton step of [`interior`] after which the point is taken as the
 /// stationary point without one more functional to confirm |∇| < 1e-14: over 1267 random
 /// models the gradient left is at most 1.9e-12 (normalised units; 9.5e-15 when confirmed),
-/// the points moving by ~1e-12 rad. Saves 3 % of the instructions of a full Table 1 run.
+/// the points moving by ~1e-12 rad. Saves 3.1 % of the instructions of 3 full days at
+/// 700 km / 0.2 mm/s² (callgrind).
 const NEWTON_LAST_STEP: f64 = 1e-10;
 
 /// The candidates of the paper's law: the NDS and the best point off the seam (boundary or
@@ -531,9 +542,7 @@ fn candidates_of(m: &Model, sg: f64) -> Result<Candidates> {
     // from the boundary's best point only where the objective rises into a_t > 0 (else that
     // point is a KKT point of a_t ≥ 0 and Newton's ascent leaves the region at once)
     let rises = |n: &Vec3| {
-        let tangent = |g: Vec3| g - g.dot(n) * n;
-        let gf = tangent(m.gradient(&Vec3::new(0.0, 0.0, sg), -1.0, n));
-        let ga = tangent(m.gradient(&Vec3::x(), -1.0, n));
+        let (gf, ga) = tangent_gradients(m, sg, n);
         gf.dot(&ga) > 0.0
     };
     let from_boundary = bnd.filter(|n| rises(n));
@@ -658,9 +667,7 @@ pub(crate) fn kink_model(m: &Model, sign: f64) -> Result<f64> {
     Ok(match c.piece {
         INTERIOR => a_t(m, &n),
         BOUNDARY => {
-            let tangent = |g: Vec3| g - g.dot(&n) * n;
-            let gf = tangent(m.gradient(&Vec3::new(0.0, 0.0, sg), -1.0, &n));
-            let ga = tangent(m.gradient(&Vec3::x(), -1.0, &n));
+            let (gf, ga) = tangent_gradients(m, sg, &n);
             let norm = ga.norm();
             if norm > 0.0 {
                 gf.dot(&ga) / norm
@@ -751,9 +758,7 @@ fn follow(m: &Model, sg: f64, track: &Track) -> Option<(f64, Vec3, u8)> {
     let bd = Boundary::of(m, sg)?;
     let c = boundary_near(&bd, start.x.clamp(-1.0, -f64::MIN_POSITIVE))?;
     let n = bd.point(c)?;
-    let tangent = |g: Vec3| g - g.dot(&n) * n;
-    let gf = tangent(m.gradient(&Vec3::new(0.0, 0.0, sg), -1.0, &n));
-    let ga = tangent(m.gradient(&Vec3::x(), -1.0, &n));
+    let (gf, ga) = tangent_gradients(m, sg, &n);
     if gf.dot(&ga) > 0.0 {
         if let Some(i) = interior(m, sg, &n, &mut iters) {
             let (vi, vb) = (value(&i), value(&n));

@@ -15,7 +15,7 @@
 //! free. A negative multiplier drops its constraint and a violated one joins the set, for a
 //! few rounds; otherwise the caller goes on with the SQP method on Clarabel.
 
-use super::model::{pull_back, retract, tangent_basis, Model};
+use super::model::{pull_back, retract, tangent_basis, Jet, Model};
 use super::problem::AttitudeProblem;
 use super::solve::FEASIBILITY_TOL;
 use super::sqp::{constraint_jet, constraints, Branch, Local};
@@ -31,14 +31,16 @@ const MAX_ROUNDS: usize = 4;
 const MAX_STEP: f64 = 0.05;
 
 /// The certified local maximum of `p` on `branch` (front or back) reached from `start` by
-/// the method of the module docs, or `None`.
+/// the method of the module docs, or `None`; `jets` is a buffer for the constraints' jets
+/// (the workspace's: a polish does not allocate).
 pub(crate) fn newton_polish(
     model: &Model,
     p: &AttitudeProblem,
     branch: Branch,
     start: &Vec3,
+    jets: &mut Vec<Jet>,
 ) -> Option<Local> {
-    newton_polish_within(model, p, branch, start, MAX_STEP, None)
+    newton_polish_within(model, p, branch, start, MAX_STEP, None, jets)
 }
 
 /// Distance (rad) from a known maximum within which Newton's method from another start
@@ -55,29 +57,11 @@ pub(crate) fn newton_polish_within(
     start: &Vec3,
     max_step: f64,
     known: Option<&Vec3>,
+    jets: &mut Vec<Jet>,
 ) -> Option<Local> {
     if branch == Branch::Seam {
         return None;
     }
-    JETS.with_borrow_mut(|jets| polish_with(model, p, branch, start, max_step, known, jets))
-}
-
-thread_local! {
-    /// The constraint jets of [`newton_polish_within`], kept between calls so that a polish
-    /// does not allocate.
-    static JETS: std::cell::RefCell<Vec<super::model::Jet>> = const { std::cell::RefCell::new(Vec::new()) };
-}
-
-/// [`newton_polish_within`] with the buffer `jets`.
-fn polish_with(
-    model: &Model,
-    p: &AttitudeProblem,
-    branch: Branch,
-    start: &Vec3,
-    max_step: f64,
-    known: Option<&Vec3>,
-    jets: &mut Vec<super::model::Jet>,
-) -> Option<Local> {
     let sg = branch.sigma();
     constraints(model, p, branch, start, jets);
     // at most two active constraints are solved for: the set is kept in place
@@ -410,13 +394,14 @@ mod tests {
                 Branch::Back
             };
             let start = (sol.normal_tnh + Vec3::new(0.0, 1e-4, -1e-4)).normalize();
-            let r = newton_polish(&Model::of(&p), &p, branch, &start).expect("certified");
+            let jets = &mut Vec::new();
+            let r = newton_polish(&Model::of(&p), &p, branch, &start, jets).expect("certified");
             // told of that maximum, it stops on reaching it; told of another point, it does not
             let m = Model::of(&p);
             let near = Some(&sol.normal_tnh);
-            assert!(newton_polish_within(&m, &p, branch, &start, MAX_STEP, near).is_none());
+            assert!(newton_polish_within(&m, &p, branch, &start, MAX_STEP, near, jets).is_none());
             let far = -sol.normal_tnh;
-            let again = newton_polish_within(&m, &p, branch, &start, MAX_STEP, Some(&far));
+            let again = newton_polish_within(&m, &p, branch, &start, MAX_STEP, Some(&far), jets);
             assert_eq!(again, Some(r));
             // the same maximum: the cold solve's point is certified to a KKT residual of
             // ~1e-8 (normals ~1e-8 apart), Newton's to rounding
@@ -444,6 +429,13 @@ mod tests {
             "sma_nondecreasing",
         )
         .unwrap();
-        assert!(newton_polish(&Model::of(&p), &p, Branch::Seam, &Vec3::y()).is_none());
+        let seam = newton_polish(
+            &Model::of(&p),
+            &p,
+            Branch::Seam,
+            &Vec3::y(),
+            &mut Vec::new(),
+        );
+        assert!(seam.is_none());
     }
 }

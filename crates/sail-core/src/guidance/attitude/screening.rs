@@ -90,7 +90,7 @@ impl LatticeAcceleration {
 }
 
 /// The buffers of one screening of the lattice, reused between solves (a warm solve
-/// screens once per call: zeroing them afresh cost ~8 % of it).
+/// screens once per call: zeroing them afresh cost ~8 % of its instructions).
 pub(crate) struct Screen {
     /// The model's coefficients at the lattice points.
     pub acc: LatticeAcceleration,

@@ -333,7 +333,7 @@ pub fn solve_attitude(
     if let Some(b) = best.filter(|b| !b.converged) {
         // the best start stopped short: Newton's method on its KKT conditions certifies it
         // (a stall next to an active constraint), else the SQP method with a longer budget
-        if let Some(q) = newton_polish(&Model::of(p), p, b.branch, &b.n) {
+        if let Some(q) = newton_polish(&Model::of(p), p, b.branch, &b.n, ws.jets()) {
             if q.objective >= b.objective - 1e-12 * b.objective.abs().max(1.0) {
                 let q = Local {
                     iterations: iterations + q.iterations,
@@ -398,9 +398,9 @@ fn warm_local(
     } else {
         // Newton on the KKT conditions with the active set of `previous` first; the SQP method
         // on Clarabel when that is not a certified maximum, polished by Newton if it stalls
-        newton_polish(&model, p, branch, prev).unwrap_or_else(|| {
+        newton_polish(&model, p, branch, prev, ws.jets()).unwrap_or_else(|| {
             let r = solve_branch(&model, p, branch, prev, ws, MAX_LOCAL_ITERATIONS);
-            match newton_polish(&model, p, branch, &r.n) {
+            match newton_polish(&model, p, branch, &r.n, ws.jets()) {
                 Some(q)
                     if !r.converged
                         && q.objective >= r.objective - 1e-12 * r.objective.abs().max(1.0) =>
@@ -419,7 +419,7 @@ fn warm_local(
     // beside `previous`; in 360 rows one row's lies 1.2 % above): Newton from the screened
     // lattice starts too, the best certified point winning
     let mut seeds = Vec::with_capacity(2 * SCREENED_STARTS);
-    let screen = ws.screen();
+    let (screen, jets) = ws.screen_and_jets();
     screened_lattice_scored(p, &mut seeds, screen);
     let objective = &screen.objective;
     let mut iterations = r.iterations;
@@ -431,7 +431,7 @@ fn warm_local(
         };
         // a start heading into the certified maximum in hand is stopped there
         let known = (r.converged && r.branch == b).then_some(r.n);
-        if let Some(q) = newton_polish_within(&model, p, b, m, 0.3, known.as_ref()) {
+        if let Some(q) = newton_polish_within(&model, p, b, m, 0.3, known.as_ref(), jets) {
             iterations += q.iterations;
             if better(&q, &r) {
                 r = q;

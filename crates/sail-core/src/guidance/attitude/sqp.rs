@@ -157,9 +157,15 @@ impl Workspace {
         Workspace::default()
     }
 
-    /// The lattice screening's buffers.
-    pub(crate) fn screen(&mut self) -> &mut Screen {
-        self.screen.get_or_insert_with(Box::default)
+    /// The constraints' jets (a buffer of the Newton polish; the SQP method takes it too).
+    pub(crate) fn jets(&mut self) -> &mut Vec<Jet> {
+        &mut self.jets
+    }
+
+    /// The lattice screening's buffers and the constraints' jets, together (a warm solve
+    /// screens once and polishes from the screened starts with the screen's values in hand).
+    pub(crate) fn screen_and_jets(&mut self) -> (&mut Screen, &mut Vec<Jet>) {
+        (self.screen.get_or_insert_with(Box::default), &mut self.jets)
     }
 
     fn qp(&mut self, m: usize, seam: bool) -> &mut Qp {
