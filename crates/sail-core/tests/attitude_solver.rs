@@ -725,6 +725,87 @@ fn the_paper_law_without_gauss_rows_is_the_law_with_them() {
 }
 
 #[test]
+fn the_paper_law_remembers_its_model_only_for_its_own_plate_and_context() {
+    // a law's normal, seam switching function and kink function at a context are the same
+    // whether the thread asked another law, or the same law at another context, just before
+    // (the law remembers the last model it built on a thread): checked against a fresh thread
+    use sail_core::orbit::Tnh;
+    use sail_core::steering::{ConstrainedAttitude, LeoContext, PlateSteering};
+    let gas = FreeMolecular::default();
+    let laws = [
+        ConstrainedAttitude::paper(FlatPlate::new(2e-4, 25.7998, gas).unwrap()).unwrap(),
+        ConstrainedAttitude::paper(FlatPlate::new(2e-4, 12.9, gas).unwrap()).unwrap(),
+        ConstrainedAttitude::paper(FlatPlate::new(1e-4, 25.7998, gas).unwrap()).unwrap(),
+    ];
+    let read = |law: &ConstrainedAttitude, ctx: &LeoContext| {
+        (
+            law.normal_tnh(ctx).unwrap(),
+            law.switching_value(1, ctx).unwrap().to_bits(),
+            law.kink_value(0, ctx).unwrap().to_bits(),
+        )
+    };
+    let mut rng = Rng(43);
+    let mut contexts = Vec::new();
+    for _ in 0..60 {
+        let el = Keplerian::new(
+            R_EARTH_M + rng.range(500e3, 900e3),
+            rng.range(0.0, 0.05),
+            rng.range(0.01, 3.0),
+            rng.range(0.0, TAU),
+            rng.range(0.0, TAU),
+            rng.range(0.0, TAU),
+        )
+        .unwrap();
+        let st = el.to_state(MU_EARTH).unwrap();
+        let f = Tnh::from_state(&st).unwrap();
+        contexts.push(LeoContext {
+            t_s: 0.0,
+            r_m: st.r_m,
+            v_m_s: st.v_m_s,
+            sun_tnh: f.vector_from_inertial(&rng.sphere()),
+            density_kg_m3: ExponentialAtmosphere
+                .density(st.r_m.norm() - R_EARTH_M)
+                .unwrap(),
+            relative_speed_m_s: st.v_m_s.norm(),
+            sunlit_fraction: 1.0,
+            mu_m3_s2: MU_EARTH,
+        });
+    }
+    let (mut differ, mut mirrored_differ) = (0, 0);
+    for (k, ctx) in contexts.iter().enumerate() {
+        let other = &contexts[(k + 1) % contexts.len()];
+        for (i, law) in laws.iter().enumerate() {
+            let fresh = std::thread::scope(|s| s.spawn(|| read(law, ctx)).join().unwrap());
+            // after another law at the same context, then after this law at another one
+            let _ = read(&laws[(i + 1) % laws.len()], ctx);
+            assert_eq!(read(law, ctx), fresh, "context {k}, law {i}");
+            let _ = read(law, other);
+            assert_eq!(read(law, ctx), fresh, "context {k}, law {i}");
+            // the same context but the position's z: at times the other sign of cos θ
+            let mirrored = LeoContext {
+                r_m: Vec3::new(ctx.r_m.x, ctx.r_m.y, -ctx.r_m.z),
+                ..*ctx
+            };
+            let fresh_mirrored =
+                std::thread::scope(|s| s.spawn(|| read(law, &mirrored)).join().unwrap());
+            let _ = read(law, ctx);
+            assert_eq!(read(law, &mirrored), fresh_mirrored, "context {k}, law {i}");
+            mirrored_differ += usize::from(fresh_mirrored != fresh);
+            differ += usize::from(read(&laws[(i + 1) % laws.len()], ctx) != fresh);
+        }
+    }
+    // the laws differ: a model remembered for the wrong plate would be seen
+    assert!(
+        differ > 60,
+        "{differ} of 180 readings differ between the laws"
+    );
+    assert!(
+        mirrored_differ > 10,
+        "{mirrored_differ} of 180 mirrored readings differ"
+    );
+}
+
+#[test]
 fn with_the_sun_ahead_the_optimum_is_the_nds() {
     // §IV: where the spacecraft travels towards the Sun (−π/2 < α⊙ < π/2) the optimum of the
     // paper's law is the NDS at any altitude — checked on the fast path (and so, by the

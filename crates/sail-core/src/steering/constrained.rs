@@ -16,7 +16,7 @@ use crate::guidance::attitude::{
 use crate::leo::FlatPlate;
 use crate::orbit::{Keplerian, OrbitState};
 use crate::Vec3;
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::sync::Mutex;
 
 /// The factor on the last whole step for the first step of a segment where the paper's law
@@ -39,6 +39,48 @@ pub const NEWBORN_STEP_FACTOR: f64 = 0.125;
 thread_local! {
     /// The solver's workspace of this thread (Clarabel solvers are reused across calls).
     static WORKSPACE: RefCell<Workspace> = RefCell::new(Workspace::new());
+
+    /// The last [`ConstrainedAttitude::paper_model_signed`] found on this thread, with what it
+    /// was found from. The orbit-averaged quadrature asks for it three times at every node
+    /// (the normal, then the seam's switching function and the kink function at the same
+    /// context).
+    static LAST_SIGNED: Cell<Option<(SignedKey, (Model, f64))>> = const { Cell::new(None) };
+}
+
+/// Everything [`ConstrainedAttitude::paper_model_signed`] reads, as bits, so that a hit gives
+/// what a fresh call would to the bit: the law's plate and the context but its time. Only a
+/// model found is kept (a context that fails, a NaN in it among others, is tried afresh).
+#[derive(Clone, Copy, PartialEq, Eq)]
+struct SignedKey([u64; 18]);
+
+impl SignedKey {
+    fn of(plate: &FlatPlate, ctx: &LeoContext) -> Self {
+        let g = &plate.gas;
+        let (r, v, s) = (&ctx.r_m, &ctx.v_m_s, &ctx.sun_tnh);
+        SignedKey(
+            [
+                plate.a0,
+                plate.area_to_mass,
+                g.sigma_n,
+                g.sigma_t,
+                g.vb_over_v,
+                r.x,
+                r.y,
+                r.z,
+                v.x,
+                v.y,
+                v.z,
+                s.x,
+                s.y,
+                s.z,
+                ctx.density_kg_m3,
+                ctx.relative_speed_m_s,
+                ctx.sunlit_fraction,
+                ctx.mu_m3_s2,
+            ]
+            .map(f64::to_bits),
+        )
+    }
 }
 
 /// Maximize Σ wₖ d(elementₖ)/dt of the osculating orbit subject to bounds on rates and the
@@ -149,9 +191,17 @@ impl ConstrainedAttitude {
     /// # Errors
     /// As [`LeoContext::cos_latitude_sign`] and [`ConstrainedAttitude::paper_model`].
     fn paper_model_signed(&self, ctx: &LeoContext) -> Result<(Model, f64)> {
+        let key = SignedKey::of(&self.plate, ctx);
+        if let Some((k, found)) = LAST_SIGNED.with(Cell::get) {
+            if k == key {
+                return Ok(found);
+            }
+        }
         check::mu(ctx.mu_m3_s2)?;
         let sign = ctx.cos_latitude_sign()?;
-        Ok((self.paper_model(ctx)?, sign))
+        let found = (self.paper_model(ctx)?, sign);
+        LAST_SIGNED.with(|last| last.set(Some((key, found))));
+        Ok(found)
     }
 
     /// The model of the paper's law's problem at `ctx` ([`AttitudeProblem::paper_law_signed`]'s

@@ -278,10 +278,7 @@ fn screened_lattice_scored(p: &AttitudeProblem, out: &mut Vec<Vec3>, screen: &mu
     }
     // the SCREENED_STARTS best of each side, best first, ties in lattice order (as a stable
     // sort of all the scores would give them), kept in one pass
-    let mut best: [Vec<(f64, Vec3)>; 2] = [
-        Vec::with_capacity(SCREENED_STARTS + 1),
-        Vec::with_capacity(SCREENED_STARTS + 1),
-    ];
+    let mut best = [Kept::default(); 2];
     for (i, &c) in acc.side_c.iter().enumerate() {
         let side = if c > 0.0 {
             0
@@ -290,21 +287,59 @@ fn screened_lattice_scored(p: &AttitudeProblem, out: &mut Vec<Vec3>, screen: &mu
         } else {
             continue;
         };
-        let score = score[i] - 10.0 * viol[i];
-        let kept = &mut best[side];
-        // most points rank below every kept one: nothing to place
-        if kept.len() == SCREENED_STARTS && kept[SCREENED_STARTS - 1].0.total_cmp(&score).is_ge() {
-            continue;
-        }
-        // after every kept score not below this one (total order, NaN last as in the sort)
-        let at = kept.partition_point(|(k, _)| k.total_cmp(&score).is_ge());
-        if at < SCREENED_STARTS {
-            kept.insert(at, (score, sun_side(lattice_points()[i], &s)));
-            kept.truncate(SCREENED_STARTS);
-        }
+        best[side].offer(score[i] - 10.0 * viol[i], i);
     }
     for kept in &best {
-        out.extend(kept.iter().map(|(_, n)| *n));
+        out.extend(kept.points().map(|i| sun_side(lattice_points()[i], &s)));
+    }
+}
+
+/// The [`SCREENED_STARTS`] best lattice points of one side of the seam: their scores, best
+/// first in the total order of `f64` (NaN last), and indices, ties in the order offered.
+#[derive(Clone, Copy)]
+struct Kept {
+    score: [f64; SCREENED_STARTS],
+    index: [usize; SCREENED_STARTS],
+    len: usize,
+}
+
+impl Default for Kept {
+    fn default() -> Self {
+        Kept {
+            score: [f64::NEG_INFINITY; SCREENED_STARTS],
+            index: [0; SCREENED_STARTS],
+            len: 0,
+        }
+    }
+}
+
+impl Kept {
+    /// Places point `i` of score `score` after every kept score not below it, if that is
+    /// among the first [`SCREENED_STARTS`].
+    fn offer(&mut self, score: f64, i: usize) {
+        let full = self.len == SCREENED_STARTS;
+        let last = self.score[SCREENED_STARTS - 1];
+        // most points rank below every kept one: a plain comparison tells (a NaN or a tie of
+        // signed zeros goes on to the total order)
+        if full && score < last {
+            return;
+        }
+        let kept = &self.score[..self.len];
+        let at = kept.partition_point(|k| k.total_cmp(&score).is_ge());
+        if at == SCREENED_STARTS {
+            return;
+        }
+        let end = (self.len + 1).min(SCREENED_STARTS);
+        self.score.copy_within(at..end - 1, at + 1);
+        self.index.copy_within(at..end - 1, at + 1);
+        self.score[at] = score;
+        self.index[at] = i;
+        self.len = end;
+    }
+
+    /// The kept indices, best first.
+    fn points(&self) -> impl Iterator<Item = usize> + '_ {
+        self.index[..self.len].iter().copied()
     }
 }
 
@@ -694,6 +729,46 @@ mod tests {
             screened_lattice(&p, &mut got);
             assert_eq!(got, screened_by_sorting(&p), "case {k}");
             assert_eq!(got.len(), 2 * SCREENED_STARTS);
+        }
+    }
+
+    /// The kept points are the first SCREENED_STARTS of a stable sort of the scores in the
+    /// total order of f64, best first, on scores made of ties, signed zeros, infinities and
+    /// NaNs.
+    #[test]
+    fn kept_starts_are_the_first_of_a_stable_sort() {
+        let mut rng = crate::math::test_rng::Lcg::new(11);
+        let values = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.5,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+            1e-300,
+        ];
+        for round in 0..3000 {
+            let n = 1 + (rng.uniform() * 40.0) as usize;
+            let scores: Vec<f64> = (0..n)
+                .map(|_| {
+                    if round % 2 == 0 {
+                        values[(rng.uniform() * values.len() as f64) as usize]
+                    } else {
+                        (rng.uniform() * 8.0).floor() - 4.0
+                    }
+                })
+                .collect();
+            let mut kept = Kept::default();
+            for (i, &v) in scores.iter().enumerate() {
+                kept.offer(v, i);
+            }
+            let mut order: Vec<usize> = (0..n).collect();
+            order.sort_by(|&a, &b| scores[b].total_cmp(&scores[a]));
+            order.truncate(SCREENED_STARTS);
+            assert_eq!(kept.points().collect::<Vec<_>>(), order, "{scores:?}");
         }
     }
 }
