@@ -287,3 +287,71 @@ fn orbit_averaged_gauss_node_rate_from_j2_is_the_secular_rate() {
         "no secular change of a from J2"
     );
 }
+
+#[test]
+fn the_attitude_problems_rows_are_the_rates_of_the_basis_vectors_to_the_bit() {
+    // GaussRows::from_elements computes the orbit's part of the rates once for its three
+    // basis vectors: its rows are keplerian_rates_tnh of t̂, n̂ and ĥ, bit for bit, and it
+    // fails where that fails, with the same error
+    use sail_core::guidance::attitude::{GaussRows, Rate};
+    let mut seed = 5u64;
+    let mut rnd = move || {
+        seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let rates = [
+        Rate::SemiMajorAxis,
+        Rate::Eccentricity,
+        Rate::Inclination,
+        Rate::Raan,
+        Rate::ArgumentOfPerigee,
+        Rate::PerigeeRadius,
+    ];
+    let (mut compared, mut failed) = (0, 0);
+    for k in 0..20_000 {
+        let e = [0.0, 1e-13, 0.3 * rnd(), 0.99 * rnd()][k % 4];
+        let i = [0.0, std::f64::consts::PI, 3.1 * rnd()][k % 3];
+        let f = 12.0 * rnd() - 6.0;
+        let Ok(el) = Keplerian::new(R_EARTH_M + 3e7 * rnd(), e, i, 6.2 * rnd(), 6.2 * rnd(), f)
+        else {
+            continue;
+        };
+        let mu = if k % 997 == 0 { -1.0 } else { MU };
+        let basis = [Vec3::x(), Vec3::y(), Vec3::z()].map(|b| keplerian_rates_tnh(&el, mu, &b));
+        let rows = match GaussRows::from_elements(&el, mu) {
+            Ok(rows) => rows,
+            Err(err) => {
+                let want = basis[0].as_ref().unwrap_err();
+                assert_eq!(err.to_string(), want.to_string(), "case {k}");
+                failed += 1;
+                continue;
+            }
+        };
+        let [x, y, z] = basis.map(|r| r.unwrap());
+        for rate in rates {
+            let pick = |r: &sail_core::orbit::gauss::KeplerianRates| match rate {
+                Rate::SemiMajorAxis => Some(r.a),
+                Rate::Eccentricity => Some(r.e),
+                Rate::Inclination => Some(r.i),
+                Rate::Raan => r.raan,
+                Rate::ArgumentOfPerigee => r.argp,
+                _ => Some((1.0 - el.e) * r.a - el.a_m * r.e),
+            };
+            match (rows.row(rate), pick(&x), pick(&y), pick(&z)) {
+                (Ok(row), Some(a), Some(b), Some(c)) => {
+                    let want = [a, b, c].map(f64::to_bits);
+                    assert_eq!([row.x, row.y, row.z].map(f64::to_bits), want, "case {k}");
+                    compared += 1;
+                }
+                (Err(_), None, None, None) => {}
+                (got, ..) => panic!("case {k}, {rate:?}: {got:?}"),
+            }
+        }
+    }
+    assert!(
+        compared > 80_000 && failed > 10,
+        "{compared} rows, {failed} failures"
+    );
+}

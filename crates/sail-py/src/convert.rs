@@ -2,7 +2,7 @@
 //! lists, tuples and integer arrays are accepted; shapes are checked and named in errors.
 
 use crate::errors::invalid;
-use numpy::ndarray::{Array1, Array2, Array3, ArrayD, IxDyn};
+use numpy::ndarray::{Array2, Array3, ArrayD, IxDyn};
 use numpy::{IntoPyArray, PyArrayDyn, PyArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -103,10 +103,12 @@ pub fn vector(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec3> {
     // numbers (numpy.asarray's two calls cost ~1.2 µs, against ~1.8 µs for a whole call of
     // `optimal_attitude` whose solve is remembered)
     if let Ok(arr) = obj.cast::<numpy::PyArray1<f64>>() {
-        if let Ok(ro) = arr.try_readonly() {
-            if let Ok(&[x, y, z]) = ro.as_slice() {
-                return Ok(Vec3::new(x, y, z));
-            }
+        // SAFETY: the three numbers are copied at once, with the GIL held, and this crate
+        // never writes into an array it was given (it takes no read-write borrow anywhere):
+        // nothing can change them meanwhile. (The borrow checker's shared borrow cost ~0.9k
+        // instructions, ~5 % of a call of `optimal_attitude` whose solve is remembered.)
+        if let Ok(&[x, y, z]) = unsafe { arr.as_slice() } {
+            return Ok(Vec3::new(x, y, z));
         }
     }
     if let Some(v) = three_numbers(obj) {
@@ -375,9 +377,7 @@ pub fn labels(obj: &Bound<'_, PyAny>, name: &str, count: usize) -> PyResult<Vec<
 
 /// numpy (3,) from a vector.
 pub fn vec_out<'py>(py: Python<'py>, v: &Vec3) -> Bound<'py, PyAny> {
-    Array1::from_vec(vec![v.x, v.y, v.z])
-        .into_pyarray(py)
-        .into_any()
+    numpy::PyArray1::from_slice(py, &[v.x, v.y, v.z]).into_any()
 }
 
 /// numpy (3, 3) from a matrix.

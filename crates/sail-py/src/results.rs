@@ -3,7 +3,7 @@
 
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
-use pyo3::types::{PyDict, PyModule, PyString};
+use pyo3::types::{PyDict, PyModule, PyString, PyType};
 
 /// `solarsail._results` and `object.__new__`, `object.__setattr__`.
 fn classes(py: Python<'_>) -> PyResult<&(Py<PyModule>, Py<PyAny>, Py<PyAny>)> {
@@ -20,20 +20,35 @@ fn classes(py: Python<'_>) -> PyResult<&(Py<PyModule>, Py<PyAny>, Py<PyAny>)> {
 
 /// An instance of `solarsail._results.<class>` with the `N` (name, value) pairs `fields`,
 /// which must be every field of the class, each once (as for [`record`], without the dict:
-/// the cheaper route for the small records a single call returns).
+/// the cheaper route for the small records a single call returns). `cache` holds the class
+/// once it has been checked (its `_fields` are `N`, and `object.__new__` makes one: it is
+/// no abstract class); later calls allocate the instance as `object.__new__` does, without
+/// the call.
 pub fn record_of<'py, const N: usize>(
     py: Python<'py>,
     class: &Bound<'py, PyString>,
+    cache: &PyOnceLock<Py<PyType>>,
     fields: [(&Bound<'py, PyString>, Bound<'py, PyAny>); N],
 ) -> PyResult<Bound<'py, PyAny>> {
-    let (m, new, _) = classes(py)?;
-    let cls = m.bind(py).getattr(class)?;
-    if cls.getattr(pyo3::intern!(py, "_fields"))?.len()? != N {
-        return Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
-            "solarsail._results.{class}: the native module gives {N} fields, the class has others"
-        )));
-    }
-    let obj = new.bind(py).call1((&cls,))?;
+    let cls = cache.get_or_try_init(py, || -> PyResult<_> {
+        let (m, new, _) = classes(py)?;
+        let cls = m.bind(py).getattr(class)?.cast_into::<PyType>()?;
+        if cls.getattr(pyo3::intern!(py, "_fields"))?.len()? != N {
+            return Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
+                "solarsail._results.{class}: the native module gives {N} fields, the class has \
+                 others"
+            )));
+        }
+        new.bind(py).call1((&cls,))?;
+        Ok(cls.unbind())
+    })?;
+    // SAFETY: `cls` is a live type object held by the cache; PyType_GenericAlloc is the
+    // allocation `object.__new__` makes for it (a zeroed instance, tracked by the GC, holding a
+    // reference to its heap type), and returns a new reference or NULL with an exception set.
+    let obj = unsafe {
+        let raw = pyo3::ffi::PyType_GenericAlloc(cls.as_ptr().cast(), 0);
+        Bound::from_owned_ptr_or_err(py, raw)?
+    };
     for (k, v) in fields {
         // what `object.__setattr__(obj, k, v)` does, without the call: the slot's descriptor
         // stores the value (the class's own `__setattr__` refuses, the records being

@@ -74,44 +74,111 @@ pub fn rth_from_tnh_on(el: &Keplerian, a_tnh: &Vec3) -> Vec3 {
 pub fn keplerian_rates_rth(el: &Keplerian, mu: f64, a_rth: &Vec3) -> Result<KeplerianRates> {
     check::mu(mu)?;
     check::acceleration("a_rth", a_rth)?;
-    let el = el.validated()?;
-    if el.e >= 1.0 {
-        return Err(SailError::invalid("e", "an elliptic orbit (e < 1)", el.e));
+    Ok(GaussFrame::new(el, mu)?.rates_rth(a_rth))
+}
+
+/// What [`keplerian_rates_rth`] computes from the orbit alone, once for several
+/// accelerations (the rates are linear in it: [`crate::guidance::attitude::GaussRows`] asks
+/// for three). [`GaussFrame::rates_rth`] gives [`keplerian_rates_rth`]'s rates to the bit.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct GaussFrame {
+    a: f64,
+    e: f64,
+    p: f64,
+    h: f64,
+    sf: f64,
+    cf: f64,
+    r: f64,
+    sth: f64,
+    cth: f64,
+    si: f64,
+    ci: f64,
+    equatorial: bool,
+    circular: bool,
+    n: f64,
+    b: f64,
+}
+
+impl GaussFrame {
+    /// The frame of `el` about `mu` (m³/s²).
+    ///
+    /// # Errors
+    /// As [`keplerian_rates_rth`] for `mu_m3_s2` and the elements.
+    pub(crate) fn new(el: &Keplerian, mu: f64) -> Result<Self> {
+        check::mu(mu)?;
+        let el = el.validated()?;
+        if el.e >= 1.0 {
+            return Err(SailError::invalid("e", "an elliptic orbit (e < 1)", el.e));
+        }
+        let (a, e) = (el.a_m, el.e);
+        let p = el.semi_latus_rectum_m();
+        let h = (mu * p).sqrt();
+        let (sf, cf) = el.true_anomaly_rad.sin_cos();
+        let r = p / (1.0 + e * cf);
+        let th = el.argument_of_latitude_rad();
+        let (sth, cth) = th.sin_cos();
+        let (si, ci) = el.i_rad.sin_cos();
+        Ok(GaussFrame {
+            a,
+            e,
+            p,
+            h,
+            sf,
+            cf,
+            r,
+            sth,
+            cth,
+            si,
+            ci,
+            equatorial: si < DEGENERATE,
+            circular: e < DEGENERATE,
+            n: (mu / (a * a * a)).sqrt(),
+            b: a * (1.0 - e * e).sqrt(),
+        })
     }
-    let (ar, at, ah) = (a_rth.x, a_rth.y, a_rth.z);
-    let (a, e) = (el.a_m, el.e);
-    let p = el.semi_latus_rectum_m();
-    let h = (mu * p).sqrt();
-    let (sf, cf) = el.true_anomaly_rad.sin_cos();
-    let r = p / (1.0 + e * cf);
-    let th = el.argument_of_latitude_rad();
-    let (sth, cth) = th.sin_cos();
-    let (si, ci) = el.i_rad.sin_cos();
-    let equatorial = si < DEGENERATE;
-    let circular = e < DEGENERATE;
-    let node = (!equatorial).then(|| r * sth * ah / (h * si));
-    let peri_in_plane = (-p * cf * ar + (p + r) * sf * at) / (h * e);
-    let argp = match (circular, node) {
-        (false, Some(nd)) => Some(peri_in_plane - nd * ci),
-        _ => None,
-    };
-    let f_rate = (!circular).then(|| h / (r * r) + (p * cf * ar - (p + r) * sf * at) / (h * e));
-    let n = (mu / (a * a * a)).sqrt();
-    let b = a * (1.0 - e * e).sqrt();
-    let m_rate = (!circular)
-        .then(|| n + b / (a * h * e) * ((p * cf - 2.0 * r * e) * ar - (p + r) * sf * at));
-    // θ̇ = h/r² − r sin θ cos i a_h / (h sin i): the in-plane 1/e terms of ω̇ and ḟ cancel.
-    let theta_rate = node.map(|nd| h / (r * r) - nd * ci);
-    Ok(KeplerianRates {
-        a: 2.0 * a * a / h * (e * sf * ar + p / r * at),
-        e: (p * sf * ar + ((p + r) * cf + r * e) * at) / h,
-        i: r * cth / h * ah,
-        raan: node,
-        argp,
-        true_anomaly: f_rate,
-        mean_anomaly: m_rate,
-        argument_of_latitude: theta_rate,
-    })
+
+    /// The rates for `a_rth` (m/s², r,θ,h; not checked).
+    pub(crate) fn rates_rth(&self, a_rth: &Vec3) -> KeplerianRates {
+        let (ar, at, ah) = (a_rth.x, a_rth.y, a_rth.z);
+        let GaussFrame {
+            a,
+            e,
+            p,
+            h,
+            sf,
+            cf,
+            r,
+            sth,
+            cth,
+            si,
+            ci,
+            equatorial,
+            circular,
+            n,
+            b,
+        } = *self;
+        let node = (!equatorial).then(|| r * sth * ah / (h * si));
+        let peri_in_plane = (-p * cf * ar + (p + r) * sf * at) / (h * e);
+        let argp = match (circular, node) {
+            (false, Some(nd)) => Some(peri_in_plane - nd * ci),
+            _ => None,
+        };
+        let f_rate = (!circular).then(|| h / (r * r) + (p * cf * ar - (p + r) * sf * at) / (h * e));
+        let m_rate = (!circular)
+            .then(|| n + b / (a * h * e) * ((p * cf - 2.0 * r * e) * ar - (p + r) * sf * at));
+        // θ̇ = h/r² − r sin θ cos i a_h / (h sin i): the in-plane 1/e terms of ω̇ and ḟ cancel.
+        let theta_rate = node.map(|nd| h / (r * r) - nd * ci);
+        KeplerianRates {
+            a: 2.0 * a * a / h * (e * sf * ar + p / r * at),
+            e: (p * sf * ar + ((p + r) * cf + r * e) * at) / h,
+            i: r * cth / h * ah,
+            raan: node,
+            argp,
+            true_anomaly: f_rate,
+            mean_anomaly: m_rate,
+            argument_of_latitude: theta_rate,
+        }
+    }
 }
 
 /// Classical element rates for an acceleration given in t,n,h (converted with

@@ -9,7 +9,7 @@ use crate::convert::{array_out, mat_out, vec_out, vector};
 use crate::errors::{invalid, IntoPy};
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::{PyDict, PyList, PyString};
 use sail_core::guidance::attitude as att;
 use sail_core::leo as l;
 
@@ -29,6 +29,24 @@ fn branch_name(b: att::SolutionBranch) -> &'static str {
     }
 }
 
+/// [`status_name`] as an interned Python string, cached (one lookup per variant and process).
+fn status_str<'py>(py: Python<'py>, s: att::SolveStatus) -> &'py Bound<'py, PyString> {
+    match s {
+        att::SolveStatus::Optimal => pyo3::intern!(py, "optimal"),
+        att::SolveStatus::Stalled => pyo3::intern!(py, "stalled"),
+        att::SolveStatus::Infeasible => pyo3::intern!(py, "infeasible"),
+    }
+}
+
+/// [`branch_name`] as an interned Python string, cached.
+fn branch_str<'py>(py: Python<'py>, b: att::SolutionBranch) -> &'py Bound<'py, PyString> {
+    match b {
+        att::SolutionBranch::NoDrag => pyo3::intern!(py, "nds"),
+        att::SolutionBranch::Full => pyo3::intern!(py, "full"),
+        att::SolutionBranch::SrpDominated => pyo3::intern!(py, "srp_dominated"),
+    }
+}
+
 /// The core plate of a Python `FlatPlate`.
 fn core_plate(plate: &Bound<'_, PyAny>) -> PyResult<l::FlatPlate> {
     match plate.cast::<FlatPlate>() {
@@ -39,9 +57,11 @@ fn core_plate(plate: &Bound<'_, PyAny>) -> PyResult<l::FlatPlate> {
 
 /// The record `AttitudeResult` (`solarsail._results`) of a solution.
 fn result<'py>(py: Python<'py>, sol: &att::AttitudeSolution) -> PyResult<Bound<'py, PyAny>> {
+    static CLASS: pyo3::sync::PyOnceLock<Py<pyo3::types::PyType>> = pyo3::sync::PyOnceLock::new();
     crate::results::record_of(
         py,
         pyo3::intern!(py, "AttitudeResult"),
+        &CLASS,
         [
             (
                 pyo3::intern!(py, "normal_tnh"),
@@ -54,7 +74,7 @@ fn result<'py>(py: Python<'py>, sol: &att::AttitudeSolution) -> PyResult<Bound<'
             ),
             (
                 pyo3::intern!(py, "status"),
-                pyo3::types::PyString::intern(py, status_name(sol.status)).into_any(),
+                status_str(py, sol.status).clone().into_any(),
             ),
             (
                 pyo3::intern!(py, "fallback"),
@@ -64,7 +84,7 @@ fn result<'py>(py: Python<'py>, sol: &att::AttitudeSolution) -> PyResult<Bound<'
             ),
             (
                 pyo3::intern!(py, "branch"),
-                pyo3::types::PyString::intern(py, branch_name(sol.branch)).into_any(),
+                branch_str(py, sol.branch).clone().into_any(),
             ),
             (
                 pyo3::intern!(py, "iterations"),

@@ -9,7 +9,8 @@
 use crate::check;
 use crate::error::{Result, SailError};
 use crate::leo::FlatPlate;
-use crate::orbit::gauss::keplerian_rates_tnh;
+use crate::orbit::frames::tnh_to_rth_by_angle;
+use crate::orbit::gauss::GaussFrame;
 use crate::orbit::Keplerian;
 use crate::Vec3;
 
@@ -78,15 +79,21 @@ pub struct GaussRows {
 
 impl GaussRows {
     /// The rows on the orbit `el` about a body of parameter `mu` (m³/s²), from
-    /// [`keplerian_rates_tnh`] applied to t̂, n̂ and ĥ (the rates are linear in a).
+    /// [`crate::orbit::gauss::keplerian_rates_tnh`] applied to t̂, n̂ and ĥ (the rates are linear
+    /// in a).
     ///
     /// # Errors
-    /// As [`keplerian_rates_tnh`] (`mu_m3_s2`, an element, or `e` for a non-elliptic orbit).
+    /// As [`crate::orbit::gauss::keplerian_rates_tnh`] (`mu_m3_s2`, an element, or `e` for a
+    /// non-elliptic orbit).
     pub fn from_elements(el: &Keplerian, mu: f64) -> Result<Self> {
         let basis = [Vec3::x(), Vec3::y(), Vec3::z()];
         let mut comps = [[None; 3]; 6];
+        // keplerian_rates_tnh for each basis vector, the orbit's part computed once (the
+        // basis vectors and their r,θ,h components are in range: nothing else to check)
+        let frame = GaussFrame::new(el, mu)?;
+        let fpa = el.flight_path_angle_sin_cos();
         for (k, b) in basis.iter().enumerate() {
-            let r = keplerian_rates_tnh(el, mu, b)?;
+            let r = frame.rates_rth(&tnh_to_rth_by_angle(fpa, b));
             let rp = (1.0 - el.e) * r.a - el.a_m * r.e;
             let vals = [Some(r.a), Some(r.e), Some(r.i), r.raan, r.argp, Some(rp)];
             for (j, v) in vals.iter().enumerate() {
