@@ -656,22 +656,52 @@ pub(crate) fn kkt_estimate(p: &AttitudeProblem, n: &Vec3, branch: Branch) -> f64
         _ if n.x.abs() <= 1e-9 => cols.push((tang(sg * Vec3::x()), true)),
         _ => {}
     }
-    if cols.is_empty() {
-        return f.norm() + viol;
-    }
+    let (neg, res) = match cols.as_slice() {
+        [] => return f.norm() + viol,
+        [(a, ineq)] => {
+            let (lam, res) = one_column_least_squares(a, &f);
+            (if *ineq && lam < 0.0 { -lam } else { 0.0 }, res)
+        }
+        _ => {
+            let Some((lam, res)) = svd_least_squares(&cols, &f) else {
+                return f.norm() + viol;
+            };
+            let neg: f64 = cols
+                .iter()
+                .zip(lam.iter())
+                .filter(|((_, ineq), l)| *ineq && **l < 0.0)
+                .map(|(_, l)| -l)
+                .sum();
+            (neg, res)
+        }
+    };
+    res + neg + viol
+}
+
+/// Singular values at or below this are taken as zero by the multipliers' least squares.
+const KKT_SINGULAR: f64 = 1e-14;
+
+/// The least-squares λ of a λ = −f and its residual |a λ + f| for one column `a`: what the
+/// SVD route gives (σ = |a|, λ = −a·f/|a|², none where σ ≤ [`KKT_SINGULAR`]) to rounding,
+/// in closed form (the seam's and the boundary's case: one active constraint).
+fn one_column_least_squares(a: &Vec3, f: &Vec3) -> (f64, f64) {
+    let aa = a.norm_squared();
+    let lam = if aa.sqrt() > KKT_SINGULAR {
+        -a.dot(f) / aa
+    } else {
+        0.0
+    };
+    (lam, (a * lam + f).norm())
+}
+
+/// The least-squares multipliers of the columns `cols` for −`f` by the SVD (singular values
+/// at or below [`KKT_SINGULAR`] dropped) and the residual; `None` if the SVD fails.
+fn svd_least_squares(cols: &[(Vec3, bool)], f: &Vec3) -> Option<(nalgebra::DVector<f64>, f64)> {
     let a = nalgebra::DMatrix::from_fn(3, cols.len(), |r, k| cols[k].0[r]);
     let rhs = nalgebra::DVector::from_column_slice(&[-f.x, -f.y, -f.z]);
-    let Ok(lam) = a.clone().svd(true, true).solve(&rhs, 1e-14) else {
-        return f.norm() + viol;
-    };
+    let lam = a.clone().svd(true, true).solve(&rhs, KKT_SINGULAR).ok()?;
     let res = (&a * &lam - &rhs).norm();
-    let neg: f64 = cols
-        .iter()
-        .zip(lam.iter())
-        .filter(|((_, ineq), l)| *ineq && **l < 0.0)
-        .map(|(_, l)| -l)
-        .sum();
-    res + neg + viol
+    Some((lam, res))
 }
 
 #[cfg(test)]
@@ -770,5 +800,37 @@ mod tests {
             order.truncate(SCREENED_STARTS);
             assert_eq!(kept.points().collect::<Vec<_>>(), order, "{scores:?}");
         }
+    }
+
+    /// The closed form of one column gives the SVD route's multiplier and residual to
+    /// rounding, and drops a column the SVD would drop (|a| ≤ KKT_SINGULAR).
+    #[test]
+    fn one_column_least_squares_is_the_svd_s() {
+        let mut rng = crate::math::test_rng::Lcg::new(17);
+        let mut rnd = || 2.0 * rng.uniform() - 1.0;
+        let mut worst = (0.0f64, 0.0f64);
+        for k in 0..20_000 {
+            let scale = [1.0, 1e-3, 1e-10, 2e-14, 5e-15][k % 5];
+            let a = Vec3::new(rnd(), rnd(), rnd()) * scale;
+            let f = Vec3::new(rnd(), rnd(), rnd()) * [1.0, 1e-9][k % 2];
+            let (lam, res) = one_column_least_squares(&a, &f);
+            let (want, want_res) = svd_least_squares(&[(a, true)], &f).unwrap();
+            if a.norm() <= KKT_SINGULAR {
+                assert_eq!(lam, 0.0, "case {k}");
+            }
+            // (λ's scale is |f|/|a|: a·f can cancel, to rounding of that size)
+            let dl = (lam - want[0]).abs() * a.norm() / f.norm();
+            let dr = (res - want_res).abs() / f.norm();
+            worst = (worst.0.max(dl), worst.1.max(dr));
+            assert!(
+                dl <= 1e-14 && dr <= 1e-14,
+                "case {k}: {lam} vs {}, {res} vs {want_res}",
+                want[0]
+            );
+        }
+        eprintln!(
+            "worst relative differences: multiplier {:e}, residual {:e}",
+            worst.0, worst.1
+        );
     }
 }
