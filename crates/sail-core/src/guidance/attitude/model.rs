@@ -132,6 +132,70 @@ impl Model {
     }
 }
 
+/// A value with its gradient and Hessian pulled back to the tangent plane of the sphere at a
+/// point, in a basis of that plane ([`pull_back`] of a [`Jet`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct TangentJet {
+    pub v: f64,
+    pub g: [f64; 2],
+    pub h: [[f64; 2]; 2],
+}
+
+impl TangentJet {
+    /// [`pull_back`] of the jet `j` at `n` in the basis `b`.
+    pub fn of(j: &Jet, n: &Vec3, b: &(Vec3, Vec3)) -> Self {
+        let (g, h) = pull_back(j, n, b);
+        TangentJet { v: j.v, g, h }
+    }
+}
+
+impl Model {
+    /// [`Model::functional`] pulled back to the tangent plane at `n` in the basis `b`
+    /// ([`pull_back`]), from the projections of s, w and t̂ on the basis instead of the 3 × 3
+    /// Hessian (the module docs' expressions with d₁ᵀ∇²φ d₂ written out): equal to rounding
+    /// (a test).
+    pub fn tangent_functional(
+        &self,
+        w: &Vec3,
+        b: f64,
+        sigma: f64,
+        n: &Vec3,
+        basis: &(Vec3, Vec3),
+    ) -> TangentJet {
+        let s = &self.sun;
+        let (k0, kq, st, e1, e2s) = (self.k0, self.kq, self.sigma_t, self.e1, self.e2 * sigma);
+        let (c, u, m, wt) = (n.x, s.dot(n), w.dot(n), w.x);
+        let (u1, u2) = basis;
+        let (s1, s2, w1, w2, t1, t2) = (s.dot(u1), s.dot(u2), w.dot(u1), w.dot(u2), u1.x, u2.x);
+        // the value as Model::value_and_gradient has it, to the bit
+        let e2 = self.e2;
+        let v = -k0 * u * u * m - kq * (st * sigma * c * wt + e1 * c * m + e2 * sigma * c * c * m);
+        // d·∇φ for a direction d with projections (s_d, w_d, t_d)
+        let along = |sd: f64, wd: f64, td: f64| {
+            -k0 * (2.0 * u * m * sd + u * u * wd)
+                - kq * (st * sigma * wt * td
+                    + e1 * (m * td + c * wd)
+                    + e2s * (2.0 * c * m * td + c * c * wd))
+        };
+        let gn = along(u, m, c);
+        // d₁ᵀ∇²φ d₂
+        let second = |sa: f64, wa: f64, ta: f64, sb: f64, wb: f64, tb: f64| {
+            -k0 * (2.0 * m * sa * sb + 2.0 * u * (sa * wb + wa * sb))
+                - kq * (e1 * (ta * wb + wa * tb)
+                    + e2s * (2.0 * m * ta * tb + 2.0 * c * (ta * wb + wa * tb)))
+        };
+        let h01 = second(s1, w1, t1, s2, w2, t2);
+        TangentJet {
+            v: v - b,
+            g: [along(s1, w1, t1), along(s2, w2, t2)],
+            h: [
+                [second(s1, w1, t1, s1, w1, t1) - gn, h01],
+                [h01, second(s2, w2, t2, s2, w2, t2) - gn],
+            ],
+        }
+    }
+}
+
 /// An orthonormal basis (u1, u2) of the plane ⊥ `n` (unit).
 pub(crate) fn tangent_basis(n: &Vec3) -> (Vec3, Vec3) {
     let e = if n.x.abs() <= n.y.abs() && n.x.abs() <= n.z.abs() {
@@ -236,6 +300,46 @@ mod tests {
                 assert!((dg - j.h.column(k)).norm() < 1e-8);
             }
         }
+    }
+
+    #[test]
+    fn the_tangent_functional_is_the_pulled_back_functional() {
+        let mut rng = crate::math::test_rng::Lcg::new(23);
+        let mut rnd = || rng.uniform() * 2.0 - 1.0;
+        let mut worst = 0.0f64;
+        for _ in 0..20_000 {
+            let m = Model {
+                k0: rnd().abs(),
+                kq: rnd().abs() * 3.0,
+                sigma_t: 0.8,
+                e1: rnd().abs() * 0.1,
+                e2: rnd().abs(),
+                sun: Vec3::new(rnd(), rnd(), rnd()).normalize(),
+            };
+            let w = Vec3::new(rnd(), rnd(), rnd());
+            let n = Vec3::new(rnd(), rnd(), rnd()).normalize();
+            let sigma = if rnd() < 0.0 { -1.0 } else { 1.0 };
+            let b = tangent_basis(&n);
+            let want = TangentJet::of(&m.functional(&w, 0.3, sigma, &n), &n, &b);
+            let got = m.tangent_functional(&w, 0.3, sigma, &n, &b);
+            assert_eq!(got.v.to_bits(), want.v.to_bits());
+            // every term is at most of order k0 + kq (3 + σ_t + ε1 + ε2) |w|
+            let scale = (m.k0 + m.kq * 5.0) * w.norm().max(1.0);
+            let d = [
+                got.v - want.v,
+                got.g[0] - want.g[0],
+                got.g[1] - want.g[1],
+                got.h[0][0] - want.h[0][0],
+                got.h[0][1] - want.h[0][1],
+                got.h[1][0] - want.h[1][0],
+                got.h[1][1] - want.h[1][1],
+            ]
+            .iter()
+            .fold(0.0f64, |a, x| a.max(x.abs()))
+                / scale;
+            worst = worst.max(d);
+        }
+        assert!(worst < 1e-14, "{worst:e}");
     }
 
     #[test]

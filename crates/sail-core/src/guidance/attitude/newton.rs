@@ -15,10 +15,10 @@
 //! free. A negative multiplier drops its constraint and a violated one joins the set, for a
 //! few rounds; otherwise the caller goes on with the SQP method on Clarabel.
 
-use super::model::{pull_back, retract, tangent_basis, Jet, Model};
+use super::model::{pull_back, retract, tangent_basis, Jet, Model, TangentJet};
 use super::problem::AttitudeProblem;
 use super::solve::FEASIBILITY_TOL;
-use super::sqp::{constraint_jet, constraints, Branch, Local};
+use super::sqp::{constraint_tangent_jet, constraints, Branch, Local};
 use crate::Vec3;
 
 /// Slack (normalised units) below which a constraint at the start joins the active set.
@@ -179,16 +179,16 @@ fn newton(
     let mut n = *start;
     let mut lambda = 0.0;
     for it in 1..=MAX_NEWTON {
-        // the active constraints' jets only: the others do not enter the step
-        let jet = |i: usize| constraint_jet(model, p, branch, i, &n);
-        let f = model.functional(&p.objective, 0.0, sg, &n);
+        // the active constraints' jets only (the others do not enter the step), all pulled
+        // back to the tangent plane
         let b = tangent_basis(&n);
-        let (g, h) = pull_back(&f, &n, &b);
+        let jet = |i: usize| constraint_tangent_jet(model, p, branch, i, &n, &b);
+        let TangentJet { g, h, .. } = model.tangent_functional(&p.objective, 0.0, sg, &n, &b);
         let step = match *active {
             [] => solve2(h, [-g[0], -g[1]])?,
             [i] => {
                 let ji = jet(i);
-                let (gc, hc) = pull_back(&ji, &n, &b);
+                let (gc, hc) = (ji.g, ji.h);
                 if it == 1 {
                     let gg = gc[0] * gc[0] + gc[1] * gc[1];
                     lambda = if gg > 0.0 {
@@ -213,9 +213,7 @@ fn newton(
             }
             [i, j] => {
                 let (ji, jj) = (jet(i), jet(j));
-                let (gi, _) = pull_back(&ji, &n, &b);
-                let (gj, _) = pull_back(&jj, &n, &b);
-                solve2([gi, gj], [-ji.v, -jj.v])?
+                solve2([ji.g, jj.g], [-ji.v, -jj.v])?
             }
             _ => return None,
         };
@@ -312,6 +310,7 @@ fn solve3(m: [[f64; 3]; 3], r: [f64; 3]) -> Option<[f64; 3]> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::sqp::constraint_jet;
     use super::*;
     use crate::guidance::attitude::problem::Conditions;
     use crate::guidance::attitude::solve::{solve_attitude, SolveStatus};
@@ -356,12 +355,27 @@ mod tests {
                 let mut all = Vec::new();
                 constraints(&m, &p, branch, &n, &mut all);
                 assert_eq!(all.len(), p.inequalities.len() + 2);
+                let b = tangent_basis(&n);
                 for (i, j) in all.iter().enumerate() {
                     assert_eq!(
                         constraint_jet(&m, &p, branch, i, &n),
                         *j,
                         "{set} {branch:?} {i}"
                     );
+                    // and pulled back to the tangent plane: the same value, the same
+                    // gradient and Hessian to rounding
+                    let t = constraint_tangent_jet(&m, &p, branch, i, &n, &b);
+                    let want = TangentJet::of(j, &n, &b);
+                    assert_eq!(t.v.to_bits(), want.v.to_bits(), "{set} {branch:?} {i}");
+                    let d = (0..2)
+                        .map(|r| {
+                            (t.g[r] - want.g[r])
+                                .abs()
+                                .max((t.h[r][0] - want.h[r][0]).abs())
+                                .max((t.h[r][1] - want.h[r][1]).abs())
+                        })
+                        .fold(0.0f64, f64::max);
+                    assert!(d <= 1e-15, "{set} {branch:?} {i}: {d:e}");
                 }
             }
         }

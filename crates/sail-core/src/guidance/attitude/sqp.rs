@@ -9,7 +9,7 @@
 //! radius doubles after a good step that reached it and shrinks to a quarter of a rejected
 //! step. Converged when the step is below [`STEP_TOL`] or the KKT residual below [`KKT_TOL`].
 
-use super::model::{pull_back, retract, tangent_basis, Jet, Model};
+use super::model::{pull_back, retract, tangent_basis, Jet, Model, TangentJet};
 use super::problem::AttitudeProblem;
 use super::qp::{Qp, QpData};
 use super::screening::Screen;
@@ -115,6 +115,22 @@ pub(crate) fn constraint_jet(
         Jet::linear(&(-Vec3::x()), 0.0, n)
     } else {
         Jet::linear(&Vec3::x(), 0.0, n)
+    }
+}
+
+/// [`constraint_jet`] pulled back to the tangent plane at `n` in the basis `basis`
+/// ([`Model::tangent_functional`] for an inequality).
+pub(crate) fn constraint_tangent_jet(
+    model: &Model,
+    p: &AttitudeProblem,
+    branch: Branch,
+    i: usize,
+    n: &Vec3,
+    basis: &(Vec3, Vec3),
+) -> TangentJet {
+    match p.inequalities.get(i) {
+        Some((c, b)) => model.tangent_functional(c, *b, branch.sigma(), n, basis),
+        None => TangentJet::of(&constraint_jet(model, p, branch, i, n), n, basis),
     }
 }
 
