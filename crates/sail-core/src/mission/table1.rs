@@ -76,6 +76,13 @@ pub fn paper_law(a0_m_s2: f64) -> Result<Arc<dyn PlateSteering>> {
 /// a sun-facing plate, for the plate of [`paper_law`]. It is solved by the general solver
 /// (the fast path is for da/dt ≥ 0), warm-started from the previous normal.
 ///
+/// On a circular orbit the constraint is ȧ − a·|de/dt| ≥ 0 (e the eccentricity vector,
+/// |de/dt| = √(4a_θ² + a_r²)/(na)), which only a_r = 0 with a_θ ≥ 0 meets; while e is tiny the
+/// row of d(a(1 − e))/dt turns with a perigee that is barely defined, and the optimum moves
+/// between the seam and the back of the plate from one evaluation to the next. From a
+/// circular start the warm solves then fall back to the SQP method and to cold solves (at
+/// 700 km, 0.2 mm/s²: 547 µs an evaluation over 0.1 day, against 118 µs from e = 0.001).
+///
 /// # Errors
 /// As [`paper_law`].
 pub fn paper_law_perigee(a0_m_s2: f64) -> Result<Arc<dyn PlateSteering>> {
