@@ -17,6 +17,10 @@ Variants (each the whole table unless said):
   shadow     a cylindrical Earth shadow
   averaged   the orbit-averaged mode
   msis       NRLMSISE-00 (F10.7 = 150, Ap = 15) instead of the exponential table, 700 km / 0.2
+
+Only on request (--only perigee_recomputed; about 18 minutes for the year on one core):
+  perigee_recomputed  d(a(1 - e))/dt >= 0 against da/dt >= 0 at 700 km / 0.2, the attitude
+             recomputed at every evaluation
 """
 
 from __future__ import annotations
@@ -81,6 +85,24 @@ def perigee_cells(days: float) -> tuple:
     return out, time.perf_counter() - start
 
 
+def perigee_recomputed_cell(days: float) -> tuple:
+    start = time.perf_counter()
+    out = {law: _cell(ss.Mission.leo_inclination(700e3, 2e-4, days, law=law).run().summary)
+           for law in ("paper", "paper_perigee")}
+    return out, time.perf_counter() - start
+
+
+def perigee_recomputed_md(cell: dict, wall: float) -> str:
+    lines = [f"### d(a(1 - e))/dt >= 0 against da/dt >= 0, 700 km, 0.2 mm/s², the attitude recomputed at every "
+             f"evaluation ({wall:.1f} s wall)", "",
+             "| law | Δi deg | Δa km | final e | min perigee km (day) | end |",
+             "|---|---:|---:|---:|---:|---|"]
+    for law, x in cell.items():
+        lines.append(f"| {law} | {x['di_deg']:.4f} | {x['da_km']:.1f} | {x['final_e']:.5f} | "
+                     f"{x['min_perigee_km']:.3f} ({x['min_perigee_day']:.0f}) | {x['end']} |")
+    return "\n".join(lines) + "\n"
+
+
 def perigee_md(cells: list, wall: float) -> str:
     lines = [f"### d(a(1 - e))/dt >= 0 against da/dt >= 0, attitude held over {PERIGEE_HOLD_S:g} s ({wall:.1f} s wall)", "",
              "| h0 km | a0 mm/s² | law | Δi deg | Δa km | final e | min perigee km (day) | end |",
@@ -129,10 +151,11 @@ def main() -> None:
 
     table = variants(args.days)
     extra = ["perigee", "msis"]
+    on_request = ["perigee_recomputed"]
     names = [n for n in args.only.split(",") if n] or list(table) + extra
-    unknown = set(names) - set(table) - set(extra)
+    unknown = set(names) - set(table) - set(extra) - set(on_request)
     if unknown:
-        parser.error(f"unknown variants {sorted(unknown)}; choose from {list(table) + extra}")
+        parser.error(f"unknown variants {sorted(unknown)}; choose from {list(table) + extra + on_request}")
     report = [
         f"# Table 1 studies: {args.days:g} days",
         "",
@@ -148,7 +171,7 @@ def main() -> None:
     print(f"baseline: {wall:.1f} s", flush=True)
     report.append(baseline_md(base, wall))
     for name in names:
-        if name in ["baseline"] + extra:
+        if name in ["baseline"] + extra + on_request:
             continue
         for title, options in table[name]:
             cells, wall = run_table(args.days, options)
@@ -160,6 +183,11 @@ def main() -> None:
         results["perigee"] = cells
         print(f"perigee: {wall:.1f} s", flush=True)
         report.append(perigee_md(cells, wall))
+    if "perigee_recomputed" in names:
+        cell, wall = perigee_recomputed_cell(args.days)
+        results["perigee recomputed 700 km 0.2"] = cell
+        print(f"perigee recomputed: {wall:.1f} s", flush=True)
+        report.append(perigee_recomputed_md(cell, wall))
     if "msis" in names:
         cell, wall = msis_cell(args.days)
         results["msis 700 km 0.2"] = cell
