@@ -674,6 +674,21 @@ fn the_steering_law_follows_the_solver_along_an_orbit() {
     );
 }
 
+/// A state on a random inclined orbit, 500–900 km up, e < 0.05.
+fn random_eccentric_state(rng: &mut Rng) -> sail_core::orbit::OrbitState {
+    Keplerian::new(
+        R_EARTH_M + rng.range(500e3, 900e3),
+        rng.range(0.0, 0.05),
+        rng.range(0.01, 3.0),
+        rng.range(0.0, TAU),
+        rng.range(0.0, TAU),
+        rng.range(0.0, TAU),
+    )
+    .unwrap()
+    .to_state(MU_EARTH)
+    .unwrap()
+}
+
 #[test]
 fn the_paper_law_without_gauss_rows_is_the_law_with_them() {
     // the steering law builds the paper's problem from sign(cos θ) alone (the di/dt row is
@@ -687,17 +702,7 @@ fn the_paper_law_without_gauss_rows_is_the_law_with_them() {
     let law = ConstrainedAttitude::paper(plate).unwrap();
     let mut rng = Rng(41);
     for k in 0..400 {
-        let a = R_EARTH_M + rng.range(500e3, 900e3);
-        let el = Keplerian::new(
-            a,
-            rng.range(0.0, 0.05),
-            rng.range(0.01, 3.0),
-            rng.range(0.0, TAU),
-            rng.range(0.0, TAU),
-            rng.range(0.0, TAU),
-        )
-        .unwrap();
-        let st = el.to_state(MU_EARTH).unwrap();
+        let st = random_eccentric_state(&mut rng);
         let f = Tnh::from_state(&st).unwrap();
         let r = st.r_m.norm();
         let ctx = LeoContext {
@@ -747,16 +752,7 @@ fn the_paper_law_remembers_its_model_only_for_its_own_plate_and_context() {
     let mut rng = Rng(43);
     let mut contexts = Vec::new();
     for _ in 0..60 {
-        let el = Keplerian::new(
-            R_EARTH_M + rng.range(500e3, 900e3),
-            rng.range(0.0, 0.05),
-            rng.range(0.01, 3.0),
-            rng.range(0.0, TAU),
-            rng.range(0.0, TAU),
-            rng.range(0.0, TAU),
-        )
-        .unwrap();
-        let st = el.to_state(MU_EARTH).unwrap();
+        let st = random_eccentric_state(&mut rng);
         let f = Tnh::from_state(&st).unwrap();
         contexts.push(LeoContext {
             t_s: 0.0,

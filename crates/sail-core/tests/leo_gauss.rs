@@ -301,14 +301,6 @@ fn the_attitude_problems_rows_are_the_rates_of_the_basis_vectors_to_the_bit() {
             .wrapping_add(1_442_695_040_888_963_407);
         (seed >> 11) as f64 / (1u64 << 53) as f64
     };
-    let rates = [
-        Rate::SemiMajorAxis,
-        Rate::Eccentricity,
-        Rate::Inclination,
-        Rate::Raan,
-        Rate::ArgumentOfPerigee,
-        Rate::PerigeeRadius,
-    ];
     let (mut compared, mut failed) = (0, 0);
     for k in 0..20_000 {
         let e = [0.0, 1e-13, 0.3 * rnd(), 0.99 * rnd()][k % 4];
@@ -330,7 +322,7 @@ fn the_attitude_problems_rows_are_the_rates_of_the_basis_vectors_to_the_bit() {
             }
         };
         let [x, y, z] = basis.map(|r| r.unwrap());
-        for rate in rates {
+        for rate in Rate::ALL {
             let pick = |r: &sail_core::orbit::gauss::KeplerianRates| match rate {
                 Rate::SemiMajorAxis => Some(r.a),
                 Rate::Eccentricity => Some(r.e),

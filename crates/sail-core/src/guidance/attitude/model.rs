@@ -251,22 +251,28 @@ mod tests {
             - m.kq * (m.e1 * tw + m.e2 * sigma * (2.0 * mm * t * t.transpose() + 2.0 * c * tw))
     }
 
+    /// A random model, rate row w, unit normal n and branch sign σ, drawn from `rnd`.
+    fn random_case(rnd: &mut impl FnMut() -> f64) -> (Model, Vec3, Vec3, f64) {
+        let m = Model {
+            k0: rnd().abs(),
+            kq: rnd().abs() * 3.0,
+            sigma_t: 0.8,
+            e1: rnd().abs() * 0.1,
+            e2: rnd().abs(),
+            sun: Vec3::new(rnd(), rnd(), rnd()).normalize(),
+        };
+        let w = Vec3::new(rnd(), rnd(), rnd());
+        let n = Vec3::new(rnd(), rnd(), rnd()).normalize();
+        let sigma = if rnd() < 0.0 { -1.0 } else { 1.0 };
+        (m, w, n, sigma)
+    }
+
     #[test]
     fn the_hessian_and_the_gradient_alone_agree_with_their_references_to_the_bit() {
         let mut rng = crate::math::test_rng::Lcg::new(7);
         let mut rnd = || rng.uniform() * 2.0 - 1.0;
         for _ in 0..20_000 {
-            let m = Model {
-                k0: rnd().abs(),
-                kq: rnd().abs() * 3.0,
-                sigma_t: 0.8,
-                e1: rnd().abs() * 0.1,
-                e2: rnd().abs(),
-                sun: Vec3::new(rnd(), rnd(), rnd()).normalize(),
-            };
-            let w = Vec3::new(rnd(), rnd(), rnd());
-            let n = Vec3::new(rnd(), rnd(), rnd()).normalize();
-            let sigma = if rnd() < 0.0 { -1.0 } else { 1.0 };
+            let (m, w, n, sigma) = random_case(&mut rnd);
             let j = m.functional(&w, 0.3, sigma, &n);
             let h = j.h;
             // the value and gradient alone are the functional's, to the bit
@@ -308,17 +314,7 @@ mod tests {
         let mut rnd = || rng.uniform() * 2.0 - 1.0;
         let mut worst = 0.0f64;
         for _ in 0..20_000 {
-            let m = Model {
-                k0: rnd().abs(),
-                kq: rnd().abs() * 3.0,
-                sigma_t: 0.8,
-                e1: rnd().abs() * 0.1,
-                e2: rnd().abs(),
-                sun: Vec3::new(rnd(), rnd(), rnd()).normalize(),
-            };
-            let w = Vec3::new(rnd(), rnd(), rnd());
-            let n = Vec3::new(rnd(), rnd(), rnd()).normalize();
-            let sigma = if rnd() < 0.0 { -1.0 } else { 1.0 };
+            let (m, w, n, sigma) = random_case(&mut rnd);
             let b = tangent_basis(&n);
             let want = TangentJet::of(&m.functional(&w, 0.3, sigma, &n), &n, &b);
             let got = m.tangent_functional(&w, 0.3, sigma, &n, &b);
