@@ -81,7 +81,8 @@ pub fn paper_law(a0_m_s2: f64) -> Result<Arc<dyn PlateSteering>> {
 /// row of d(a(1 − e))/dt turns with a perigee that is barely defined, and the optimum moves
 /// between the seam and the back of the plate from one evaluation to the next. From a
 /// circular start the warm solves then fall back to the SQP method and to cold solves (at
-/// 700 km, 0.2 mm/s²: 547 µs an evaluation over 0.1 day, against 118 µs from e = 0.001).
+/// 700 km, 0.2 mm/s², i = 0.1 rad: 547 µs an evaluation over 0.1 day, against 118 µs from
+/// e = 0.001).
 ///
 /// # Errors
 /// As [`paper_law`].
