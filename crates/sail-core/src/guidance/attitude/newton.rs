@@ -47,9 +47,22 @@ pub(crate) fn newton_polish(
 /// stops ([`newton_polish_within`]): it would converge to that maximum.
 pub(crate) const KNOWN_RADIUS: f64 = 1e-3;
 
+/// Distance (rad) from a known maximum within which an iterate that a Newton step brought
+/// to [`KNOWN_CONTRACTION`] of the step's length from it stops too
+/// ([`newton_polish_within`]). Starts a lattice cell (about 0.1 rad) from the maximum land
+/// there 1.8e-3 to 7.6e-3 from it after one step (the warm solve of the benchmark): the
+/// error fell by a factor 20 to 55 in that step, as it falls only where Newton's method
+/// converges quadratically, to the point it is heading for.
+pub(crate) const KNOWN_BASIN: f64 = 2e-2;
+
+/// The fraction of the last step's length within which an iterate must lie from the known
+/// maximum to stop inside [`KNOWN_BASIN`].
+pub(crate) const KNOWN_CONTRACTION: f64 = 0.1;
+
 /// [`newton_polish`] with steps of at most `max_step` (rad); `None` too as soon as an
 /// iterate comes within [`KNOWN_RADIUS`] of `known` (a certified maximum found before: Newton's
-/// method, quadratically convergent there, would only return to it).
+/// method, quadratically convergent there, would only return to it), or within
+/// [`KNOWN_BASIN`] of it and [`KNOWN_CONTRACTION`] of the step that brought it there.
 pub(crate) fn newton_polish_within(
     model: &Model,
     p: &AttitudeProblem,
@@ -225,8 +238,11 @@ fn newton(
         if len <= 1e-14 {
             return Some((n, it));
         }
-        if known.is_some_and(|k| (n - k).norm() < KNOWN_RADIUS) {
-            return None;
+        if let Some(k) = known {
+            let d = (n - k).norm();
+            if d < KNOWN_RADIUS || (d < KNOWN_BASIN && d < KNOWN_CONTRACTION * len) {
+                return None;
+            }
         }
     }
     None
@@ -379,6 +395,59 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn a_start_a_lattice_cell_away_stops_at_the_known_maximum_and_only_there() {
+        let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+        let mut ws = Workspace::new();
+        let jets = &mut Vec::new();
+        let mut checked = 0;
+        for (k, alpha) in [0.3_f64, 1.1, 2.0, 2.9, 3.6, 4.4, 5.2, 6.0]
+            .iter()
+            .enumerate()
+        {
+            let (sa, ca) = alpha.sin_cos();
+            let cond = Conditions {
+                sun_tnh: Vec3::new(ca * 0.9, sa * 0.9, -0.4358898943540674),
+                density: 1e-13,
+                speed: 7500.0,
+            };
+            let set = ["sma_nondecreasing", "perigee_nondecreasing"][k % 2];
+            let p = AttitudeProblem::inclination(&plate, &cond, 7.078e6, 0.7, set).unwrap();
+            let sol = solve_attitude(&p, None, &mut ws).unwrap();
+            let n = sol.normal_tnh;
+            if sol.status != SolveStatus::Optimal || n.x.abs() < 0.2 {
+                continue; // the seam is not Newton's, nor a start across it
+            }
+            let branch = if n.x > 0.0 {
+                Branch::Front
+            } else {
+                Branch::Back
+            };
+            let m = Model::of(&p);
+            let b = tangent_basis(&n);
+            for dir in [[0.07, 0.07], [-0.09, 0.03], [0.02, -0.1]] {
+                let start = retract(&n, &b, &dir);
+                // only where Newton's method from there, told of nothing, reaches this maximum
+                let Some(r) = newton_polish_within(&m, &p, branch, &start, 0.3, None, jets) else {
+                    continue;
+                };
+                if (r.n - n).norm() > 1e-7 {
+                    continue;
+                }
+                let known = Some(&n);
+                assert!(newton_polish_within(&m, &p, branch, &start, 0.3, known, jets).is_none());
+                // a point just outside the basin radius does not stop it, however close to
+                // it the steps come
+                let decoy = retract(&n, &b, &[1.3 * KNOWN_BASIN, 0.0]);
+                assert!(((decoy - n).norm() - 1.3 * KNOWN_BASIN).abs() < 1e-4);
+                let got = newton_polish_within(&m, &p, branch, &start, 0.3, Some(&decoy), jets);
+                assert_eq!(got, Some(r), "{alpha} {dir:?}");
+                checked += 1;
+            }
+        }
+        assert!(checked >= 6, "only {checked} starts");
     }
 
     #[test]
