@@ -329,7 +329,7 @@ mod tests {
     use super::super::sqp::constraint_jet;
     use super::*;
     use crate::guidance::attitude::problem::Conditions;
-    use crate::guidance::attitude::solve::{solve_attitude, SolveStatus};
+    use crate::guidance::attitude::solve::{solve_attitude, AttitudeSolution, SolveStatus};
     use crate::guidance::attitude::sqp::Workspace;
     use crate::leo::{FlatPlate, FreeMolecular};
 
@@ -397,25 +397,34 @@ mod tests {
         }
     }
 
-    #[test]
-    fn a_start_a_lattice_cell_away_stops_at_the_known_maximum_and_only_there() {
+    /// The paper's sail at eight Sun directions around the orbit, below its plane, under
+    /// each constraint set in turn: each problem with its cold global solve.
+    fn solved_around_the_orbit() -> Vec<(f64, AttitudeProblem, AttitudeSolution)> {
         let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
         let mut ws = Workspace::new();
-        let jets = &mut Vec::new();
-        let mut checked = 0;
-        for (k, alpha) in [0.3_f64, 1.1, 2.0, 2.9, 3.6, 4.4, 5.2, 6.0]
+        [0.3_f64, 1.1, 2.0, 2.9, 3.6, 4.4, 5.2, 6.0]
             .iter()
             .enumerate()
-        {
-            let (sa, ca) = alpha.sin_cos();
-            let cond = Conditions {
-                sun_tnh: Vec3::new(ca * 0.9, sa * 0.9, -0.4358898943540674),
-                density: 1e-13,
-                speed: 7500.0,
-            };
-            let set = ["sma_nondecreasing", "perigee_nondecreasing"][k % 2];
-            let p = AttitudeProblem::inclination(&plate, &cond, 7.078e6, 0.7, set).unwrap();
-            let sol = solve_attitude(&p, None, &mut ws).unwrap();
+            .map(|(k, &alpha)| {
+                let (sa, ca) = alpha.sin_cos();
+                let cond = Conditions {
+                    sun_tnh: Vec3::new(ca * 0.9, sa * 0.9, -0.4358898943540674),
+                    density: 1e-13,
+                    speed: 7500.0,
+                };
+                let set = ["sma_nondecreasing", "perigee_nondecreasing"][k % 2];
+                let p = AttitudeProblem::inclination(&plate, &cond, 7.078e6, 0.7, set).unwrap();
+                let sol = solve_attitude(&p, None, &mut ws).unwrap();
+                (alpha, p, sol)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_start_a_lattice_cell_away_stops_at_the_known_maximum_and_only_there() {
+        let jets = &mut Vec::new();
+        let mut checked = 0;
+        for (alpha, p, sol) in solved_around_the_orbit() {
             let n = sol.normal_tnh;
             if sol.status != SolveStatus::Optimal || n.x.abs() < 0.2 {
                 continue; // the seam is not Newton's, nor a start across it
@@ -453,21 +462,8 @@ mod tests {
     #[test]
     fn from_a_perturbed_optimum_newton_returns_to_it() {
         let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
-        let mut ws = Workspace::new();
         let mut checked = 0;
-        for (k, alpha) in [0.3_f64, 1.1, 2.0, 2.9, 3.6, 4.4, 5.2, 6.0]
-            .iter()
-            .enumerate()
-        {
-            let (sa, ca) = alpha.sin_cos();
-            let cond = Conditions {
-                sun_tnh: Vec3::new(ca * 0.9, sa * 0.9, -0.4358898943540674),
-                density: 1e-13,
-                speed: 7500.0,
-            };
-            let set = ["sma_nondecreasing", "perigee_nondecreasing"][k % 2];
-            let p = AttitudeProblem::inclination(&plate, &cond, 7.078e6, 0.7, set).unwrap();
-            let sol = solve_attitude(&p, None, &mut ws).unwrap();
+        for (alpha, p, sol) in solved_around_the_orbit() {
             if sol.status != SolveStatus::Optimal || sol.normal_tnh.x.abs() < 1e-6 {
                 continue; // the seam is not Newton's
             }
