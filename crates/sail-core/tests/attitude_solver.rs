@@ -235,8 +235,17 @@ fn a_warm_solve_from_a_neighbouring_optimum_reaches_the_cold_optimum() {
     let mut rng = Rng(33);
     let mut ws = Workspace::new();
     let mut stalled = 0;
+    let mut failures = Vec::new();
+    // ATTITUDE_WARM_FIRST skips the cases before it (to rerun one case of a longer run)
+    let first: usize = std::env::var("ATTITUDE_WARM_FIRST")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0);
     for k in 0..cases {
         let case = random_case(&mut rng, k);
+        if k < first {
+            continue;
+        }
         let p1 = problem(&case);
         let s = case.cond.sun_tnh;
         let axis = s.cross(&Vec3::z());
@@ -259,22 +268,33 @@ fn a_warm_solve_from_a_neighbouring_optimum_reaches_the_cold_optimum() {
         let prev = solve_attitude(&p1, None, &mut ws).unwrap().normal_tnh;
         let warm = solve_attitude_warm(&p2, &prev, &mut ws).unwrap();
         let cold = solve_attitude(&p2, None, &mut ws).unwrap();
-        let scale = cold.objective.abs().max(p2.objective.norm());
-        assert!(
-            warm.objective >= cold.objective - 1e-9 * scale,
-            "case {k}: warm {:e} < cold {:e}; {warm:?}",
-            warm.objective,
-            cold.objective
-        );
-        assert!(evaluate(&p2, &warm.normal_tnh).1 <= 1e-10, "case {k}");
+        // in the normalised units of the grid check (w·a/scale, |w·a/scale| ≤ |w|): the
+        // solutions' own objectives are in the rates' units, ~1e-9 for these sails, where
+        // 1e-9 of |w| would let a warm solve of no force pass beside a cold one of a_h =
+        // 2.2e-5 m/s²
+        let (vw, viol) = evaluate(&p2, &warm.normal_tnh);
+        let vc = evaluate(&p2, &cold.normal_tnh).0;
+        if vw < vc - 1e-9 * vc.abs().max(p2.objective.norm()) {
+            failures.push(format!("case {k}: warm {vw:e} < cold {vc:e}; {warm:?}"));
+        }
+        if viol > 1e-10 {
+            failures.push(format!("case {k}: violation {viol:e}"));
+        }
         // a warm solve is certified wherever the cold one is
         if cold.status == SolveStatus::Optimal {
-            assert_eq!(warm.status, SolveStatus::Optimal, "case {k}: {warm:?}");
+            if warm.status != SolveStatus::Optimal {
+                failures.push(format!("case {k}: cold certified, warm {warm:?}"));
+            }
         } else {
             stalled += 1;
         }
     }
-    eprintln!("{cases} warm solves; {stalled} cold solves not certified");
+    // every case runs before the verdict: a long run reports all it finds
+    eprintln!(
+        "{cases} warm solves; {stalled} cold solves not certified; {} failures",
+        failures.len()
+    );
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 #[test]

@@ -84,6 +84,20 @@ pub struct AttitudeSolution {
     pub iterations: usize,
 }
 
+/// Points along the seam t̂·N̂ = 0 at which [`beaten_from`] checks a warm solve's result.
+const SEAM_SAMPLES: usize = 64;
+
+/// The [`SEAM_SAMPLES`] points (0, cos φ, sin φ), φ = 2πk/[`SEAM_SAMPLES`], computed once.
+fn seam_ring() -> &'static [Vec3; SEAM_SAMPLES] {
+    static RING: std::sync::OnceLock<[Vec3; SEAM_SAMPLES]> = std::sync::OnceLock::new();
+    RING.get_or_init(|| {
+        std::array::from_fn(|k| {
+            let (sin, cos) = (std::f64::consts::TAU * k as f64 / SEAM_SAMPLES as f64).sin_cos();
+            Vec3::new(0.0, cos, sin)
+        })
+    })
+}
+
 /// Points on the sphere: a Fibonacci lattice of `k` points.
 pub(crate) fn lattice(k: usize) -> impl Iterator<Item = Vec3> {
     let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
@@ -577,9 +591,38 @@ fn beaten_from(p: &AttitudeProblem, n: &Vec3, objective: &[f64; LATTICE_POINTS])
         let a = model.accel(&sun_side(*m, &s));
         p.objective.dot(&a) > v0 + 1e-12 && p.inequalities.iter().all(|(row, b)| row.dot(&a) >= *b)
     };
-    let mut seeds = Vec::with_capacity(8);
+    let mut seeds = Vec::with_capacity(12);
     analytic_seeds(p, &mut seeds)?;
+    // and the seam itself (t̂·N̂ = 0, no drag): a warm solve that reaches it from one branch
+    // finds a point where the objective does not rise off it, not the seam's best, which the
+    // cold solve searches for. The NDS: the seeds lie 1e-3 off the seam, where the drag can
+    // make both infeasible under da/dt ≥ 0 while the NDS, exactly edge-on, is not (a warm
+    // solve kept a seam point of no force at all, a_h = 0, beside an NDS of a_h =
+    // 2.2e-5 m/s²); the two attitudes of no force, edge-on to the Sun too (every rate zero:
+    // they beat a negative optimum wherever zero rates are feasible); and a ring of
+    // SEAM_SAMPLES points along the seam.
+    for e in [Extremum::Max, Extremum::Min] {
+        seeds.push(optima::no_drag_solution(&s, e)?);
+    }
     if seeds.iter().any(beats) {
+        return Ok(true);
+    }
+    // (no force: every rate exactly zero, which the acceleration at that normal gives only to
+    // rounding, of either sign)
+    let no_force = 0.0 > v0 + 1e-12 && p.inequalities.iter().all(|(_, b)| *b <= 0.0);
+    if no_force && Vec3::x().cross(&s).norm() > 0.0 {
+        return Ok(true);
+    }
+    // on the seam the drag vanishes and a(N̂) = −k0 u|u| N̂ (u = r̂_s⊙·N̂), the same for ±N̂:
+    // the objective from two dot products, the constraints only where it is above
+    let on_seam = |m: &Vec3| {
+        let u = s.dot(m);
+        -model.k0 * u * u.abs() * p.objective.dot(m)
+    };
+    if seam_ring()
+        .iter()
+        .any(|m| on_seam(m) > v0 + 1e-12 && beats(m))
+    {
         return Ok(true);
     }
     // the lattice: the objective at every point, the constraints where it is above
