@@ -51,13 +51,13 @@ pub(crate) const KNOWN_RADIUS: f64 = 1e-3;
 /// to [`KNOWN_CONTRACTION`] of the step's length from it stops too
 /// ([`newton_polish_within`]). Starts a lattice cell (about 0.1 rad) from the maximum land
 /// there 1.8e-3 to 7.6e-3 from it after one step (the warm solve of the benchmark): the
-/// error fell by a factor 20 to 55 in that step, as it falls only where Newton's method
+/// error fell by a factor 21 to 54 in that step, as it falls only where Newton's method
 /// converges quadratically, to the point it is heading for.
-pub(crate) const KNOWN_BASIN: f64 = 2e-2;
+const KNOWN_BASIN: f64 = 2e-2;
 
 /// The fraction of the last step's length within which an iterate must lie from the known
 /// maximum to stop inside [`KNOWN_BASIN`].
-pub(crate) const KNOWN_CONTRACTION: f64 = 0.1;
+const KNOWN_CONTRACTION: f64 = 0.1;
 
 /// [`newton_polish`] with steps of at most `max_step` (rad); `None` too as soon as an
 /// iterate comes within [`KNOWN_RADIUS`] of `known` (a certified maximum found before: Newton's

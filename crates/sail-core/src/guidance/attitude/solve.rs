@@ -591,6 +591,12 @@ fn beaten_from(p: &AttitudeProblem, n: &Vec3, objective: &[f64; LATTICE_POINTS])
         let a = model.accel(&sun_side(*m, &s));
         p.objective.dot(&a) > v0 + 1e-12 && p.inequalities.iter().all(|(row, b)| row.dot(&a) >= *b)
     };
+    // an attitude of no force (edge-on to the flow and to the Sun: one exists for any Sun)
+    // gives every rate exactly zero, which the acceleration at it gives only to rounding, of
+    // either sign: it beats a negative optimum wherever zero rates are feasible
+    if 0.0 > v0 + 1e-12 && p.inequalities.iter().all(|(_, b)| *b <= 0.0) {
+        return Ok(true);
+    }
     let mut seeds = Vec::with_capacity(12);
     analytic_seeds(p, &mut seeds)?;
     // and the seam itself (t̂·N̂ = 0, no drag): a warm solve that reaches it from one branch
@@ -598,19 +604,11 @@ fn beaten_from(p: &AttitudeProblem, n: &Vec3, objective: &[f64; LATTICE_POINTS])
     // cold solve searches for. The NDS: the seeds lie 1e-3 off the seam, where the drag can
     // make both infeasible under da/dt ≥ 0 while the NDS, exactly edge-on, is not (a warm
     // solve kept a seam point of no force at all, a_h = 0, beside an NDS of a_h =
-    // 2.2e-5 m/s²); the two attitudes of no force, edge-on to the Sun too (every rate zero:
-    // they beat a negative optimum wherever zero rates are feasible); and a ring of
-    // SEAM_SAMPLES points along the seam.
+    // 2.2e-5 m/s²); and a ring of SEAM_SAMPLES points along the seam.
     for e in [Extremum::Max, Extremum::Min] {
         seeds.push(optima::no_drag_solution(&s, e)?);
     }
     if seeds.iter().any(beats) {
-        return Ok(true);
-    }
-    // (no force: every rate exactly zero, which the acceleration at that normal gives only to
-    // rounding, of either sign)
-    let no_force = 0.0 > v0 + 1e-12 && p.inequalities.iter().all(|(_, b)| *b <= 0.0);
-    if no_force && Vec3::x().cross(&s).norm() > 0.0 {
         return Ok(true);
     }
     // on the seam the drag vanishes and a(N̂) = −k0 u|u| N̂ (u = r̂_s⊙·N̂), the same for ±N̂:
