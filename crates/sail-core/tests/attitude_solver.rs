@@ -223,6 +223,64 @@ fn a_warm_solve_from_the_seam_reaches_the_cold_optimum() {
     );
 }
 
+/// The problem of `case` and its neighbour: the Sun 0.5° further along (about the axis
+/// r̂_s⊙ × ĥ) and cos θ moved by 0.01.
+fn neighbouring_pair(case: &Case) -> (AttitudeProblem, AttitudeProblem) {
+    let s = case.cond.sun_tnh;
+    let axis = s.cross(&Vec3::z());
+    let axis = if axis.norm() > 1e-6 {
+        axis.normalize()
+    } else {
+        Vec3::x()
+    };
+    let turned = nalgebra::Rotation3::from_axis_angle(
+        &nalgebra::Unit::new_normalize(axis),
+        0.5f64.to_radians(),
+    ) * s;
+    let c2 = (case.cos_theta + 0.01).clamp(-1.0, 1.0);
+    let cond = Conditions {
+        sun_tnh: turned.normalize(),
+        ..case.cond
+    };
+    let next =
+        AttitudeProblem::inclination(&case.plate, &cond, case.radius, c2, case.constraint).unwrap();
+    (problem(case), next)
+}
+
+#[test]
+fn warm_solves_that_newton_steps_led_astray_reach_the_cold_optimum() {
+    // three pairs of the long run of the test below (seed 33). In 4531 and 9033 the warm solve
+    // kept an edge-on point of no force or the seam's best beside a certified optimum on a
+    // rate constraint (d(a(1 − e))/dt ≥ 0 in 4531, a_t ≥ 0 in 9033), 5.2e-4 and 4.9e-4 of |w|
+    // above it: from the lattice starts nearest it Newton's method without that constraint
+    // overshoots across it and its next step is too long, and the constraint violated there
+    // must join the active set. In 6182 the lattice starts nearest the optimum (on a
+    // constraint, 0.9 % above the warm solve's) converge unconstrained to a saddle between it
+    // and a maximum on the seam, which must be left to both sides
+    let mut rng = Rng(33);
+    let mut ws = Workspace::new();
+    for k in 0..=9033 {
+        let case = random_case(&mut rng, k);
+        if ![4531, 6182, 9033].contains(&k) {
+            continue;
+        }
+        let (p1, p2) = neighbouring_pair(&case);
+        let prev = solve_attitude(&p1, None, &mut ws).unwrap().normal_tnh;
+        let warm = solve_attitude_warm(&p2, &prev, &mut ws).unwrap();
+        let cold = solve_attitude(&p2, None, &mut ws).unwrap();
+        let (vw, vc) = (
+            evaluate(&p2, &warm.normal_tnh).0,
+            evaluate(&p2, &cold.normal_tnh).0,
+        );
+        assert!(cold.normal_tnh.x != 0.0 && vc > 4e-4, "case {k}: {cold:?}");
+        assert!(
+            vw >= vc - 1e-9 * vc.abs().max(p2.objective.norm()),
+            "case {k}: {warm:?}"
+        );
+        assert_eq!(warm.status, SolveStatus::Optimal, "case {k}");
+    }
+}
+
 #[test]
 fn a_warm_solve_from_a_neighbouring_optimum_reaches_the_cold_optimum() {
     // the Sun 0.5° further along and cos θ moved by 0.01: the warm solve (Newton on the KKT
@@ -246,25 +304,7 @@ fn a_warm_solve_from_a_neighbouring_optimum_reaches_the_cold_optimum() {
         if k < first {
             continue;
         }
-        let p1 = problem(&case);
-        let s = case.cond.sun_tnh;
-        let axis = s.cross(&Vec3::z());
-        let axis = if axis.norm() > 1e-6 {
-            axis.normalize()
-        } else {
-            Vec3::x()
-        };
-        let turned = nalgebra::Rotation3::from_axis_angle(
-            &nalgebra::Unit::new_normalize(axis),
-            0.5f64.to_radians(),
-        ) * s;
-        let c2 = (case.cos_theta + 0.01).clamp(-1.0, 1.0);
-        let cond = Conditions {
-            sun_tnh: turned.normalize(),
-            ..case.cond
-        };
-        let p2 = AttitudeProblem::inclination(&case.plate, &cond, case.radius, c2, case.constraint)
-            .unwrap();
+        let (p1, p2) = neighbouring_pair(&case);
         let prev = solve_attitude(&p1, None, &mut ws).unwrap().normal_tnh;
         let warm = solve_attitude_warm(&p2, &prev, &mut ws).unwrap();
         let cold = solve_attitude(&p2, None, &mut ws).unwrap();

@@ -12,8 +12,12 @@
 //! converges to is accepted only as a certified local maximum: every constraint holds to
 //! [`FEASIBILITY_TOL`], every multiplier of ∇f + Σ λᵢ∇cᵢ = 0 is ≥ 0, and the Hessian of the
 //! Lagrangian is negative definite on the tangent directions the active constraints leave
-//! free. A negative multiplier drops its constraint and a violated one joins the set, for a
-//! few rounds; otherwise the caller goes on with the SQP method on Clarabel.
+//! free. A negative multiplier drops its constraint and a violated one joins the set (violated
+//! where the steps converged, or where they gave up: a start whose maximum lies on a
+//! constraint overshoots across it), for a few rounds. An unconstrained stationary point that
+//! is no maximum is left once to both sides along its direction of largest curvature, with
+//! steps of the Hessian shifted negative definite. Otherwise the caller goes on with the SQP
+//! method on Clarabel.
 
 use super::model::{pull_back, retract, tangent_basis, Jet, Model, TangentJet};
 use super::problem::AttitudeProblem;
@@ -42,6 +46,9 @@ pub(crate) fn newton_polish(
 ) -> Option<Local> {
     newton_polish_within(model, p, branch, start, MAX_STEP, None, jets)
 }
+
+/// Distance (rad) from a saddle at which the ascents after it start.
+const SADDLE_EXIT: f64 = 1e-2;
 
 /// Distance (rad) from a known maximum within which Newton's method from another start
 /// stops ([`newton_polish_within`]): it would converge to that maximum.
@@ -75,30 +82,111 @@ pub(crate) fn newton_polish_within(
     if branch == Branch::Seam {
         return None;
     }
+    let steps = Steps {
+        max_step,
+        ascend: false,
+        known,
+    };
+    match rounds(model, p, branch, start, steps, jets) {
+        Rounds::Maximum(l) => Some(l),
+        Rounds::Failed => None,
+        Rounds::Saddle(exits, iterations) => {
+            // an unconstrained stationary point that is no maximum (Newton's method finds
+            // saddles as readily, as from a lattice start between a maximum on the seam and
+            // one on a rate constraint): leave it to both sides along its direction of largest
+            // curvature, with steps that ascend; the better maximum reached
+            let ascent = Steps {
+                ascend: true,
+                ..steps
+            };
+            let mut best: Option<Local> = None;
+            for exit in &exits {
+                if let Rounds::Maximum(l) = rounds(model, p, branch, exit, ascent, jets) {
+                    if best.as_ref().is_none_or(|b| l.objective > b.objective) {
+                        best = Some(l);
+                    }
+                }
+            }
+            best.map(|l| Local {
+                iterations: l.iterations + iterations,
+                ..l
+            })
+        }
+    }
+}
+
+/// How the rounds of [`rounds`] ended.
+enum Rounds {
+    /// A certified local maximum.
+    Maximum(Local),
+    /// An unconstrained stationary point that is no maximum: the points [`SADDLE_EXIT`] from
+    /// it to either side along the Hessian's eigenvector of the largest eigenvalue, and the
+    /// iterations spent.
+    Saddle([Vec3; 2], usize),
+    /// Anything else.
+    Failed,
+}
+
+/// How [`newton`] steps: at most `max_step` (rad) long, with the steps of [`ascent_step`]
+/// when `ascend` (after a saddle), stopped near `known`.
+#[derive(Clone, Copy)]
+struct Steps<'a> {
+    max_step: f64,
+    ascend: bool,
+    known: Option<&'a Vec3>,
+}
+
+/// The rounds of the active set of [`newton_polish_within`] from `start`.
+fn rounds(
+    model: &Model,
+    p: &AttitudeProblem,
+    branch: Branch,
+    start: &Vec3,
+    steps: Steps,
+    jets: &mut Vec<Jet>,
+) -> Rounds {
     let sg = branch.sigma();
     constraints(model, p, branch, start, jets);
     // at most two active constraints are solved for: the set is kept in place
     let mut active = Active::default();
     for i in (0..jets.len()).filter(|&i| jets[i].v <= START_ACTIVE) {
         if !active.push(i) {
-            return None;
+            return Rounds::Failed;
         }
     }
     let mut iterations = 0;
+    // the constraints dropped for a negative multiplier (bit i for constraint i)
+    let mut dropped = 0_u64;
     for _ in 0..MAX_ROUNDS {
-        let (n, its) = newton(model, p, branch, start, active.as_slice(), max_step, known)?;
+        let step = newton(model, p, branch, start, active.as_slice(), steps);
+        let (n, its, converged) = match step {
+            Step::Converged(n, its) => (n, its, true),
+            Step::GaveUp(n, its) => (n, its, false),
+            Step::Known => return Rounds::Failed,
+        };
         iterations += its;
+        if !converged && its == 0 {
+            // the first step failed: nothing moved, nothing new is known of the constraints
+            return Rounds::Failed;
+        }
         constraints(model, p, branch, &n, jets);
-        // a violated constraint joins the set
+        // a violated constraint joins the set: at the converged point, or where the steps gave
+        // up after moving (a start whose maximum lies on a constraint overshoots across it
+        // without that constraint, to where the unconstrained model is no guide) unless it
+        // was dropped before (it would only be dropped again)
+        let joins = |i: usize| converged || i >= 64 || dropped & (1 << i) == 0;
         if let Some(worst) = (0..jets.len())
             .filter(|i| !active.as_slice().contains(i))
-            .filter(|&i| jets[i].v < -FEASIBILITY_TOL)
+            .filter(|&i| jets[i].v < -FEASIBILITY_TOL && joins(i))
             .min_by(|&a, &b| jets[a].v.total_cmp(&jets[b].v))
         {
             if !active.push(worst) {
-                return None;
+                return Rounds::Failed;
             }
             continue;
+        }
+        if !converged {
+            return Rounds::Failed;
         }
         let f = model.functional(&p.objective, 0.0, sg, &n);
         let b = tangent_basis(&n);
@@ -109,10 +197,16 @@ pub(crate) fn newton_polish_within(
             *c = pull_back(&jets[i], &n, &b);
         }
         let cols = &pulled[..active.len()];
-        let (multiplier, residual) = multipliers(&gf, cols)?;
+        let Some((multiplier, residual)) = multipliers(&gf, cols) else {
+            return Rounds::Failed;
+        };
         let lambda = &multiplier[..active.len()];
         if let Some(k) = (0..lambda.len()).min_by(|&a, &c| lambda[a].total_cmp(&lambda[c])) {
             if lambda[k] < 0.0 {
+                let i = active.as_slice()[k];
+                if i < 64 {
+                    dropped |= 1 << i;
+                }
                 active.remove(k);
                 continue;
             }
@@ -126,10 +220,14 @@ pub(crate) fn newton_polish_within(
             }
         }
         if !negative_on_free_directions(&hl, cols) {
-            return None;
+            return if cols.is_empty() && !steps.ascend {
+                Rounds::Saddle(saddle_exits(&n, &b, &hl), iterations)
+            } else {
+                Rounds::Failed
+            };
         }
         let violation = jets.iter().fold(0.0_f64, |v, j| v.max(-j.v));
-        return Some(Local {
+        return Rounds::Maximum(Local {
             branch,
             n,
             objective: f.v,
@@ -139,7 +237,7 @@ pub(crate) fn newton_polish_within(
             converged: true,
         });
     }
-    None
+    Rounds::Failed
 }
 
 /// The active set of [`newton_polish_within`]: at most two constraints.
@@ -176,18 +274,32 @@ impl Active {
     }
 }
 
-/// Newton's method on the system of the active set `active` from `start`; the point and the
-/// iterations, or `None` if it does not converge within [`MAX_NEWTON`] steps of at most
-/// [`MAX_STEP`].
+/// How the steps of [`newton`] ended, with the point reached and the steps taken.
+enum Step {
+    /// A step of length ≤ 1e-14.
+    Converged(Vec3, usize),
+    /// No convergence within [`MAX_NEWTON`] steps, a singular system, or a step longer than
+    /// allowed: the last point reached.
+    GaveUp(Vec3, usize),
+    /// An iterate came near the known maximum.
+    Known,
+}
+
+/// Newton's method on the system of the active set `active` from `start`, stepping as
+/// `steps` says (with no constraint active and `steps.ascend`, the steps of [`ascent_step`]).
 fn newton(
     model: &Model,
     p: &AttitudeProblem,
     branch: Branch,
     start: &Vec3,
     active: &[usize],
-    max_step: f64,
-    known: Option<&Vec3>,
-) -> Option<(Vec3, usize)> {
+    steps: Steps,
+) -> Step {
+    let Steps {
+        max_step,
+        ascend,
+        known,
+    } = steps;
     let sg = branch.sigma();
     let mut n = *start;
     let mut lambda = 0.0;
@@ -198,7 +310,8 @@ fn newton(
         let jet = |i: usize| constraint_tangent_jet(model, p, branch, i, &n, &b);
         let TangentJet { g, h, .. } = model.tangent_functional(&p.objective, 0.0, sg, &n, &b);
         let step = match *active {
-            [] => solve2(h, [-g[0], -g[1]])?,
+            [] if ascend => ascent_step(h, g, max_step),
+            [] => solve2(h, [-g[0], -g[1]]),
             [i] => {
                 let ji = jet(i);
                 let (gc, hc) = (ji.g, ji.h);
@@ -220,32 +333,73 @@ fn newton(
                     [gc[0], gc[1], 0.0],
                 ];
                 // ∇f + λ∇c + H_L s + ∇c Δλ = 0 and c + ∇c·s = 0, in the unknowns (s, λ_new)
-                let x = solve3(m, [-g[0], -g[1], -ji.v])?;
-                lambda = x[2];
-                [x[0], x[1]]
+                solve3(m, [-g[0], -g[1], -ji.v]).map(|x| {
+                    lambda = x[2];
+                    [x[0], x[1]]
+                })
             }
             [i, j] => {
                 let (ji, jj) = (jet(i), jet(j));
-                solve2([ji.g, jj.g], [-ji.v, -jj.v])?
+                solve2([ji.g, jj.g], [-ji.v, -jj.v])
             }
-            _ => return None,
+            _ => None,
+        };
+        let Some(step) = step else {
+            return Step::GaveUp(n, it - 1);
         };
         let len = (step[0] * step[0] + step[1] * step[1]).sqrt();
         if !len.is_finite() || len > max_step {
-            return None;
+            return Step::GaveUp(n, it - 1);
         }
         n = retract(&n, &b, &step);
         if len <= 1e-14 {
-            return Some((n, it));
+            return Step::Converged(n, it);
         }
         if let Some(k) = known {
             let d = (n - k).norm();
             if d < KNOWN_RADIUS || (d < KNOWN_BASIN && d < KNOWN_CONTRACTION * len) {
-                return None;
+                return Step::Known;
             }
         }
     }
-    None
+    Step::GaveUp(n, MAX_NEWTON)
+}
+
+/// The points [`SADDLE_EXIT`] from the saddle `n` (Hessian `hl` in the tangent basis `b`)
+/// to either side along the eigenvector of the Hessian's largest eigenvalue.
+fn saddle_exits(n: &Vec3, b: &(Vec3, Vec3), hl: &[[f64; 2]; 2]) -> [Vec3; 2] {
+    let half = 0.5 * (hl[0][0] - hl[1][1]);
+    let off = 0.5 * (hl[0][1] + hl[1][0]);
+    // the eigenvector of the larger eigenvalue of [[a, c], [c, d]]: angle ½ atan2(2c, a − d)
+    let (sin, cos) = (0.5 * off.atan2(half)).sin_cos();
+    [1.0, -1.0].map(|k| retract(n, b, &[k * SADDLE_EXIT * cos, k * SADDLE_EXIT * sin]))
+}
+
+/// The unconstrained step of the ascent after a saddle from a point of gradient `g` and
+/// Hessian `h` (tangent coordinates): Newton's, H s = −g, where H is negative definite;
+/// elsewhere (where Newton's step heads for a saddle or a minimum) the step of the shifted
+/// Hessian H − μI, μ = λ_max(H) + |g|, an ascent step of length at most one; cut to
+/// `max_step` (far from the maximum Newton's step may be long).
+fn ascent_step(h: [[f64; 2]; 2], g: [f64; 2], max_step: f64) -> Option<[f64; 2]> {
+    let mean = 0.5 * (h[0][0] + h[1][1]);
+    let half = 0.5 * (h[0][0] - h[1][1]);
+    let off = 0.5 * (h[0][1] + h[1][0]);
+    let largest = mean + half.hypot(off);
+    let s = if largest < 0.0 && h[0][0] * h[1][1] - h[0][1] * h[1][0] > 0.0 {
+        solve2(h, [-g[0], -g[1]])?
+    } else {
+        let mu = largest + g[0].hypot(g[1]);
+        solve2(
+            [[h[0][0] - mu, h[0][1]], [h[1][0], h[1][1] - mu]],
+            [-g[0], -g[1]],
+        )?
+    };
+    let len = s[0].hypot(s[1]);
+    Some(if len > max_step {
+        [s[0] * max_step / len, s[1] * max_step / len]
+    } else {
+        s
+    })
 }
 
 /// Least-squares multipliers of ∇f + Σ λᵢ∇cᵢ = 0 (tangent coordinates; the first
@@ -516,5 +670,34 @@ mod tests {
             &mut Vec::new(),
         );
         assert!(seam.is_none());
+    }
+
+    #[test]
+    fn the_ascent_after_a_saddle_climbs_and_leaves_along_the_rising_curvature() {
+        // negative definite: Newton's step; otherwise an ascent step no longer than allowed
+        let h = [[-2.0, 0.5], [0.5, -1.0]];
+        let g = [0.3, -0.2];
+        let s = ascent_step(h, g, 10.0).unwrap();
+        assert_eq!(s, solve2(h, [-g[0], -g[1]]).unwrap());
+        for (h, g) in [
+            ([[1.0, 0.0], [0.0, -1.0]], [0.2, 0.1]),
+            ([[0.5, 2.0], [2.0, 0.5]], [-1e-3, 3e-3]),
+            ([[3.0, 0.0], [0.0, 1.0]], [5.0, -2.0]),
+        ] {
+            let s = ascent_step(h, g, 0.05).unwrap();
+            assert!(s[0] * g[0] + s[1] * g[1] > 0.0, "{h:?} {g:?}");
+            assert!(s[0].hypot(s[1]) <= 0.05 * (1.0 + 1e-15), "{h:?} {g:?}");
+        }
+        // the exits of a saddle of curvature +1 along u1 and −1 along u2 lie along ±u1
+        let n = Vec3::new(0.3, -0.5, 0.6).normalize();
+        let b = tangent_basis(&n);
+        for hl in [[[1.0, 0.0], [0.0, -1.0]], [[-1.0, 0.0], [0.0, 1.0]]] {
+            let along = if hl[0][0] > 0.0 { b.0 } else { b.1 };
+            for e in saddle_exits(&n, &b, &hl) {
+                let d = e - n;
+                assert!((d.norm() - SADDLE_EXIT).abs() < 1e-4, "{d:?}");
+                assert!((d.dot(&along).abs() - d.norm()).abs() < 1e-4 * d.norm());
+            }
+        }
     }
 }
