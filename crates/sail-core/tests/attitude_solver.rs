@@ -248,7 +248,7 @@ fn neighbouring_pair(case: &Case) -> (AttitudeProblem, AttitudeProblem) {
 }
 
 #[test]
-fn warm_solves_that_newton_steps_led_astray_reach_the_cold_optimum() {
+fn warm_solves_that_went_astray_in_a_long_run_reach_the_certified_cold_optimum() {
     // three pairs of the long run of the test below (seed 33). In 4531 and 9033 the warm solve
     // kept an edge-on point of no force or the seam's best beside a certified optimum on a
     // rate constraint (d(a(1 − e))/dt ≥ 0 in 4531, a_t ≥ 0 in 9033), 5.2e-4 and 4.9e-4 of |w|
@@ -256,12 +256,15 @@ fn warm_solves_that_newton_steps_led_astray_reach_the_cold_optimum() {
     // overshoots across it and its next step is too long, and the constraint violated there
     // must join the active set. In 6182 the lattice starts nearest the optimum (on a
     // constraint, 0.9 % above the warm solve's) converge unconstrained to a saddle between it
-    // and a maximum on the seam, which must be left to both sides
+    // and a maximum on the seam, which must be left to both sides. In 5799 the cold solve the
+    // warm one falls back on, seeded with the previous normal, kept the SQP method's stop
+    // from that seed (1e-7 from the maximum on a constraint, 2e-13 above it in the objective,
+    // KKT residual 3.7e-7) over the same maximum certified from other starts
     let mut rng = Rng(33);
     let mut ws = Workspace::new();
     for k in 0..=9033 {
         let case = random_case(&mut rng, k);
-        if ![4531, 6182, 9033].contains(&k) {
+        if ![4531, 5799, 6182, 9033].contains(&k) {
             continue;
         }
         let (p1, p2) = neighbouring_pair(&case);
@@ -272,7 +275,10 @@ fn warm_solves_that_newton_steps_led_astray_reach_the_cold_optimum() {
             evaluate(&p2, &warm.normal_tnh).0,
             evaluate(&p2, &cold.normal_tnh).0,
         );
-        assert!(cold.normal_tnh.x != 0.0 && vc > 4e-4, "case {k}: {cold:?}");
+        assert!(
+            cold.normal_tnh.x != 0.0 && vc > 4e-4 && cold.status == SolveStatus::Optimal,
+            "case {k}: {cold:?}"
+        );
         assert!(
             vw >= vc - 1e-9 * vc.abs().max(p2.objective.norm()),
             "case {k}: {warm:?}"
