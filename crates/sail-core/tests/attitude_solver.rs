@@ -258,7 +258,7 @@ fn warm_solves_that_went_astray_in_a_long_run_reach_the_certified_cold_optimum()
     // constraint, 0.9 % above the warm solve's) converge unconstrained to a saddle between it
     // and a maximum on the seam, which must be left to both sides. In 5799 the cold solve the
     // warm one falls back on, seeded with the previous normal, kept the SQP method's stop
-    // from that seed (1e-7 from the maximum on a constraint, 2e-13 above it in the objective,
+    // from that seed (2e-7 from the maximum on a constraint, 2e-13 above it in the objective,
     // KKT residual 3.7e-7) over the same maximum certified from other starts
     let mut rng = Rng(33);
     let mut ws = Workspace::new();

@@ -368,11 +368,17 @@ fn newton(
 /// The points [`SADDLE_EXIT`] from the saddle `n` (Hessian `hl` in the tangent basis `b`)
 /// to either side along the eigenvector of the Hessian's largest eigenvalue.
 fn saddle_exits(n: &Vec3, b: &(Vec3, Vec3), hl: &[[f64; 2]; 2]) -> [Vec3; 2] {
-    let half = 0.5 * (hl[0][0] - hl[1][1]);
-    let off = 0.5 * (hl[0][1] + hl[1][0]);
-    // the eigenvector of the larger eigenvalue of [[a, c], [c, d]]: angle ½ atan2(2c, a − d)
-    let (sin, cos) = (0.5 * off.atan2(half)).sin_cos();
+    let (sin, cos) = largest_curvature(hl).1.sin_cos();
     [1.0, -1.0].map(|k| retract(n, b, &[k * SADDLE_EXIT * cos, k * SADDLE_EXIT * sin]))
+}
+
+/// The larger eigenvalue of the symmetric 2 × 2 matrix `h` = [[a, c], [c, d]] and the angle
+/// of its eigenvector, ½ atan2(2c, a − d).
+fn largest_curvature(h: &[[f64; 2]; 2]) -> (f64, f64) {
+    let mean = 0.5 * (h[0][0] + h[1][1]);
+    let half = 0.5 * (h[0][0] - h[1][1]);
+    let off = 0.5 * (h[0][1] + h[1][0]);
+    (mean + half.hypot(off), 0.5 * off.atan2(half))
 }
 
 /// The unconstrained step of the ascent after a saddle from a point of gradient `g` and
@@ -381,11 +387,8 @@ fn saddle_exits(n: &Vec3, b: &(Vec3, Vec3), hl: &[[f64; 2]; 2]) -> [Vec3; 2] {
 /// Hessian H − μI, μ = λ_max(H) + |g|, an ascent step of length at most one; cut to
 /// `max_step` (far from the maximum Newton's step may be long).
 fn ascent_step(h: [[f64; 2]; 2], g: [f64; 2], max_step: f64) -> Option<[f64; 2]> {
-    let mean = 0.5 * (h[0][0] + h[1][1]);
-    let half = 0.5 * (h[0][0] - h[1][1]);
-    let off = 0.5 * (h[0][1] + h[1][0]);
-    let largest = mean + half.hypot(off);
-    let s = if largest < 0.0 && h[0][0] * h[1][1] - h[0][1] * h[1][0] > 0.0 {
+    let largest = largest_curvature(&h).0;
+    let s = if largest < 0.0 {
         solve2(h, [-g[0], -g[1]])?
     } else {
         let mu = largest + g[0].hypot(g[1]);

@@ -212,15 +212,15 @@ fn better(a: &Local, b: &Local) -> bool {
 }
 
 /// Relative objective difference within which two feasible local results tie: their
-/// objectives agree to rounding (certified maxima of one point from different starts differ by
-/// up to ~6e-13 of the objective), and a result whose KKT conditions are certified ranks above
+/// objectives agree to rounding (one maximum certified from 8 starts spread over 2.6e-12 of
+/// the objective), and a result whose KKT conditions are certified ranks above
 /// one that is not. Relative, not absolute: a small optimum (1e-6 of the scale) must keep its
 /// own digits (an absolute 1e-12 cost one such case 3.6e-8 of its value against the grid).
 const OBJECTIVE_TIE: f64 = 1e-12;
 
 /// [`better`], with a result certified (converged, KKT residual ≤ [`OPTIMALITY_TOL`]) above
 /// an uncertified one within [`OBJECTIVE_TIE`] of it: the SQP method from a start beside an
-/// active constraint can stop 1e-7 from the maximum, 3e-13 of the objective above it by a
+/// active constraint can stop 2e-7 from the maximum, 3e-13 of the objective above it by a
 /// violation of 4e-19, where other starts certify the maximum itself.
 fn preferred(a: &Local, b: &Local) -> bool {
     let certified = |l: &Local| l.converged && l.kkt <= OPTIMALITY_TOL;
