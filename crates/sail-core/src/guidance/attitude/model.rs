@@ -39,10 +39,15 @@ impl Jet {
     /// The linear function x ↦ a·x − b.
     pub fn linear(a: &Vec3, b: f64, n: &Vec3) -> Jet {
         Jet {
-            v: a.dot(n) - b,
+            v: Jet::linear_value(a, b, n),
             g: *a,
             h: Mat3::zeros(),
         }
+    }
+
+    /// The value alone of [`Jet::linear`].
+    pub fn linear_value(a: &Vec3, b: f64, n: &Vec3) -> f64 {
+        a.dot(n) - b
     }
 }
 
@@ -96,12 +101,19 @@ impl Model {
         let s = &self.sun;
         let (c, u, m, wt) = (n.x, s.dot(n), w.dot(n), w.x);
         let (k0, kq, st, e1, e2) = (self.k0, self.kq, self.sigma_t, self.e1, self.e2);
-        let v = -k0 * u * u * m - kq * (st * sigma * c * wt + e1 * c * m + e2 * sigma * c * c * m);
+        let v = self.value(w, b, sigma, n);
         let g = -k0 * (2.0 * u * m * s + u * u * w)
             - kq * (st * sigma * wt * t
                 + e1 * (m * t + c * w)
                 + e2 * sigma * (2.0 * c * m * t + c * c * w));
-        (v - b, g)
+        (v, g)
+    }
+
+    /// The value alone of [`Model::functional`] (the same operations: equal to the bit).
+    pub fn value(&self, w: &Vec3, b: f64, sigma: f64, n: &Vec3) -> f64 {
+        let (k0, kq, st, e1, e2) = (self.k0, self.kq, self.sigma_t, self.e1, self.e2);
+        let (c, u, m, wt) = (n.x, self.sun.dot(n), w.dot(n), w.x);
+        -k0 * u * u * m - kq * (st * sigma * c * wt + e1 * c * m + e2 * sigma * c * c * m) - b
     }
 
     /// The gradient of [`Model::functional`] alone.
@@ -163,26 +175,24 @@ impl Model {
         basis: &(Vec3, Vec3),
     ) -> TangentJet {
         let s = &self.sun;
-        let (k0, kq, st, e1, e2s) = (self.k0, self.kq, self.sigma_t, self.e1, self.e2 * sigma);
+        let (k0, kq, st, e1, e2) = (self.k0, self.kq, self.sigma_t, self.e1, self.e2);
+        let e2s = e2 * sigma;
         let (c, u, m, wt) = (n.x, s.dot(n), w.dot(n), w.x);
         let (u1, u2) = basis;
         let (s1, s2, w1, w2, t1, t2) = (s.dot(u1), s.dot(u2), w.dot(u1), w.dot(u2), u1.x, u2.x);
-        // the value as Model::value_and_gradient has it, to the bit
-        let e2 = self.e2;
+        // the value as [`Model::value`] computes it (equal to the bit)
         let v = -k0 * u * u * m - kq * (st * sigma * c * wt + e1 * c * m + e2 * sigma * c * c * m);
-        // d·∇φ for a direction d with projections (s_d, w_d, t_d)
-        let along = |sd: f64, wd: f64, td: f64| {
-            -k0 * (2.0 * u * m * sd + u * u * wd)
-                - kq * (st * sigma * wt * td
-                    + e1 * (m * td + c * wd)
-                    + e2s * (2.0 * c * m * td + c * c * wd))
-        };
+        // the gradient A s + B w + C t̂ and the Hessian P ssᵀ + Q (swᵀ + wsᵀ) + R (t̂wᵀ + wt̂ᵀ)
+        // + S t̂t̂ᵀ of the module docs, their coefficients once
+        let q = -2.0 * k0 * u;
+        let r = -kq * (e1 + 2.0 * e2s * c);
+        let (ga, gb) = (q * m, -k0 * u * u - kq * c * (e1 + e2s * c));
+        let gc = -kq * st * sigma * wt + r * m;
+        let (hp, hs) = (-2.0 * k0 * m, -2.0 * kq * e2s * m);
+        let along = |sd: f64, wd: f64, td: f64| ga * sd + gb * wd + gc * td;
         let gn = along(u, m, c);
-        // d₁ᵀ∇²φ d₂
         let second = |sa: f64, wa: f64, ta: f64, sb: f64, wb: f64, tb: f64| {
-            -k0 * (2.0 * m * sa * sb + 2.0 * u * (sa * wb + wa * sb))
-                - kq * (e1 * (ta * wb + wa * tb)
-                    + e2s * (2.0 * m * ta * tb + 2.0 * c * (ta * wb + wa * tb)))
+            hp * sa * sb + q * (sa * wb + wa * sb) + r * (ta * wb + wa * tb) + hs * ta * tb
         };
         let h01 = second(s1, w1, t1, s2, w2, t2);
         TangentJet {
@@ -226,6 +236,20 @@ pub(crate) fn pull_back(j: &Jet, n: &Vec3, b: &(Vec3, Vec3)) -> ([f64; 2], [[f64
     (g, [[b.0.dot(&hu0) - gn, h01], [h01, b.1.dot(&hu1) - gn]])
 }
 
+/// A model of random coefficients and Sun direction drawn from `rnd` (values in [−1, 1]), for
+/// the tests.
+#[cfg(test)]
+pub(crate) fn random_model(rnd: &mut impl FnMut() -> f64) -> Model {
+    Model {
+        k0: rnd().abs(),
+        kq: rnd().abs() * 3.0,
+        sigma_t: 0.8,
+        e1: rnd().abs() * 0.1,
+        e2: rnd().abs(),
+        sun: Vec3::new(rnd(), rnd(), rnd()).normalize(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -253,14 +277,7 @@ mod tests {
 
     /// A random model, rate row w, unit normal n and branch sign σ, drawn from `rnd`.
     fn random_case(rnd: &mut impl FnMut() -> f64) -> (Model, Vec3, Vec3, f64) {
-        let m = Model {
-            k0: rnd().abs(),
-            kq: rnd().abs() * 3.0,
-            sigma_t: 0.8,
-            e1: rnd().abs() * 0.1,
-            e2: rnd().abs(),
-            sun: Vec3::new(rnd(), rnd(), rnd()).normalize(),
-        };
+        let m = random_model(rnd);
         let w = Vec3::new(rnd(), rnd(), rnd());
         let n = Vec3::new(rnd(), rnd(), rnd()).normalize();
         let sigma = if rnd() < 0.0 { -1.0 } else { 1.0 };

@@ -17,12 +17,14 @@
 //! constraint overshoots across it), for a few rounds. An unconstrained stationary point that
 //! is no maximum is left once to both sides along its direction of largest curvature, with
 //! steps of the Hessian shifted negative definite. Otherwise the caller goes on with the SQP
-//! method on Clarabel.
+//! method on Clarabel. Where one solve polishes from several starts in turn, what the earlier
+//! ones found ([`Earlier`]: the certified maximum in hand, and the points where a constraint
+//! left the set) stops the steps of the later ones that head there.
 
-use super::model::{pull_back, retract, tangent_basis, Jet, Model, TangentJet};
+use super::model::{retract, tangent_basis, Model, TangentJet};
 use super::problem::AttitudeProblem;
 use super::solve::FEASIBILITY_TOL;
-use super::sqp::{constraint_tangent_jet, constraints, Branch, Local};
+use super::sqp::{constraint_tangent_jet, constraint_values, Branch, Local};
 use crate::Vec3;
 
 /// Slack (normalised units) below which a constraint at the start joins the active set.
@@ -35,16 +37,24 @@ const MAX_ROUNDS: usize = 4;
 const MAX_STEP: f64 = 0.05;
 
 /// The certified local maximum of `p` on `branch` (front or back) reached from `start` by
-/// the method of the module docs, or `None`; `jets` is a buffer for the constraints' jets
+/// the method of the module docs, or `None`; `values` is a buffer for the constraints' values
 /// (the workspace's: a polish does not allocate).
 pub(crate) fn newton_polish(
     model: &Model,
     p: &AttitudeProblem,
     branch: Branch,
     start: &Vec3,
-    jets: &mut Vec<Jet>,
+    values: &mut Vec<f64>,
 ) -> Option<Local> {
-    newton_polish_within(model, p, branch, start, MAX_STEP, None, jets)
+    newton_polish_within(
+        model,
+        p,
+        branch,
+        start,
+        MAX_STEP,
+        &mut Earlier::default(),
+        values,
+    )
 }
 
 /// Distance (rad) from a saddle at which the ascents after it start.
@@ -66,18 +76,83 @@ const KNOWN_BASIN: f64 = 2e-2;
 /// maximum to stop inside [`KNOWN_BASIN`].
 const KNOWN_CONTRACTION: f64 = 0.1;
 
-/// [`newton_polish`] with steps of at most `max_step` (rad); `None` too as soon as an
-/// iterate comes within [`KNOWN_RADIUS`] of `known` (a certified maximum found before: Newton's
-/// method, quadratically convergent there, would only return to it), or within
-/// [`KNOWN_BASIN`] of it and [`KNOWN_CONTRACTION`] of the step that brought it there.
+/// What the earlier starts of one solve found, which stops a later start's steps early:
+/// - `known`, a certified maximum: a start whose steps head there would only return to it
+///   (the steps stop, the start gives nothing new);
+/// - dead ends, where the rounds converged with a set of active constraints whose smallest
+///   multiplier was negative (that constraint then left the set): a later start whose steps
+///   with the same set head there drops that constraint at once, as it would after
+///   converging there. Two front lattice starts of the benchmark's warm solve converge to one
+///   such point on the seam in five steps each.
+///
+/// "Heading there": within [`KNOWN_RADIUS`], or within [`KNOWN_BASIN`] and
+/// [`KNOWN_CONTRACTION`] of the step that came.
+#[derive(Debug, Default, Clone)]
+pub(crate) struct Earlier {
+    /// A certified maximum found before (on the branch of the start).
+    pub known: Option<Vec3>,
+    ends: [DeadEnd; DEAD_ENDS],
+    len: usize,
+}
+
+/// Dead ends remembered per solve.
+const DEAD_ENDS: usize = 4;
+
+#[derive(Debug, Default, Clone, Copy)]
+struct DeadEnd {
+    n: Vec3,
+    branch: Option<Branch>,
+    active: Active,
+    /// The constraint that left the set there.
+    dropped: usize,
+}
+
+impl Earlier {
+    fn remember(&mut self, n: Vec3, branch: Branch, active: Active, dropped: usize) {
+        if self.len < DEAD_ENDS {
+            self.ends[self.len] = DeadEnd {
+                n,
+                branch: Some(branch),
+                active,
+                dropped,
+            };
+            self.len += 1;
+        }
+    }
+
+    /// The constraint to drop when the steps on `branch` with the set `active` reached `n`
+    /// with a step of length `len`, heading for a dead end.
+    fn ahead(&self, n: &Vec3, len: f64, branch: Branch, active: &[usize]) -> Option<usize> {
+        self.ends[..self.len]
+            .iter()
+            .find(|e| {
+                e.branch == Some(branch)
+                    && e.active.as_slice() == active
+                    && heading_for(n, &e.n, len)
+            })
+            .map(|e| e.dropped)
+    }
+}
+
+/// Whether an iterate `n` that a step of length `len` brought there is heading for the point
+/// `k` it is near ([`KNOWN_RADIUS`], [`KNOWN_BASIN`] and [`KNOWN_CONTRACTION`]).
+fn heading_for(n: &Vec3, k: &Vec3, len: f64) -> bool {
+    let d = (n - k).norm();
+    d < KNOWN_RADIUS || (d < KNOWN_BASIN && d < KNOWN_CONTRACTION * len)
+}
+
+/// [`newton_polish`] with steps of at most `max_step` (rad); `None` too as soon as the steps
+/// head for `earlier.known` (a certified maximum found before: Newton's method, quadratically
+/// convergent there, would only return to it); the dead ends met are remembered in `earlier`
+/// and the constraints of those it heads for dropped at once ([`Earlier`]).
 pub(crate) fn newton_polish_within(
     model: &Model,
     p: &AttitudeProblem,
     branch: Branch,
     start: &Vec3,
     max_step: f64,
-    known: Option<&Vec3>,
-    jets: &mut Vec<Jet>,
+    earlier: &mut Earlier,
+    values: &mut Vec<f64>,
 ) -> Option<Local> {
     if branch == Branch::Seam {
         return None;
@@ -85,9 +160,8 @@ pub(crate) fn newton_polish_within(
     let steps = Steps {
         max_step,
         ascend: false,
-        known,
     };
-    match rounds(model, p, branch, start, steps, jets) {
+    match rounds(model, p, branch, start, steps, earlier, values) {
         Rounds::Maximum(l) => Some(l),
         Rounds::Failed => None,
         Rounds::Saddle(exits, iterations) => {
@@ -101,7 +175,8 @@ pub(crate) fn newton_polish_within(
             };
             let mut best: Option<Local> = None;
             for exit in &exits {
-                if let Rounds::Maximum(l) = rounds(model, p, branch, exit, ascent, jets) {
+                if let Rounds::Maximum(l) = rounds(model, p, branch, exit, ascent, earlier, values)
+                {
                     if best.as_ref().is_none_or(|b| l.objective > b.objective) {
                         best = Some(l);
                     }
@@ -128,12 +203,11 @@ enum Rounds {
 }
 
 /// How [`newton`] steps: at most `max_step` (rad) long, with the steps of [`ascent_step`]
-/// when `ascend` (after a saddle), stopped near `known`.
+/// when `ascend` (after a saddle).
 #[derive(Clone, Copy)]
-struct Steps<'a> {
+struct Steps {
     max_step: f64,
     ascend: bool,
-    known: Option<&'a Vec3>,
 }
 
 /// The rounds of the active set of [`newton_polish_within`] from `start`.
@@ -143,13 +217,16 @@ fn rounds(
     branch: Branch,
     start: &Vec3,
     steps: Steps,
-    jets: &mut Vec<Jet>,
+    earlier: &mut Earlier,
+    values: &mut Vec<f64>,
 ) -> Rounds {
     let sg = branch.sigma();
-    constraints(model, p, branch, start, jets);
+    // the constraints' values decide the active set; the jets of the active ones are
+    // evaluated where the steps converge
+    constraint_values(model, p, branch, start, values);
     // at most two active constraints are solved for: the set is kept in place
     let mut active = Active::default();
-    for i in (0..jets.len()).filter(|&i| jets[i].v <= START_ACTIVE) {
+    for i in (0..values.len()).filter(|&i| values[i] <= START_ACTIVE) {
         if !active.push(i) {
             return Rounds::Failed;
         }
@@ -158,27 +235,37 @@ fn rounds(
     // the constraints dropped for a negative multiplier (bit i for constraint i)
     let mut dropped = 0_u64;
     for _ in 0..MAX_ROUNDS {
-        let step = newton(model, p, branch, start, active.as_slice(), steps);
+        let step = newton(model, p, branch, start, active.as_slice(), steps, earlier);
         let (n, its, converged) = match step {
             Step::Converged(n, its) => (n, its, true),
             Step::GaveUp(n, its) => (n, its, false),
             Step::Known => return Rounds::Failed,
+            Step::DeadEnd(i, its) => {
+                iterations += its;
+                if let Some(k) = active.as_slice().iter().position(|&a| a == i) {
+                    if i < 64 {
+                        dropped |= 1 << i;
+                    }
+                    active.remove(k);
+                }
+                continue;
+            }
         };
         iterations += its;
         if !converged && its == 0 {
             // the first step failed: nothing moved, nothing new is known of the constraints
             return Rounds::Failed;
         }
-        constraints(model, p, branch, &n, jets);
+        constraint_values(model, p, branch, &n, values);
         // a violated constraint joins the set: at the converged point, or where the steps gave
         // up after moving (a start whose maximum lies on a constraint overshoots across it
         // without that constraint, to where the unconstrained model is no guide) unless it
         // was dropped before (it would only be dropped again)
         let joins = |i: usize| converged || i >= 64 || dropped & (1 << i) == 0;
-        if let Some(worst) = (0..jets.len())
+        if let Some(worst) = (0..values.len())
             .filter(|i| !active.as_slice().contains(i))
-            .filter(|&i| jets[i].v < -FEASIBILITY_TOL && joins(i))
-            .min_by(|&a, &b| jets[a].v.total_cmp(&jets[b].v))
+            .filter(|&i| values[i] < -FEASIBILITY_TOL && joins(i))
+            .min_by(|&a, &b| values[a].total_cmp(&values[b]))
         {
             if !active.push(worst) {
                 return Rounds::Failed;
@@ -188,13 +275,14 @@ fn rounds(
         if !converged {
             return Rounds::Failed;
         }
-        let f = model.functional(&p.objective, 0.0, sg, &n);
         let b = tangent_basis(&n);
-        let (gf, hf) = pull_back(&f, &n, &b);
-        // at most two active (checked above): their pulled-back jets and multipliers in place
+        let f = model.tangent_functional(&p.objective, 0.0, sg, &n, &b);
+        let (gf, hf) = (f.g, f.h);
+        // at most two active (checked above): their tangent jets and multipliers in place
         let mut pulled = [([0.0; 2], [[0.0; 2]; 2]); 2];
         for (c, &i) in pulled.iter_mut().zip(active.as_slice()) {
-            *c = pull_back(&jets[i], &n, &b);
+            let j = constraint_tangent_jet(model, p, branch, i, &n, &b);
+            *c = (j.g, j.h);
         }
         let cols = &pulled[..active.len()];
         let Some((multiplier, residual)) = multipliers(&gf, cols) else {
@@ -207,6 +295,7 @@ fn rounds(
                 if i < 64 {
                     dropped |= 1 << i;
                 }
+                earlier.remember(n, branch, active, i);
                 active.remove(k);
                 continue;
             }
@@ -226,7 +315,7 @@ fn rounds(
                 Rounds::Failed
             };
         }
-        let violation = jets.iter().fold(0.0_f64, |v, j| v.max(-j.v));
+        let violation = values.iter().fold(0.0_f64, |v, x| v.max(-x));
         return Rounds::Maximum(Local {
             branch,
             n,
@@ -283,10 +372,14 @@ enum Step {
     GaveUp(Vec3, usize),
     /// An iterate came near the known maximum.
     Known,
+    /// An iterate headed for a dead end, where constraint `.0` leaves the set, after `.1`
+    /// steps.
+    DeadEnd(usize, usize),
 }
 
 /// Newton's method on the system of the active set `active` from `start`, stepping as
-/// `steps` says (with no constraint active and `steps.ascend`, the steps of [`ascent_step`]).
+/// `steps` says (with no constraint active and `steps.ascend`, the steps of [`ascent_step`]),
+/// stopped where they head for what `earlier` holds.
 fn newton(
     model: &Model,
     p: &AttitudeProblem,
@@ -294,12 +387,9 @@ fn newton(
     start: &Vec3,
     active: &[usize],
     steps: Steps,
+    earlier: &Earlier,
 ) -> Step {
-    let Steps {
-        max_step,
-        ascend,
-        known,
-    } = steps;
+    let Steps { max_step, ascend } = steps;
     let sg = branch.sigma();
     let mut n = *start;
     let mut lambda = 0.0;
@@ -355,11 +445,11 @@ fn newton(
         if len <= 1e-14 {
             return Step::Converged(n, it);
         }
-        if let Some(k) = known {
-            let d = (n - k).norm();
-            if d < KNOWN_RADIUS || (d < KNOWN_BASIN && d < KNOWN_CONTRACTION * len) {
-                return Step::Known;
-            }
+        if earlier.known.is_some_and(|k| heading_for(&n, &k, len)) {
+            return Step::Known;
+        }
+        if let Some(i) = earlier.ahead(&n, len, branch, active) {
+            return Step::DeadEnd(i, it);
         }
     }
     Step::GaveUp(n, MAX_NEWTON)
@@ -483,7 +573,7 @@ fn solve3(m: [[f64; 3]; 3], r: [f64; 3]) -> Option<[f64; 3]> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::sqp::constraint_jet;
+    use super::super::sqp::{constraint_jet, constraints};
     use super::*;
     use crate::guidance::attitude::problem::Conditions;
     use crate::guidance::attitude::solve::{solve_attitude, AttitudeSolution, SolveStatus};
@@ -513,7 +603,7 @@ mod tests {
     }
 
     #[test]
-    fn one_constraint_jet_is_that_entry_of_the_list() {
+    fn one_constraint_jet_and_the_values_are_those_entries_of_the_list() {
         let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
         let cond = Conditions {
             sun_tnh: Vec3::new(-0.5, 0.7, -0.3).normalize(),
@@ -528,6 +618,11 @@ mod tests {
                 let mut all = Vec::new();
                 constraints(&m, &p, branch, &n, &mut all);
                 assert_eq!(all.len(), p.inequalities.len() + 2);
+                let mut values = Vec::new();
+                constraint_values(&m, &p, branch, &n, &mut values);
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                let want: Vec<f64> = all.iter().map(|j| j.v).collect();
+                assert_eq!(bits(&values), bits(&want), "{set} {branch:?}");
                 let b = tangent_basis(&n);
                 for (i, j) in all.iter().enumerate() {
                     assert_eq!(
@@ -579,7 +674,7 @@ mod tests {
 
     #[test]
     fn a_start_a_lattice_cell_away_stops_at_the_known_maximum_and_only_there() {
-        let jets = &mut Vec::new();
+        let values = &mut Vec::new();
         let mut checked = 0;
         for (alpha, p, sol) in solved_around_the_orbit() {
             let n = sol.normal_tnh;
@@ -596,19 +691,41 @@ mod tests {
             for dir in [[0.07, 0.07], [-0.09, 0.03], [0.02, -0.1]] {
                 let start = retract(&n, &b, &dir);
                 // only where Newton's method from there, told of nothing, reaches this maximum
-                let Some(r) = newton_polish_within(&m, &p, branch, &start, 0.3, None, jets) else {
+                let Some(r) = newton_polish_within(
+                    &m,
+                    &p,
+                    branch,
+                    &start,
+                    0.3,
+                    &mut Earlier::default(),
+                    values,
+                ) else {
                     continue;
                 };
                 if (r.n - n).norm() > 1e-7 {
                     continue;
                 }
-                let known = Some(&n);
-                assert!(newton_polish_within(&m, &p, branch, &start, 0.3, known, jets).is_none());
+                let known = &mut Earlier {
+                    known: Some(n),
+                    ..Earlier::default()
+                };
+                assert!(newton_polish_within(&m, &p, branch, &start, 0.3, known, values).is_none());
                 // a point just outside the basin radius does not stop it, however close to
                 // it the steps come
                 let decoy = retract(&n, &b, &[1.3 * KNOWN_BASIN, 0.0]);
                 assert!(((decoy - n).norm() - 1.3 * KNOWN_BASIN).abs() < 1e-4);
-                let got = newton_polish_within(&m, &p, branch, &start, 0.3, Some(&decoy), jets);
+                let got = newton_polish_within(
+                    &m,
+                    &p,
+                    branch,
+                    &start,
+                    0.3,
+                    &mut Earlier {
+                        known: Some(decoy),
+                        ..Earlier::default()
+                    },
+                    values,
+                );
                 assert_eq!(got, Some(r), "{alpha} {dir:?}");
                 checked += 1;
             }
@@ -630,14 +747,18 @@ mod tests {
                 Branch::Back
             };
             let start = (sol.normal_tnh + Vec3::new(0.0, 1e-4, -1e-4)).normalize();
-            let jets = &mut Vec::new();
-            let r = newton_polish(&Model::of(&p), &p, branch, &start, jets).expect("certified");
+            let values = &mut Vec::new();
+            let r = newton_polish(&Model::of(&p), &p, branch, &start, values).expect("certified");
             // told of that maximum, it stops on reaching it; told of another point, it does not
             let m = Model::of(&p);
-            let near = Some(&sol.normal_tnh);
-            assert!(newton_polish_within(&m, &p, branch, &start, MAX_STEP, near, jets).is_none());
-            let far = -sol.normal_tnh;
-            let again = newton_polish_within(&m, &p, branch, &start, MAX_STEP, Some(&far), jets);
+            let told = |k: Vec3| Earlier {
+                known: Some(k),
+                ..Earlier::default()
+            };
+            let near = &mut told(sol.normal_tnh);
+            assert!(newton_polish_within(&m, &p, branch, &start, MAX_STEP, near, values).is_none());
+            let far = &mut told(-sol.normal_tnh);
+            let again = newton_polish_within(&m, &p, branch, &start, MAX_STEP, far, values);
             assert_eq!(again, Some(r));
             // the same maximum: the cold solve's point is certified to a KKT residual of
             // ~1e-8 (normals ~1e-8 apart), Newton's to rounding
@@ -702,5 +823,55 @@ mod tests {
                 assert!((d.dot(&along).abs() - d.norm()).abs() < 1e-4 * d.norm());
             }
         }
+    }
+
+    /// Over Sun directions around the sphere under both constraint sets, the screened
+    /// lattice starts polished in turn with the dead ends of the earlier starts remembered
+    /// end where they end without them, in fewer steps.
+    #[test]
+    fn a_start_heading_for_a_dead_end_ends_where_it_would_without_the_memory() {
+        use crate::guidance::attitude::solve::screened_lattice;
+        let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+        let values = &mut Vec::new();
+        let (mut with, mut without, mut hits) = (0, 0, 0);
+        for k in 0..240 {
+            let x = k as f64;
+            let sun =
+                Vec3::new((1.3 * x).sin(), (0.7 * x).cos(), (0.4 * x + 0.3).sin()).normalize();
+            let cond = Conditions {
+                sun_tnh: sun,
+                density: 1e-13 * (0.2 + (k % 5) as f64),
+                speed: 7500.0,
+            };
+            let set = ["sma_nondecreasing", "perigee_nondecreasing"][k % 2];
+            let ct = if k % 4 < 2 { 0.7 } else { -0.7 };
+            let p = AttitudeProblem::inclination(&plate, &cond, 7.078e6, ct, set).unwrap();
+            let m = Model::of(&p);
+            let mut starts = Vec::new();
+            screened_lattice(&p, &mut starts);
+            let mut dead = Earlier::default();
+            for start in &starts {
+                let b = if start.x > 0.0 {
+                    Branch::Front
+                } else {
+                    Branch::Back
+                };
+                let before = dead.len;
+                let fresh = &mut Earlier::default();
+                let alone = newton_polish_within(&m, &p, b, start, 0.3, fresh, values);
+                let shared = newton_polish_within(&m, &p, b, start, 0.3, &mut dead, values);
+                let key = |l: &Option<Local>| l.map(|l| (l.n, l.objective.to_bits()));
+                assert_eq!(key(&shared), key(&alone), "case {k} start {start:?}");
+                let its = |l: &Option<Local>| l.map_or(0, |l| l.iterations);
+                assert!(its(&shared) <= its(&alone), "case {k}");
+                (with, without) = (with + its(&shared), without + its(&alone));
+                // alone it meets a dead end, which it did not add to a memory with room
+                hits += usize::from(
+                    before > 0 && before < DEAD_ENDS && dead.len == before && fresh.len > 0,
+                );
+            }
+        }
+        assert!(hits > 0, "no start headed for a dead end");
+        assert!(with < without, "{with} {without}");
     }
 }

@@ -92,27 +92,76 @@ impl LatticeAcceleration {
 /// The buffers of one screening of the lattice, reused between solves (a warm solve
 /// screens once per call: zeroing them afresh cost ~8 % of its instructions).
 pub(crate) struct Screen {
-    /// The model's coefficients at the lattice points.
-    pub acc: LatticeAcceleration,
     /// The objective's values at the lattice points.
     pub objective: [f64; LATTICE_POINTS],
-    /// The largest violation of the inequalities at the lattice points.
-    pub violation: [f64; LATTICE_POINTS],
-    /// One inequality's values at the lattice points.
-    pub row: [f64; LATTICE_POINTS],
+    /// The penalty values objective − 10·(largest violation of the inequalities).
+    pub penalty: [f64; LATTICE_POINTS],
+    /// t̂·N̂ᵢ of each point's sun-facing side (as [`LatticeAcceleration::side_c`]).
+    pub side_c: [f64; LATTICE_POINTS],
 }
 
 impl Default for Screen {
     fn default() -> Self {
         Screen {
-            acc: LatticeAcceleration {
-                alpha: [0.0; LATTICE_POINTS],
-                beta: [0.0; LATTICE_POINTS],
-                side_c: [0.0; LATTICE_POINTS],
-            },
             objective: [0.0; LATTICE_POINTS],
-            violation: [0.0; LATTICE_POINTS],
-            row: [0.0; LATTICE_POINTS],
+            penalty: [0.0; LATTICE_POINTS],
+            side_c: [0.0; LATTICE_POINTS],
+        }
+    }
+}
+
+impl Screen {
+    /// The objective row `objective`, the penalty for the `inequalities` (rows rᵢ with
+    /// bounds bᵢ: rᵢ·a ≥ bᵢ) and the side of every lattice point under `model`, in one pass
+    /// over the lattice: the values of [`LatticeAcceleration::row`] to the bit (the same
+    /// operations in the same order), without storing the coefficients between rows.
+    pub(crate) fn fill(&mut self, model: &Model, objective: &Vec3, inequalities: &[(Vec3, f64)]) {
+        // a fixed number of rows keeps the loop free of an inner loop (vectorizable); the
+        // problems of the solver have at most two rate constraints but any number is allowed
+        match inequalities {
+            [] => self.pass(model, objective, &[]),
+            [a] => self.pass(model, objective, &[*a]),
+            [a, b] => self.pass(model, objective, &[*a, *b]),
+            [a, b, c] => self.pass(model, objective, &[*a, *b, *c]),
+            more => {
+                let acc = LatticeAcceleration::of(model);
+                acc.row(objective, &mut self.objective);
+                self.side_c = acc.side_c;
+                let mut violation = [0.0_f64; LATTICE_POINTS];
+                let mut row = [0.0; LATTICE_POINTS];
+                for (r, b) in more {
+                    acc.row(r, &mut row);
+                    for (v, x) in violation.iter_mut().zip(row.iter()) {
+                        *v = v.max(b - x);
+                    }
+                }
+                for ((p, o), v) in self.penalty.iter_mut().zip(&self.objective).zip(&violation) {
+                    *p = o - 10.0 * v;
+                }
+            }
+        }
+    }
+
+    fn pass<const K: usize>(&mut self, model: &Model, w: &Vec3, rows: &[(Vec3, f64); K]) {
+        let l = columns();
+        let (s, k0, kq) = (model.sun, model.k0, model.kq);
+        let (st, e1, e2) = (model.sigma_t, model.e1, model.e2);
+        // indexed over arrays of one fixed length: no bounds checks, and the loop vectorizes
+        for i in 0..LATTICE_POINTS {
+            let (x, y, z) = (l.x[i], l.y[i], l.z[i]);
+            let u = s.x * x + s.y * y + s.z * z;
+            let ac = x.abs();
+            let a = -k0 * u * u.abs() - kq * (e1 + e2 * ac) * x;
+            let b = -kq * st * ac;
+            self.side_c[i] = if u < 0.0 { -x } else { x };
+            let value = |r: &Vec3| a * (r.x * x + r.y * y + r.z * z) + b * r.x;
+            let mut v = 0.0_f64;
+            for (r, bound) in rows {
+                v = v.max(bound - value(r));
+            }
+            let o = value(w);
+            self.objective[i] = o;
+            self.penalty[i] = o - 10.0 * v;
         }
     }
 }
@@ -150,6 +199,46 @@ mod tests {
             let direct = r.dot(&m.accel(&n));
             assert!((out[i] - direct).abs() <= 2e-15, "point {i}");
             assert!((r.dot(&m.accel(&-n)) - direct).abs() <= 1e-15, "point {i}");
+        }
+    }
+
+    #[test]
+    fn one_pass_screening_gives_the_rows_values_to_the_bit_for_any_number_of_rows() {
+        let mut rng = crate::math::test_rng::Lcg::new(5);
+        let mut rnd = || rng.uniform() * 2.0 - 1.0;
+        let mut screen = Screen::default();
+        for k in 0..40 {
+            let m = super::super::model::random_model(&mut rnd);
+            let w = Vec3::new(rnd(), rnd(), rnd());
+            let rows: Vec<(Vec3, f64)> = (0..k % 6)
+                .map(|_| (Vec3::new(rnd(), rnd(), rnd()), 0.1 * rnd()))
+                .collect();
+            screen.fill(&m, &w, &rows);
+            let acc = LatticeAcceleration::of(&m);
+            let mut objective = [0.0; LATTICE_POINTS];
+            acc.row(&w, &mut objective);
+            let mut violation = [0.0_f64; LATTICE_POINTS];
+            let mut row = [0.0; LATTICE_POINTS];
+            for (r, b) in &rows {
+                acc.row(r, &mut row);
+                for (v, x) in violation.iter_mut().zip(&row) {
+                    *v = v.max(b - x);
+                }
+            }
+            for i in 0..LATTICE_POINTS {
+                let penalty = objective[i] - 10.0 * violation[i];
+                assert_eq!(
+                    screen.objective[i].to_bits(),
+                    objective[i].to_bits(),
+                    "{k} {i}"
+                );
+                assert_eq!(screen.penalty[i].to_bits(), penalty.to_bits(), "{k} {i}");
+                assert_eq!(
+                    screen.side_c[i].to_bits(),
+                    acc.side_c[i].to_bits(),
+                    "{k} {i}"
+                );
+            }
         }
     }
 }

@@ -2,7 +2,7 @@
 //! deterministic seeds, keeping the best feasible point.
 
 use super::model::Model;
-use super::newton::{newton_polish, newton_polish_within};
+use super::newton::{newton_polish, newton_polish_within, Earlier};
 use super::problem::AttitudeProblem;
 use super::screening::{row_values, Screen};
 use super::seam::solve_seam;
@@ -120,6 +120,9 @@ fn lattice_points() -> &'static [Vec3] {
 /// extrema, both plate orientations).
 pub(crate) fn analytic_seeds(p: &AttitudeProblem, out: &mut Vec<Vec3>) -> Result<()> {
     let s = p.conditions.sun_tnh;
+    // the minimum of the atmosphere-only optimum is the maximum's β_N negated (one root of
+    // its cubic for both)
+    let aero = optima::aero_only_optimum(&p.plate.gas, Extremum::Max).ok();
     for e in [Extremum::Max, Extremum::Min] {
         let nds = optima::no_drag_solution(&s, e)?;
         // the NDS lies on the seam: start both smooth branches just beside it
@@ -128,7 +131,11 @@ pub(crate) fn analytic_seeds(p: &AttitudeProblem, out: &mut Vec<Vec3>) -> Result
             out.push(m / m.norm());
         }
         out.push(optima::srp_only_optimum(&s, e)?);
-        if let Ok((a, b)) = optima::aero_only_optimum(&p.plate.gas, e) {
+        if let Some((a, b)) = aero {
+            let b = match e {
+                Extremum::Max => b,
+                Extremum::Min => -b,
+            };
             out.push(unit_from_angles(a, b)?);
             out.push(unit_from_angles(a + std::f64::consts::PI, -b)?);
         }
@@ -297,27 +304,13 @@ pub(crate) fn screened_lattice(p: &AttitudeProblem, out: &mut Vec<Vec3>) {
 /// [`screened_lattice`] in the buffers `screen`, which keep the objective's values at the
 /// lattice points (for [`beaten_from`]).
 fn screened_lattice_scored(p: &AttitudeProblem, out: &mut Vec<Vec3>, screen: &mut Screen) {
-    let model = Model::of(p);
     let s = p.conditions.sun_tnh;
-    let Screen {
-        acc,
-        objective: score,
-        violation: viol,
-        row,
-    } = screen;
-    acc.fill(&model);
-    acc.row(&p.objective, score);
-    viol.fill(0.0);
-    for (r, b) in &p.inequalities {
-        acc.row(r, row);
-        for (v, x) in viol.iter_mut().zip(row.iter()) {
-            *v = v.max(b - x);
-        }
-    }
+    screen.fill(&Model::of(p), &p.objective, &p.inequalities);
     // the SCREENED_STARTS best of each side, best first, ties in lattice order (as a stable
     // sort of all the scores would give them), kept in one pass
     let mut best = [Kept::default(); 2];
-    for (i, &c) in acc.side_c.iter().enumerate() {
+    for i in 0..LATTICE_POINTS {
+        let (c, score) = (screen.side_c[i], screen.penalty[i]);
         let side = if c > 0.0 {
             0
         } else if c < 0.0 {
@@ -325,7 +318,7 @@ fn screened_lattice_scored(p: &AttitudeProblem, out: &mut Vec<Vec3>, screen: &mu
         } else {
             continue;
         };
-        best[side].offer(score[i] - 10.0 * viol[i], i);
+        best[side].offer(score, i);
     }
     for kept in &best {
         out.extend(kept.points().map(|i| sun_side(lattice_points()[i], &s)));
@@ -368,8 +361,12 @@ impl Kept {
             return;
         }
         let end = (self.len + 1).min(SCREENED_STARTS);
-        self.score.copy_within(at..end - 1, at + 1);
-        self.index.copy_within(at..end - 1, at + 1);
+        // shift the ranks below by one (in place: `copy_within` called memmove for these
+        // few elements, a sixth of the screening's instructions)
+        for k in (at + 1..end).rev() {
+            self.score[k] = self.score[k - 1];
+            self.index[k] = self.index[k - 1];
+        }
         self.score[at] = score;
         self.index[at] = i;
         self.len = end;
@@ -406,7 +403,7 @@ pub fn solve_attitude(
     if let Some(b) = best.filter(|b| !b.converged) {
         // the best start stopped short: Newton's method on its KKT conditions certifies it
         // (a stall next to an active constraint), else the SQP method with a longer budget
-        if let Some(q) = newton_polish(&Model::of(p), p, b.branch, &b.n, ws.jets()) {
+        if let Some(q) = newton_polish(&Model::of(p), p, b.branch, &b.n, ws.values()) {
             if q.objective >= b.objective - 1e-12 * b.objective.abs().max(1.0) {
                 let q = Local {
                     iterations: iterations + q.iterations,
@@ -471,9 +468,9 @@ fn warm_local(
     } else {
         // Newton on the KKT conditions with the active set of `previous` first; the SQP method
         // on Clarabel when that is not a certified maximum, polished by Newton if it stalls
-        newton_polish(&model, p, branch, prev, ws.jets()).unwrap_or_else(|| {
+        newton_polish(&model, p, branch, prev, ws.values()).unwrap_or_else(|| {
             let r = solve_branch(&model, p, branch, prev, ws, MAX_LOCAL_ITERATIONS);
-            match newton_polish(&model, p, branch, &r.n, ws.jets()) {
+            match newton_polish(&model, p, branch, &r.n, ws.values()) {
                 Some(q)
                     if !r.converged
                         && q.objective >= r.objective - 1e-12 * r.objective.abs().max(1.0) =>
@@ -492,10 +489,12 @@ fn warm_local(
     // beside `previous`; in 360 rows one row's lies 1.2 % above): Newton from the screened
     // lattice starts too, the best certified point winning
     let mut seeds = Vec::with_capacity(2 * SCREENED_STARTS);
-    let (screen, jets) = ws.screen_and_jets();
+    let (screen, values) = ws.screen_and_values();
     screened_lattice_scored(p, &mut seeds, screen);
     let objective = &screen.objective;
     let mut iterations = r.iterations;
+    // the dead ends met by the starts before, for those after
+    let mut earlier = Earlier::default();
     for m in &seeds {
         let b = if m.x > 0.0 {
             Branch::Front
@@ -503,8 +502,8 @@ fn warm_local(
             Branch::Back
         };
         // a start heading into the certified maximum in hand is stopped there
-        let known = (r.converged && r.branch == b).then_some(r.n);
-        if let Some(q) = newton_polish_within(&model, p, b, m, 0.3, known.as_ref(), jets) {
+        earlier.known = (r.converged && r.branch == b).then_some(r.n);
+        if let Some(q) = newton_polish_within(&model, p, b, m, 0.3, &mut earlier, values) {
             iterations += q.iterations;
             if better(&q, &r) {
                 r = q;
@@ -647,11 +646,16 @@ fn beaten_from(p: &AttitudeProblem, n: &Vec3, objective: &[f64; LATTICE_POINTS])
     {
         return Ok(true);
     }
-    // the lattice: the objective at every point, the constraints where it is above
+    // the lattice: the objective at every point, the constraints where it is above (most
+    // often at none: a count without branches tells first)
+    let bar = v0 + 1e-12;
+    if objective.iter().filter(|&&v| v > bar).count() == 0 {
+        return Ok(false);
+    }
     Ok(lattice_points()
         .iter()
         .zip(objective)
-        .any(|(m, &v)| v > v0 + 1e-12 && beats(m)))
+        .any(|(m, &v)| v > bar && beats(m)))
 }
 
 fn conclude(
@@ -803,6 +807,38 @@ mod tests {
             );
         }
         out
+    }
+
+    #[test]
+    fn the_atmosphere_only_seeds_are_both_extrema_of_the_optimum() {
+        for gas in [
+            FreeMolecular::default(),
+            FreeMolecular::new(0.3, 0.9, 0.2).unwrap(),
+            FreeMolecular::new(1.0, 0.0, 0.0).unwrap(),
+        ] {
+            let plate = FlatPlate::new(2e-4, 25.8, gas).unwrap();
+            let cond = Conditions {
+                sun_tnh: Vec3::new(0.3, -0.5, 0.8).normalize(),
+                density: 1e-13,
+                speed: 7.5e3,
+            };
+            let p = AttitudeProblem::inclination(&plate, &cond, 7.07e6, 0.6, "none").unwrap();
+            let mut seeds = Vec::new();
+            analytic_seeds(&p, &mut seeds).unwrap();
+            let mut want = Vec::new();
+            for e in [Extremum::Max, Extremum::Min] {
+                if let Ok((a, b)) = optima::aero_only_optimum(&gas, e) {
+                    want.push(unit_from_angles(a, b).unwrap());
+                    want.push(unit_from_angles(a + std::f64::consts::PI, -b).unwrap());
+                }
+            }
+            // after each extremum's NDS pair and SRP-only optimum
+            let got: Vec<Vec3> = seeds
+                .chunks(seeds.len() / 2)
+                .flat_map(|c| c[3..].to_vec())
+                .collect();
+            assert_eq!(got, want, "{gas:?}");
+        }
     }
 
     #[test]

@@ -50,6 +50,7 @@ impl Branch {
 pub struct Workspace {
     qps: Vec<Qp>,
     jets: Vec<Jet>,
+    values: Vec<f64>,
     ineq: Vec<(f64, [f64; 2])>,
     hess: Vec<[[f64; 2]; 2]>,
     lambda: Vec<f64>,
@@ -94,6 +95,28 @@ pub(crate) fn constraints(
             None
         }
         Branch::Seam => Some(Jet::linear(&Vec3::x(), 0.0, n)),
+    }
+}
+
+/// The values alone of the jets of [`constraints`] (equal to the bit), into `out`.
+pub(crate) fn constraint_values(
+    model: &Model,
+    p: &AttitudeProblem,
+    branch: Branch,
+    n: &Vec3,
+    out: &mut Vec<f64>,
+) {
+    out.clear();
+    let sg = branch.sigma();
+    for (c, b) in &p.inequalities {
+        out.push(model.value(c, *b, sg, n));
+    }
+    out.push(Jet::linear_value(&model.sun, 0.0, n));
+    match branch {
+        Branch::Front => out.push(Jet::linear_value(&Vec3::x(), 0.0, n)),
+        Branch::Back => out.push(Jet::linear_value(&(-Vec3::x()), 0.0, n)),
+        // the seam's equality is no entry of the list
+        Branch::Seam => {}
     }
 }
 
@@ -173,15 +196,18 @@ impl Workspace {
         Workspace::default()
     }
 
-    /// The constraints' jets (a buffer of the Newton polish; the SQP method takes it too).
-    pub(crate) fn jets(&mut self) -> &mut Vec<Jet> {
-        &mut self.jets
+    /// The constraints' values (a buffer of the Newton polish).
+    pub(crate) fn values(&mut self) -> &mut Vec<f64> {
+        &mut self.values
     }
 
-    /// The lattice screening's buffers and the constraints' jets, together (a warm solve
+    /// The lattice screening's buffers and the constraints' values, together (a warm solve
     /// screens once and polishes from the screened starts with the screen's values in hand).
-    pub(crate) fn screen_and_jets(&mut self) -> (&mut Screen, &mut Vec<Jet>) {
-        (self.screen.get_or_insert_with(Box::default), &mut self.jets)
+    pub(crate) fn screen_and_values(&mut self) -> (&mut Screen, &mut Vec<f64>) {
+        (
+            self.screen.get_or_insert_with(Box::default),
+            &mut self.values,
+        )
     }
 
     fn qp(&mut self, m: usize, seam: bool) -> &mut Qp {
