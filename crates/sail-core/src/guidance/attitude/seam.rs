@@ -9,9 +9,11 @@
 //! maximum by a safeguarded Newton iteration on the derivative (from the functional's jet:
 //! f′ = ∇f·N̂′, f″ = N̂′ᵀ∇²f N̂′ − ∇f·N̂), and locates each boundary of the feasible set
 //! between samples by bisection; the best feasible point wins. Sampled at 1.9° spacing, a
-//! feasible interval or a local maximum narrower than the spacing can be missed; the SQP
-//! starts of the front and back branches, which reach the seam from either side, cover the
-//! rest.
+//! feasible interval or a local maximum narrower than the spacing can be missed (the SQP
+//! starts of the front and back branches that climb onto the seam stop there and are left
+//! out: their points, unrefined, beat the search's only by what the feasibility tolerance
+//! allows; against the polished grid on 10⁴ random problems the global solve then falls
+//! short by at most 2.1e-11 of the acceleration scale).
 
 use super::model::Model;
 use super::problem::AttitudeProblem;

@@ -287,6 +287,12 @@ pub(crate) fn multistart(
         done.push((branch, n));
         let r = solve_branch(&model, p, branch, &n, ws, MAX_LOCAL_ITERATIONS);
         *iterations += r.iterations;
+        // a start that climbed onto the seam leaves the seam to the seam search (its point
+        // on the seam, unrefined, can beat the search's by what the feasibility tolerance
+        // allows where a constraint is flat there)
+        if r.stopped_on_seam() {
+            continue;
+        }
         if best.as_ref().is_none_or(|b| preferred(&r, b)) {
             best = Some(r);
         }
@@ -381,8 +387,9 @@ impl Kept {
 /// The best feasible attitude for `p` (a cold, global solve): the SQP method on the front and
 /// back branches from the analytic candidates (NDS, SRP-only and atmosphere-only optima),
 /// `previous` (if any) and the screened lattice ([`SCREENED_STARTS`] per side of t̂·N̂ = 0),
-/// and the seam's global search (the `seam` module). When no start reaches a feasible point the
-/// NDS is returned with [`SolveStatus::Infeasible`].
+/// and the seam's global search (the `seam` module; a start that climbs onto the seam stops
+/// there and leaves it to that search). When no start reaches a feasible point the NDS is
+/// returned with [`SolveStatus::Infeasible`].
 ///
 /// # Errors
 /// None for a validated problem; [`crate::SailError::InvalidArgument`] naming `previous` if
@@ -414,7 +421,10 @@ pub fn solve_attitude(
         }
         let r = solve_branch(&Model::of(p), p, b.branch, &b.n, ws, POLISH_ITERATIONS);
         iterations += r.iterations;
-        if better(&r, &b) || r.objective >= b.objective && r.violation <= FEASIBILITY_TOL {
+        // (a polish that climbed onto the seam leaves it to the seam search, as in multistart)
+        let kept = !r.stopped_on_seam();
+        if kept && (better(&r, &b) || r.objective >= b.objective && r.violation <= FEASIBILITY_TOL)
+        {
             best = Some(r);
         }
     }

@@ -13,6 +13,7 @@ use super::model::{pull_back, retract, tangent_basis, Jet, Model, TangentJet};
 use super::problem::AttitudeProblem;
 use super::qp::{Qp, QpData};
 use super::screening::Screen;
+use super::solve::SEAM_TOL;
 use crate::Vec3;
 
 /// Smallest eigenvalue of the model Hessian.
@@ -56,6 +57,13 @@ pub struct Workspace {
     lambda: Vec<f64>,
     lambda_new: Vec<f64>,
     screen: Option<Box<Screen>>,
+}
+
+impl Local {
+    /// A front or back solve that stopped, not converged, on the seam ([`solve_branch`]).
+    pub fn stopped_on_seam(&self) -> bool {
+        !self.converged && self.branch != Branch::Seam && self.n.x.abs() <= SEAM_TOL
+    }
 }
 
 /// The end of one local solve.
@@ -304,7 +312,18 @@ fn restore(
     n
 }
 
+/// Accepted steps on the seam after which the SQP method on a front or back branch stops.
+const SEAM_STEPS: usize = 2;
+
 /// Runs the SQP method from `start` (unit) on `branch` for at most `max_iter` subproblems.
+///
+/// A front or back branch whose maximum lies beyond the seam t̂·N̂ = 0 ends on it: there the
+/// side condition's gradient t̂ and that of a rate vanishing on the seam (a_t = sin ξ·G, the
+/// module docs) are parallel, the multipliers undetermined, and the KKT residual does not
+/// fall (five of the eighteen starts of the benchmark's cold solve ran to the iteration limit
+/// on the seam at residuals of 1e-3 to 1e2). After [`SEAM_STEPS`] accepted steps with
+/// |t̂·N̂| ≤ [`SEAM_TOL`] the method stops, not converged, its point on the seam
+/// ([`Local::stopped_on_seam`]): the seam is the seam search's.
 pub(crate) fn solve_branch(
     model: &Model,
     p: &AttitudeProblem,
@@ -334,6 +353,7 @@ pub(crate) fn solve_branch(
     let mut iterations = 0;
     let mut converged = false;
     let mut residual = kkt(&f, &jets, &seam, &lambda, ls, &n);
+    let mut on_seam = 0;
     while iterations < max_iter {
         let basis = tangent_basis(&n);
         let (gf, hf) = pull_back(&f, &n, &basis);
@@ -426,6 +446,14 @@ pub(crate) fn solve_branch(
                 converged = true;
                 break;
             }
+            on_seam = if branch != Branch::Seam && n.x.abs() <= SEAM_TOL {
+                on_seam + 1
+            } else {
+                0
+            };
+            if on_seam >= SEAM_STEPS {
+                break;
+            }
         } else {
             delta = 0.25 * plen;
             if delta < STEP_TOL {
@@ -450,4 +478,51 @@ pub(crate) fn solve_branch(
     ws.ineq = ineq;
     ws.hess = hess;
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::guidance::attitude::problem::Conditions;
+    use crate::guidance::attitude::solve::{screened_lattice, MAX_LOCAL_ITERATIONS};
+    use crate::leo::{ExponentialAtmosphere, FlatPlate, FreeMolecular, MU_EARTH, R_EARTH_M};
+    use crate::orbit::frames::unit_from_angles;
+
+    /// The benchmark's cold solve (700 km, the Sun behind and below the orbit plane, da/dt ≥
+    /// 0): its front lattice starts climb onto the seam, where a_t ≥ 0 and the side condition
+    /// meet, and stop there after two steps (they ran to the limit of 30 subproblems).
+    #[test]
+    fn a_front_start_that_climbs_onto_the_seam_stops_there() {
+        let plate = FlatPlate::new(2e-4, 25.7998, FreeMolecular::default()).unwrap();
+        let r = R_EARTH_M + 700e3;
+        let cond = Conditions {
+            sun_tnh: unit_from_angles(3.6 + 0.5f64.to_radians(), -0.3).unwrap(),
+            density: ExponentialAtmosphere.density(700e3).unwrap(),
+            speed: (MU_EARTH / r).sqrt(),
+        };
+        let p = AttitudeProblem::inclination(&plate, &cond, r, 0.7, "sma_nondecreasing").unwrap();
+        let model = Model::of(&p);
+        let mut starts = Vec::new();
+        screened_lattice(&p, &mut starts);
+        let mut ws = Workspace::new();
+        let mut stopped = 0;
+        for start in starts.iter().filter(|s| s.x > 0.0) {
+            let l = solve_branch(
+                &model,
+                &p,
+                Branch::Front,
+                start,
+                &mut ws,
+                MAX_LOCAL_ITERATIONS,
+            );
+            if l.n.x.abs() <= SEAM_TOL {
+                assert!(l.stopped_on_seam(), "{l:?}");
+                assert!(l.iterations < MAX_LOCAL_ITERATIONS, "{l:?}");
+                stopped += 1;
+            } else {
+                assert!(!l.stopped_on_seam(), "{l:?}");
+            }
+        }
+        assert!(stopped >= 3, "{stopped} stopped on the seam");
+    }
 }
