@@ -101,7 +101,7 @@ impl Model {
         let s = &self.sun;
         let (c, u, m, wt) = (n.x, s.dot(n), w.dot(n), w.x);
         let (k0, kq, st, e1, e2) = (self.k0, self.kq, self.sigma_t, self.e1, self.e2);
-        let v = self.value(w, b, sigma, n);
+        let v = self.value_at(b, sigma, c, u, m, wt);
         let g = -k0 * (2.0 * u * m * s + u * u * w)
             - kq * (st * sigma * wt * t
                 + e1 * (m * t + c * w)
@@ -111,8 +111,14 @@ impl Model {
 
     /// The value alone of [`Model::functional`] (the same operations: equal to the bit).
     pub fn value(&self, w: &Vec3, b: f64, sigma: f64, n: &Vec3) -> f64 {
+        self.value_at(b, sigma, n.x, self.sun.dot(n), w.dot(n), w.x)
+    }
+
+    /// [`Model::value`] from c = t̂·N̂, u = r̂_s⊙·N̂, m = w·N̂ and w_t (the one expression of
+    /// every route to the value).
+    #[inline(always)]
+    fn value_at(&self, b: f64, sigma: f64, c: f64, u: f64, m: f64, wt: f64) -> f64 {
         let (k0, kq, st, e1, e2) = (self.k0, self.kq, self.sigma_t, self.e1, self.e2);
-        let (c, u, m, wt) = (n.x, self.sun.dot(n), w.dot(n), w.x);
         -k0 * u * u * m - kq * (st * sigma * c * wt + e1 * c * m + e2 * sigma * c * c * m) - b
     }
 
@@ -180,8 +186,7 @@ impl Model {
         let (c, u, m, wt) = (n.x, s.dot(n), w.dot(n), w.x);
         let (u1, u2) = basis;
         let (s1, s2, w1, w2, t1, t2) = (s.dot(u1), s.dot(u2), w.dot(u1), w.dot(u2), u1.x, u2.x);
-        // the value as [`Model::value`] computes it (equal to the bit)
-        let v = -k0 * u * u * m - kq * (st * sigma * c * wt + e1 * c * m + e2 * sigma * c * c * m);
+        let v = self.value_at(b, sigma, c, u, m, wt);
         // the gradient A s + B w + C t̂ and the Hessian P ssᵀ + Q (swᵀ + wsᵀ) + R (t̂wᵀ + wt̂ᵀ)
         // + S t̂t̂ᵀ of the module docs, their coefficients once
         let q = -2.0 * k0 * u;
@@ -196,7 +201,7 @@ impl Model {
         };
         let h01 = second(s1, w1, t1, s2, w2, t2);
         TangentJet {
-            v: v - b,
+            v,
             g: [along(s1, w1, t1), along(s2, w2, t2)],
             h: [
                 [second(s1, w1, t1, s1, w1, t1) - gn, h01],

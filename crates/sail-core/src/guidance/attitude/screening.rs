@@ -60,8 +60,6 @@ impl LatticeAcceleration {
     /// [`LatticeAcceleration::of`] in place.
     pub(crate) fn fill(&mut self, model: &Model) {
         let l = columns();
-        let (s, k0, kq) = (model.sun, model.k0, model.kq);
-        let (st, e1, e2) = (model.sigma_t, model.e1, model.e2);
         let points = l.x.iter().zip(&l.y).zip(&l.z);
         let out = self
             .alpha
@@ -69,11 +67,7 @@ impl LatticeAcceleration {
             .zip(&mut self.beta)
             .zip(&mut self.side_c);
         for (((a, b), c), ((&x, &y), &z)) in out.zip(points) {
-            let u = s.x * x + s.y * y + s.z * z;
-            let ac = x.abs();
-            *a = -k0 * u * u.abs() - kq * (e1 + e2 * ac) * x;
-            *b = -kq * st * ac;
-            *c = if u < 0.0 { -x } else { x };
+            (*a, *b, *c) = coefficients(model, x, y, z);
         }
     }
 
@@ -87,6 +81,18 @@ impl LatticeAcceleration {
             *o = a * (r.x * x + r.y * y + r.z * z) + b * r.x;
         }
     }
+}
+
+/// αᵢ, βᵢ and the sun-facing side's t̂·N̂ of [`LatticeAcceleration`] at the lattice point
+/// (x, y, z).
+#[inline(always)]
+fn coefficients(model: &Model, x: f64, y: f64, z: f64) -> (f64, f64, f64) {
+    let s = &model.sun;
+    let u = s.x * x + s.y * y + s.z * z;
+    let ac = x.abs();
+    let a = -model.k0 * u * u.abs() - model.kq * (model.e1 + model.e2 * ac) * x;
+    let b = -model.kq * model.sigma_t * ac;
+    (a, b, if u < 0.0 { -x } else { x })
 }
 
 /// The buffers of one screening of the lattice, reused between solves (a warm solve
@@ -144,16 +150,11 @@ impl Screen {
 
     fn pass<const K: usize>(&mut self, model: &Model, w: &Vec3, rows: &[(Vec3, f64); K]) {
         let l = columns();
-        let (s, k0, kq) = (model.sun, model.k0, model.kq);
-        let (st, e1, e2) = (model.sigma_t, model.e1, model.e2);
         // indexed over arrays of one fixed length: no bounds checks, and the loop vectorizes
         for i in 0..LATTICE_POINTS {
             let (x, y, z) = (l.x[i], l.y[i], l.z[i]);
-            let u = s.x * x + s.y * y + s.z * z;
-            let ac = x.abs();
-            let a = -k0 * u * u.abs() - kq * (e1 + e2 * ac) * x;
-            let b = -kq * st * ac;
-            self.side_c[i] = if u < 0.0 { -x } else { x };
+            let (a, b, side) = coefficients(model, x, y, z);
+            self.side_c[i] = side;
             let value = |r: &Vec3| a * (r.x * x + r.y * y + r.z * z) + b * r.x;
             let mut v = 0.0_f64;
             for (r, bound) in rows {

@@ -59,13 +59,6 @@ pub struct Workspace {
     screen: Option<Box<Screen>>,
 }
 
-impl Local {
-    /// A front or back solve that stopped, not converged, on the seam ([`solve_branch`]).
-    pub fn stopped_on_seam(&self) -> bool {
-        !self.converged && self.branch != Branch::Seam && self.n.x.abs() <= SEAM_TOL
-    }
-}
-
 /// The end of one local solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Local {
@@ -76,6 +69,13 @@ pub(crate) struct Local {
     pub kkt: f64,
     pub iterations: usize,
     pub converged: bool,
+}
+
+impl Local {
+    /// A front or back solve that stopped, not converged, on the seam ([`solve_branch`]).
+    pub fn stopped_on_seam(&self) -> bool {
+        !self.converged && self.branch != Branch::Seam && self.n.x.abs() <= SEAM_TOL
+    }
 }
 
 /// The constraint jets of `branch` at `n`: the problem's inequalities, the sun-facing
